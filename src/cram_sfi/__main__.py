@@ -1,0 +1,3 @@
+from cram_sfi.cli import main
+
+raise SystemExit(main())

@@ -1,0 +1,1 @@
+"""The symbolic machine: executes the core language on concrete and symbolic values."""

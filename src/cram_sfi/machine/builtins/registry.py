@@ -1,0 +1,125 @@
+"""How native builtins are declared, called and how they report Lisp errors.
+
+A builtin is a Python function over Lisp values (see `cram_sfi.lisp.data`). It receives the Lisp
+arguments positionally, keyword arguments included as they appear (`:test`, `x`, ...): use
+`parse_keywords`. It returns one Lisp value, or `Values(...)` for multiple values.
+
+Builtins never call back into Lisp (no closures as arguments): functions that take a function
+(`mapcar`, `member :test`, `sort`, ...) are written in the Lisp prelude instead.
+
+A builtin that needs the machine (the heap, the output stream, the package registry) is declared
+with `context=True` and receives a `BuiltinContext` as its first argument.
+
+A Lisp error is reported by raising `LispError`; the machine turns it into a condition signalled at
+the call site, which handlers see. Arity is checked by the machine from the Python signature.
+"""
+
+from __future__ import annotations
+
+import inspect
+from collections.abc import Callable
+from dataclasses import dataclass
+from typing import Protocol
+
+from cram_sfi.lisp.data import COMMON_LISP, NIL, Symbol
+
+
+class LispError(Exception):
+    """A Lisp condition to signal at the builtin's call site.
+
+    `condition_type` names a condition class (a standard one such as "TYPE-ERROR" is looked up in
+    COMMON-LISP; "PKG:NAME" elsewhere); `message` is the report text; `slots` maps initarg names
+    (without the colon, upper case, e.g. "DATUM", "EXPECTED-TYPE") to Lisp values.
+    """
+
+    def __init__(self, condition_type: str, message: str, **slots: object):
+        super().__init__(message)
+        self.condition_type = condition_type
+        self.message = message
+        self.slots = slots
+
+
+def type_error(datum: object, expected_type: str) -> LispError:
+    """The TYPE-ERROR for `datum` not being of `expected_type` (a CL type name)."""
+    from cram_sfi.lisp.data import cl_symbol
+    from cram_sfi.lisp.printer import prin1_to_string
+
+    return LispError(
+        "TYPE-ERROR",
+        f"The value {prin1_to_string(datum)} is not of type {expected_type}",
+        DATUM=datum,
+        EXPECTED_TYPE=cl_symbol(expected_type) if expected_type in COMMON_LISP.external
+        else NIL,
+    )
+
+
+@dataclass(frozen=True, slots=True)
+class Values:
+    """Multiple values returned by a builtin; `Values(())` is no value (reads as NIL)."""
+
+    items: tuple[object, ...]
+
+
+class BuiltinContext(Protocol):
+    """What a `context=True` builtin may use of the machine during one call."""
+
+    def heap_get(self, location: int) -> object: ...
+    def heap_set(self, location: int, value: object) -> None: ...
+    def allocate(self, value: object) -> int: ...
+    def write_output(self, text: str) -> None: ...
+    def current_package(self): ...
+    def registry(self): ...
+    def gensym_counter_next(self) -> int: ...
+
+
+@dataclass(frozen=True, slots=True)
+class Builtin:
+    symbol_name: str          # "CAR" (COMMON-LISP) or "PKG:NAME"
+    function: Callable[..., object]
+    min_args: int
+    max_args: int | None      # None: any number (a *args parameter)
+    context: bool
+    pure: bool                # no context, no side effect: may be constant-folded
+
+    def lisp_name(self) -> str:
+        return self.symbol_name
+
+
+BUILTINS: dict[str, Builtin] = {}
+
+
+def builtin(name: str, *, context: bool = False, pure: bool | None = None) -> Callable:
+    """Register the decorated function as the Lisp function `name`."""
+
+    def register(function: Callable[..., object]) -> Callable[..., object]:
+        min_args, max_args = _arity(function, skip=1 if context else 0)
+        if name in BUILTINS:
+            raise ValueError(f"builtin {name} defined twice")
+        BUILTINS[name] = Builtin(name, function, min_args, max_args, context,
+                                 (not context) if pure is None else pure)
+        return function
+
+    return register
+
+
+def _arity(function: Callable[..., object], skip: int) -> tuple[int, int | None]:
+    parameters = list(inspect.signature(function).parameters.values())[skip:]
+    required = sum(1 for p in parameters
+                   if p.kind == p.POSITIONAL_OR_KEYWORD and p.default is p.empty)
+    if any(p.kind == p.VAR_POSITIONAL for p in parameters):
+        return required, None
+    return required, sum(1 for p in parameters if p.kind == p.POSITIONAL_OR_KEYWORD)
+
+
+def parse_keywords(args: tuple[object, ...] | list[object], allowed: tuple[str, ...],
+                   function_name: str) -> dict[str, object]:
+    """Keyword arguments `:name value ...` as {"NAME": value}; unknown or odd ones are errors."""
+    if len(args) % 2:
+        raise LispError("PROGRAM-ERROR", f"odd number of keyword arguments to {function_name}")
+    result: dict[str, object] = {}
+    for key, value in zip(args[0::2], args[1::2], strict=True):
+        if not (isinstance(key, Symbol) and key.is_keyword and key.name in allowed):
+            raise LispError("PROGRAM-ERROR",
+                            f"unknown keyword argument {key!r} to {function_name}")
+        result.setdefault(key.name, value)
+    return result
