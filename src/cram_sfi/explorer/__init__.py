@@ -1,0 +1,235 @@
+"""The search over states: a worklist of forked states, run until every path has ended.
+
+Paths end with a value, an escaped condition, or incompletely (an unsupported construct, a
+limit). `evaluate_source` and `Session` are the entry points the CLI and tests use.
+"""
+
+from __future__ import annotations
+
+import time
+from collections import deque
+from dataclasses import dataclass, field
+from pathlib import Path
+
+from cram_sfi.lisp.data import Cons, PackageRegistry, Symbol, cl_symbol
+from cram_sfi.machine.image import Image
+from cram_sfi.machine.machine import Machine, RunResult
+from cram_sfi.machine.nodes import TopLevelForms
+from cram_sfi.machine.state import State, empty_state
+from cram_sfi.solver import Solver
+
+
+@dataclass(frozen=True)
+class Limits:
+    max_steps: int = 50_000_000       # machine steps over all paths
+    max_states: int = 1_000_000       # states taken from the worklist
+    time_limit: float | None = None   # seconds
+    search: str = "dfs"               # "dfs" | "bfs"
+
+
+@dataclass(frozen=True)
+class Outcome:
+    kind: str           # "value" | "condition" | "incomplete"
+    printed: str
+    result: RunResult | None = field(default=None, compare=False, hash=False)
+
+
+@dataclass
+class Exploration:
+    results: list[RunResult] = field(default_factory=list)
+    incomplete_reasons: list[str] = field(default_factory=list)
+    states: int = 0
+    steps: int = 0
+    paths: int = 0
+
+    @property
+    def complete(self) -> bool:
+        return not self.incomplete_reasons
+
+
+class Explorer:
+    def __init__(self, image: Image, solver: Solver, limits: Limits = Limits()):
+        self.image = image
+        self.solver = solver
+        self.limits = limits
+
+    def explore(self, initial: State) -> Exploration:
+        exploration = Exploration()
+        worklist: deque[State] = deque([initial])
+        started = time.monotonic()
+        while worklist:
+            if self._out_of_budget(exploration, started):
+                break
+            state = worklist.pop() if self.limits.search == "dfs" else worklist.popleft()
+            exploration.states += 1
+            machine = Machine(self.image, self.solver, state)
+            result = machine.run(max(1, self.limits.max_steps - exploration.steps))
+            exploration.steps += machine.steps
+            self._record(result, exploration, worklist)
+        return exploration
+
+    def _out_of_budget(self, exploration: Exploration, started: float) -> bool:
+        limits = self.limits
+        reason = None
+        if exploration.steps >= limits.max_steps:
+            reason = f"step limit reached ({limits.max_steps} steps)"
+        elif exploration.states >= limits.max_states:
+            reason = f"state limit reached ({limits.max_states} states)"
+        elif limits.time_limit is not None and time.monotonic() - started > limits.time_limit:
+            reason = f"time limit reached ({limits.time_limit:g} s)"
+        if reason is not None:
+            exploration.incomplete_reasons.append(reason)
+        return reason is not None
+
+    def _record(self, result: RunResult, exploration: Exploration, worklist: deque) -> None:
+        if result.kind == "fork":
+            successors = result.successors
+            worklist.extend(reversed(successors) if self.limits.search == "dfs" else successors)
+        elif result.kind == "budget":
+            exploration.incomplete_reasons.append(
+                f"step limit reached ({self.limits.max_steps} steps)")
+        elif result.kind == "infeasible":
+            pass
+        else:
+            exploration.paths += 1
+            exploration.results.append(result)
+            if result.kind == "incomplete":
+                exploration.incomplete_reasons.append(result.reason)
+
+
+# ---------------------------------------------------------------------------------------------
+# Sessions: an image with the prelude and the user's sources loaded
+
+PRELUDE_DIRECTORY = Path(__file__).resolve().parent.parent / "machine" / "prelude"
+
+
+class LoadError(Exception):
+    """Loading the sources failed (a condition escaped a top-level form, or it forked)."""
+
+
+class Session:
+    """An image with the prelude and sources loaded, and the state after loading them."""
+
+    def __init__(self, limits: Limits = Limits()):
+        self.registry = PackageRegistry()
+        self.image = Image(self.registry)
+        self.solver = Solver()
+        self.limits = limits
+        self.state = empty_state()
+        for path in sorted(PRELUDE_DIRECTORY.glob("*.lisp")):
+            self.load_text(path.read_text(), str(path))
+
+    def load_text(self, text: str, filename: str) -> None:
+        self.load_forms(read_toplevel(text, filename, self.registry))
+
+    def load_forms(self, forms: list[tuple[object, object]]) -> None:
+        exploration = self.run(TopLevelForms(tuple(forms)))
+        results = exploration.results
+        if len(results) != 1 or results[0].kind != "value":
+            raise LoadError(describe_failure(exploration))
+        self.state = results[0].state.with_changes(node=None, kont=self.state.kont,
+                                                   env=(), mv=None)
+
+    def run(self, node) -> Exploration:
+        initial = self.state.with_changes(node=node, env=())
+        return Explorer(self.image, self.solver, self.limits).explore(initial)
+
+    def outcomes(self, exploration: Exploration) -> list[Outcome]:
+        """Distinct outcomes in the order first reached."""
+        seen: dict[tuple[str, str], Outcome] = {}
+        for result in exploration.results:
+            outcome = to_outcome(result, self.registry)
+            seen.setdefault((outcome.kind, outcome.printed), outcome)
+        return list(seen.values())
+
+
+def describe_failure(exploration: Exploration) -> str:
+    for result in exploration.results:
+        if result.kind == "escaped":
+            return f"loading signalled {condition_name(result.condition)}: " \
+                   f"{_report(result.condition)}"
+        if result.kind == "incomplete":
+            return f"loading stopped: {result.reason}"
+    if len(exploration.results) > 1:
+        return "loading depends on symbolic values (it forked)"
+    return "; ".join(exploration.incomplete_reasons) or "loading did not finish"
+
+
+def _report(condition: object) -> str:
+    from cram_sfi.lisp.printer import princ_to_string
+
+    return princ_to_string(condition)
+
+
+def read_toplevel(text: str, filename: str, registry: PackageRegistry) -> list[tuple]:
+    """The forms of a source text with the package each was read in."""
+    from cram_sfi.loader import apply_defpackage, apply_in_package
+    from cram_sfi.reader import EOF, Reader
+
+    reader = Reader(text, filename, registry)
+    forms = []
+    while True:
+        form = reader.read()
+        if form is EOF:
+            return forms
+        forms.append((form, reader.package))
+        if isinstance(form, Cons) and isinstance(form.car, Symbol):
+            if form.car is cl_symbol("IN-PACKAGE"):
+                reader.package = apply_in_package(form, registry, reader.last_span)
+            elif form.car is cl_symbol("DEFPACKAGE"):
+                apply_defpackage(form, registry, reader.last_span)
+
+
+def condition_name(condition: object) -> str:
+    from cram_sfi.machine.values import ConditionObject
+
+    if isinstance(condition, ConditionObject):
+        return condition.cls.name.qualified_name()
+    return "UNKNOWN"
+
+
+def to_outcome(result: RunResult, registry: PackageRegistry) -> Outcome:
+    from cram_sfi.lisp.printer import prin1_to_string
+
+    if result.kind == "value":
+        return Outcome("value", prin1_to_string(result.value, registry.cl_user), result)
+    if result.kind == "escaped":
+        return Outcome("condition", condition_name(result.condition), result)
+    return Outcome("incomplete", result.reason, result)
+
+
+@dataclass
+class EvalResult:
+    outcomes: list[Outcome]
+    complete: bool
+    incomplete_reasons: list[str]
+    unknown_functions: list[str]
+    exploration: Exploration
+
+
+def evaluate_source(source: str, filename: str = "<eval>", limits: Limits = Limits(),
+                    assume_unknown: bool = False) -> EvalResult:
+    """Every possible outcome of evaluating the forms of `source` in order (the last one's)."""
+    session = Session(limits)
+    forms = read_toplevel(source, filename, session.registry)
+    exploration = session.run(TopLevelForms(tuple(forms)))
+    return evaluation_result(session, exploration, assume_unknown)
+
+
+def evaluation_result(session: Session, exploration: Exploration,
+                      assume_unknown: bool) -> EvalResult:
+    unknown = sorted({_function_label(name) for result in exploration.results
+                      if result.state is not None
+                      for name in result.state.unknown_functions})
+    reasons = list(dict.fromkeys(exploration.incomplete_reasons))
+    if unknown and not assume_unknown:
+        reasons.append("unknown functions assumed to return any value: " + ", ".join(unknown))
+    return EvalResult(session.outcomes(exploration), not reasons, reasons, unknown, exploration)
+
+
+def _function_label(name: object) -> str:
+    if isinstance(name, Symbol):
+        return name.qualified_name()
+    if isinstance(name, tuple):
+        return f"(SETF {name[1].qualified_name()})"
+    return str(name)

@@ -1,0 +1,400 @@
+"""The machine: registers loaded from a State, a step loop, calls, signals and exits.
+
+The registers are plain attributes that change step by step; what they point to never changes
+(persistent structures), so `snapshot()` is O(1) and a fork is two snapshots.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+from cram_sfi.lisp.data import NIL, Symbol
+from cram_sfi.machine.builtins.registry import Builtin, LispError, Values
+from cram_sfi.machine.nodes import (
+    HALT,
+    CatchFrame,
+    Frame,
+    Node,
+    ReturnTo,
+    RestoreDynamic,
+    SignalResume,
+    UnwindProtectFrame,
+    UnwindResume,
+)
+from cram_sfi.machine.state import State
+from cram_sfi.machine.values import Closure, ConditionObject, IncompletePath, NativeFunction
+from cram_sfi.solver.terms import Sym, fresh_symbol
+
+# ---------------------------------------------------------------------------------------------
+# How a run ends. These are Python control flow of the interpreter itself, never Lisp conditions:
+# they derive from BaseException so nothing can swallow them by accident.
+
+
+class _Stop(BaseException):
+    def __init__(self, result: RunResult):
+        self.result = result
+
+
+@dataclass(frozen=True, slots=True)
+class RunResult:
+    """`kind`: "value" (halted), "escaped" (an unhandled error), "fork" (successors),
+    "incomplete" (a construct or limit stopped this path), or "budget" (steps ran out)."""
+
+    kind: str
+    state: State | None = None
+    value: object = None
+    condition: object = None
+    successors: tuple[State, ...] = ()
+    reason: str = ""
+
+
+class Primitive:
+    """A machine-level function written in Python that may drive the machine (funcall, error...).
+
+    `function(m, args, node)` must leave the call's value in the registers, or set m.node/m.kont
+    to continue (a tail call), exactly like a node's eval.
+    """
+
+    __slots__ = ("name", "function", "min_args", "max_args")
+
+    def __init__(self, name: str, function, min_args: int, max_args: int | None):
+        self.name = name
+        self.function = function
+        self.min_args = min_args
+        self.max_args = max_args
+
+
+class Machine:
+    def __init__(self, image, solver, state: State):
+        self.image = image
+        self.solver = solver
+        self.steps = 0
+        self.load(state)
+
+    # -- registers ------------------------------------------------------------------------------
+
+    def load(self, state: State) -> None:
+        self.node = state.node
+        self.value = state.value
+        self.mv = state.mv
+        self.env = state.env
+        self.kont = state.kont
+        self.dyn = state.dyn
+        self.handlers = state.handlers
+        self.heap = state.heap
+        self.next_location = state.next_location
+        self.next_symbol = state.next_symbol
+        self.path = state.path
+        self.trace = state.trace
+        self.output = state.output
+        self.unknown_functions = state.unknown_functions
+
+    def snapshot(self, **changes: object) -> State:
+        state = State(self.node, self.value, self.mv, self.env, self.kont, self.dyn,
+                      self.handlers, self.heap, self.next_location, self.next_symbol,
+                      self.path, self.trace, self.output, self.unknown_functions)
+        return state.with_changes(**changes) if changes else state
+
+    # -- the step loop --------------------------------------------------------------------------
+
+    def run(self, budget: int) -> RunResult:
+        """Step until the path ends, forks, or `budget` steps are done."""
+        steps = 0
+        try:
+            while steps < budget:
+                steps += 1
+                try:
+                    node = self.node
+                    if node is not None:
+                        self.node = None
+                        node.eval(self)
+                    else:
+                        self.kont.resume(self)
+                except LispError as error:
+                    self.node = None
+                    self.signal_lisp_error(error)
+                except IncompletePath as incomplete:
+                    self.stop_incomplete(incomplete.reason)
+                except RecursionError:
+                    self.stop_incomplete("nesting too deep for the machine (Python recursion)")
+            return RunResult("budget", self.snapshot())
+        except _Stop as stop:
+            return stop.result
+        finally:
+            self.steps += steps
+
+    def halt(self) -> None:
+        raise _Stop(RunResult("value", self.snapshot(), value=self.value))
+
+    def stop_incomplete(self, reason: str) -> None:
+        raise _Stop(RunResult("incomplete", self.snapshot(), reason=reason))
+
+    def stop_escaped(self, condition: object) -> None:
+        raise _Stop(RunResult("escaped", self.snapshot(), condition=condition))
+
+    def stop_infeasible(self) -> None:
+        """This path contradicts an assumption: it is no execution at all."""
+        raise _Stop(RunResult("infeasible"))
+
+    def stop_forked(self, successors: list[State]) -> None:
+        raise _Stop(RunResult("fork", successors=tuple(successors)))
+
+    # -- symbolic branching ---------------------------------------------------------------------
+
+    def fork_on(self, value: Sym, then: Node, otherwise: Node, node: Node) -> None:
+        """Branch on a symbolic value: continue alone where one side is feasible, else fork."""
+        truth = value.truth_term()
+        if truth is True:
+            self.node = then
+            return
+        from cram_sfi.machine.symbolic import negate, truth_of
+
+        condition = truth_of(value)
+        negation = negate(condition)
+        can_be_true = self.solver.feasible(self.path, condition)
+        can_be_false = self.solver.feasible(self.path, negation)
+        if can_be_true and not can_be_false:
+            self.node = then
+        elif can_be_false and not can_be_true:
+            self.node = otherwise
+        elif not (can_be_true or can_be_false):
+            self.stop_incomplete("path condition became unsatisfiable")
+        else:
+            self.stop_forked([
+                self.snapshot(node=then, path=self.path.add(condition)),
+                self.snapshot(node=otherwise, path=self.path.add(negation)),
+            ])
+
+    def fork_outcomes(self, outcomes: list[State]) -> None:
+        """Continue with several explicit successor states (injected outcomes)."""
+        if len(outcomes) == 1:
+            self.load(outcomes[0])
+            return
+        self.stop_forked(outcomes)
+
+    def fresh(self, sort: str, base: str) -> Sym:
+        """A fresh symbolic value; names are numbered per path, so runs are reproducible."""
+        self.next_symbol += 1
+        return fresh_symbol(sort, f"{base}!{self.next_symbol}")
+
+    # -- variables ------------------------------------------------------------------------------
+
+    def special_value(self, symbol: Symbol) -> object:
+        try:
+            return self.heap[self.dyn.get(symbol, symbol)]
+        except KeyError:
+            constant = self.image.constant_value(symbol)
+            if constant is not None:
+                return constant
+            raise LispError("UNBOUND-VARIABLE", f"The variable {symbol.name} is unbound.",
+                            NAME=symbol) from None
+
+    def set_special(self, symbol: Symbol, value: object) -> None:
+        self.heap = self.heap.set(self.dyn.get(symbol, symbol), value)
+
+    def bind_special(self, symbol: Symbol, value: object) -> None:
+        location = self.allocate(value)
+        self.dyn = self.dyn.set(symbol, location)
+
+    def unbind_special(self, symbol: Symbol) -> None:
+        self.next_location += 1
+        self.dyn = self.dyn.set(symbol, ("unbound", self.next_location))
+
+    def bind_slot(self, binding, value: object) -> object:
+        """What a new rib slot holds for `binding` (binding specials dynamically)."""
+        if binding.special:
+            self.bind_special(binding.symbol, value)
+            return None
+        if binding.boxed:
+            return self.allocate(value)
+        return value
+
+    # -- the heap (also the BuiltinContext of context builtins) ---------------------------------
+
+    def allocate(self, value: object) -> int:
+        self.next_location += 1
+        self.heap = self.heap.set(self.next_location, value)
+        return self.next_location
+
+    def heap_get(self, location: int) -> object:
+        return self.heap[location]
+
+    def heap_set(self, location: int, value: object) -> None:
+        self.heap = self.heap.set(location, value)
+
+    def write_output(self, text: str) -> None:
+        self.output = (text, self.output)
+
+    def output_text(self) -> str:
+        from cram_sfi.machine.state import linked_items
+
+        return "".join(linked_items(self.output))
+
+    def current_package(self):
+        return self.image.current_package(self)
+
+    def registry(self):
+        return self.image.registry
+
+    def gensym_counter_next(self) -> int:
+        return self.image.next_gensym()
+
+    # -- calls ----------------------------------------------------------------------------------
+
+    def call_global(self, name: object, args: tuple, node: Node | None) -> None:
+        function = self.image.functions.get(name)
+        if function is None:
+            self.call_unknown(name, args)
+            return
+        self.apply(function, args, node)
+
+    def call_unknown(self, name: object, args: tuple) -> None:
+        """A function nobody defined: the worst case is any value (listed in the result)."""
+        self.unknown_functions = self.unknown_functions | {name}
+        label = name.name if isinstance(name, Symbol) else "UNKNOWN"
+        self.value = self.fresh("object", label)
+        self.mv = None
+
+    def apply(self, function: object, args: tuple, node: Node | None = None) -> None:
+        kind = type(function)
+        if kind is Closure:
+            self.enter_closure(function, args)
+        elif kind is NativeFunction:
+            implementation = function.implementation
+            if type(implementation) is Builtin:
+                self.call_builtin(implementation, args)
+            else:
+                self.call_primitive(implementation, args, node)
+        elif kind is Symbol:
+            self.call_global(function, args, node)
+        else:
+            raise LispError("TYPE-ERROR", "not a function designator", DATUM=function,
+                            EXPECTED_TYPE=self.image.cl("FUNCTION"))
+
+    def call_builtin(self, builtin: Builtin, args: tuple) -> None:
+        count = len(args)
+        if count < builtin.min_args or (builtin.max_args is not None and count > builtin.max_args):
+            raise _arity_error(builtin.symbol_name, count)
+        for arg in args:
+            if type(arg) is Sym:
+                from cram_sfi.machine.symbolic import call_symbolic
+
+                call_symbolic(self, builtin, args)
+                return
+        result = builtin.function(self, *args) if builtin.context else builtin.function(*args)
+        if type(result) is Values:
+            items = result.items
+            self.value = items[0] if items else NIL
+            self.mv = items
+        else:
+            self.value = result
+            self.mv = None
+
+    def call_primitive(self, primitive: Primitive, args: tuple, node: Node | None) -> None:
+        count = len(args)
+        if count < primitive.min_args or (primitive.max_args is not None
+                                          and count > primitive.max_args):
+            raise _arity_error(primitive.name, count)
+        primitive.function(self, args, node)
+
+    def enter_closure(self, closure: Closure, args: tuple) -> None:
+        info = closure.info
+        if info.fast:
+            if len(args) != info.min_args:
+                raise _arity_error(info.display_name(), len(args))
+            self.env = (closure.env, *args)
+            self.node = info.body
+            return
+        from cram_sfi.machine.lambda_lists import bind_arguments
+
+        bind_arguments(self, closure, args)
+
+    def call_function(self, function: object, args: tuple, then) -> None:
+        """Call a Lisp function from Python, continuing with `then(m, value)` on return."""
+        from cram_sfi.machine.nodes import ContinueWith
+
+        self.kont = ContinueWith(then, self.kont)
+        self.apply(function, args)
+
+    def deliver(self, value: object, mv: tuple | None = None) -> None:
+        self.value = value
+        self.mv = mv
+
+    # -- non-local exits ------------------------------------------------------------------------
+
+    def exit_to(self, target: Frame, action) -> None:
+        """Exit to `target` (a frame on the continuation), running cleanups on the way."""
+        frame = self.kont
+        while frame is not target:
+            if frame is HALT or frame is None:
+                raise LispError("CONTROL-ERROR",
+                                "attempt to exit to a block or tag that is no longer active")
+            frame = frame.next
+        self.unwind(target, action)
+
+    def unwind(self, target: Frame, action) -> None:
+        frame = self.kont
+        while frame is not target:
+            if type(frame) is UnwindProtectFrame:
+                self.kont = UnwindResume(target, action, frame.next)
+                self.env = frame.env
+                self.dyn = frame.dyn
+                self.handlers = frame.handlers
+                self.node = frame.cleanup
+                return
+            frame = frame.next
+        self.kont = frame
+        action.finish(self)
+
+    def throw(self, tag: object, value: object, mv: tuple | None) -> None:
+        frame = self.kont
+        while frame is not None and frame is not HALT:
+            if type(frame) is CatchFrame and frame.tag is tag:
+                self.unwind(frame, ReturnTo(frame, value, mv))
+                return
+            frame = frame.next
+        raise LispError("CONTROL-ERROR", "attempt to throw to a tag that does not exist",
+                        TAG=tag)
+
+    # -- conditions -----------------------------------------------------------------------------
+
+    def signal(self, condition: ConditionObject, is_error: bool) -> None:
+        """Run the applicable handlers, innermost first (R2, R3); see search_handlers."""
+        self.search_handlers(condition, self.handlers, 0, is_error, self.handlers)
+
+    def search_handlers(self, condition, cluster, index: int, is_error: bool, saved) -> None:
+        typep = self.image.typep
+        while cluster is not None:
+            bindings = cluster.bindings
+            while index < len(bindings):
+                type_spec, handler = bindings[index]
+                index += 1
+                if typep(self, condition, type_spec):
+                    self.kont = SignalResume(condition, cluster, index, is_error, saved,
+                                             self.kont)
+                    self.handlers = cluster.parent  # R4: only outer clusters while it runs
+                    self.apply(handler, (condition,))
+                    return
+            cluster = cluster.parent
+            index = 0
+        self.handlers = saved
+        if is_error:
+            self.image.on_unhandled_error(self, condition)
+            return
+        self.value = NIL
+        self.mv = None
+
+    def signal_lisp_error(self, error: LispError) -> None:
+        condition = self.image.condition_from_error(error)
+        self.signal(condition, True)
+
+    def rebind(self, dyn) -> None:
+        """Push a frame that restores `dyn` when the current form returns normally."""
+        if dyn is not self.dyn:
+            self.kont = RestoreDynamic(dyn, self.kont)
+
+
+def _arity_error(name: object, count: int) -> LispError:
+    label = name.name if isinstance(name, Symbol) else str(name)
+    return LispError("PROGRAM-ERROR", f"invalid number of arguments to {label}: {count}")
+

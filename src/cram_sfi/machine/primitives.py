@@ -1,0 +1,468 @@
+"""Functions that drive the machine: calling, values, conditions, definitions, symbols.
+
+Each takes `(m, args, node)` and leaves its value in the registers (or continues the machine
+with a tail call), like a node's eval. Builtins that only compute a value live in `builtins/`.
+"""
+
+from __future__ import annotations
+
+from functools import partial
+
+from cram_sfi.lisp.data import (
+    NIL,
+    T,
+    Cons,
+    Symbol,
+    cl_symbol,
+    is_list,
+    iter_list,
+    lisp_list,
+)
+from cram_sfi.machine.builtins.registry import LispError
+from cram_sfi.machine.values import Closure, NativeFunction
+from cram_sfi.solver.terms import Sym
+
+PRIMITIVES: dict[str, object] = {}
+
+
+def primitive(name: str, min_args: int = 0, max_args: int | None = None):
+    def register(function):
+        from cram_sfi.machine.machine import Primitive
+
+        PRIMITIVES[name] = Primitive(name, function, min_args, max_args)
+        return function
+    return register
+
+
+def _return(m, value: object) -> None:
+    m.value = value
+    m.mv = None
+
+
+def _continue(m, value: object) -> None:
+    """A ContinueWith target that just delivers the value."""
+    _return(m, value)
+
+
+# -- calling ------------------------------------------------------------------------------------
+
+@primitive("FUNCALL", 1)
+def funcall(m, args, node) -> None:
+    m.apply(_function_designator(m, args[0]), tuple(args[1:]), node)
+
+
+@primitive("APPLY", 1)
+def apply_(m, args, node) -> None:
+    spread = args[-1]
+    if not is_list(spread):
+        raise LispError("TYPE-ERROR", "APPLY: the last argument must be a list", DATUM=spread,
+                        EXPECTED_TYPE=cl_symbol("LIST"))
+    m.apply(_function_designator(m, args[0]), (*args[1:-1], *iter_list(spread)), node)
+
+
+def _function_designator(m, value: object) -> object:
+    if isinstance(value, Symbol):
+        function = m.image.functions.get(value)
+        if function is None:
+            return m.image.function_object(value)
+        return function
+    return value
+
+
+@primitive("VALUES")
+def values(m, args, node) -> None:
+    m.value = args[0] if args else NIL
+    m.mv = tuple(args)
+
+
+@primitive("VALUES-LIST", 1, 1)
+def values_list(m, args, node) -> None:
+    items = tuple(iter_list(args[0]))
+    m.value = items[0] if items else NIL
+    m.mv = items
+
+
+@primitive("EVAL", 1, 1)
+def eval_(m, args, node) -> None:
+    m.env = ()
+    m.node = m.image.compile_toplevel(args[0], None, m)
+
+
+# -- conditions ---------------------------------------------------------------------------------
+
+@primitive("SIGNAL", 1)
+def signal(m, args, node) -> None:
+    from cram_sfi.machine.conditions import coerce_to_condition
+
+    coerce_to_condition(m, args[0], list(args[1:]), "SIMPLE-CONDITION",
+                        lambda m, c: m.signal(c, False))
+
+
+@primitive("ERROR", 1)
+def error(m, args, node) -> None:
+    from cram_sfi.machine.conditions import coerce_to_condition
+
+    coerce_to_condition(m, args[0], list(args[1:]), "SIMPLE-ERROR", _signal_error)
+
+
+def _signal_error(m, condition) -> None:
+    m.signal(condition, True)
+
+
+@primitive("CERROR", 2)
+def cerror(m, args, node) -> None:
+    error(m, args[1:], node)
+
+
+@primitive("WARN", 1)
+def warn(m, args, node) -> None:
+    from cram_sfi.machine.conditions import coerce_to_condition
+
+    coerce_to_condition(m, args[0], list(args[1:]), "SIMPLE-WARNING",
+                        lambda m, c: m.signal(c, False))
+
+
+@primitive("INVOKE-DEBUGGER", 1, 1)
+def invoke_debugger(m, args, node) -> None:
+    m.stop_escaped(args[0])
+
+
+@primitive("MAKE-CONDITION", 1)
+def make_condition(m, args, node) -> None:
+    from cram_sfi.machine.conditions import make_condition as make
+
+    cls = m.image.condition_class(args[0])
+    make(m, cls, list(args[1:]), _continue)
+
+
+@primitive("TYPEP", 2, 3)
+def typep(m, args, node) -> None:
+    _return(m, T if m.image.typep(m, args[0], args[1]) else NIL)
+
+
+@primitive("SUBTYPEP", 2, 3)
+def subtypep(m, args, node) -> None:
+    classes = m.image.condition_classes
+    sub, sup = classes.get(args[0]), classes.get(args[1])
+    if sub is not None and sup is not None:
+        m.value = T if sub.is_subclass_of(sup) else NIL
+        m.mv = (m.value, T)
+    else:
+        m.value = T if args[0] is args[1] else NIL
+        m.mv = (m.value, m.value)
+
+
+# -- symbols and global definitions ------------------------------------------------------------
+
+@primitive("SYMBOL-VALUE", 1, 1)
+def symbol_value(m, args, node) -> None:
+    _return(m, m.special_value(_symbol(args[0])))
+
+
+@primitive("SET", 2, 2)
+def set_(m, args, node) -> None:
+    m.set_special(_symbol(args[0]), args[1])
+    _return(m, args[1])
+
+
+@primitive("BOUNDP", 1, 1)
+def boundp(m, args, node) -> None:
+    symbol = _symbol(args[0])
+    bound = m.dyn.get(symbol, symbol) in m.heap or symbol in m.image.constants \
+        or symbol is NIL or symbol is T or symbol.is_keyword
+    _return(m, T if bound else NIL)
+
+
+@primitive("MAKUNBOUND", 1, 1)
+def makunbound(m, args, node) -> None:
+    symbol = _symbol(args[0])
+    m.heap = m.heap.delete(m.dyn.get(symbol, symbol)) if m.dyn.get(symbol, symbol) in m.heap \
+        else m.heap
+    _return(m, symbol)
+
+
+@primitive("FBOUNDP", 1, 1)
+def fboundp(m, args, node) -> None:
+    from cram_sfi.machine.compiler import function_key
+
+    key = function_key(args[0])
+    _return(m, T if key in m.image.functions or key in m.image.macros else NIL)
+
+
+@primitive("FDEFINITION", 1, 1)
+def fdefinition(m, args, node) -> None:
+    from cram_sfi.machine.compiler import function_key
+
+    function = m.image.functions.get(function_key(args[0]))
+    if function is None:
+        raise LispError("UNDEFINED-FUNCTION", "The function is undefined.", NAME=args[0])
+    _return(m, function)
+
+
+PRIMITIVES["SYMBOL-FUNCTION"] = PRIMITIVES["FDEFINITION"]
+
+
+@primitive("FMAKUNBOUND", 1, 1)
+def fmakunbound(m, args, node) -> None:
+    from cram_sfi.machine.compiler import function_key
+
+    m.image.functions.pop(function_key(args[0]), None)
+    _return(m, args[0])
+
+
+@primitive("FUNCTIONP", 1, 1)
+def functionp(m, args, node) -> None:
+    _return(m, T if isinstance(args[0], Closure | NativeFunction) else NIL)
+
+
+@primitive("MACRO-FUNCTION", 1, 2)
+def macro_function(m, args, node) -> None:
+    _return(m, m.image.macros.get(args[0], NIL))
+
+
+@primitive("MACROEXPAND-1", 1, 2)
+def macroexpand_1(m, args, node) -> None:
+    expansion, expanded = _expand_once(m, args)
+    m.value = expansion
+    m.mv = (expansion, T if expanded else NIL)
+
+
+@primitive("MACROEXPAND", 1, 2)
+def macroexpand(m, args, node) -> None:
+    form, any_expanded = args[0], False
+    while True:
+        form, expanded = _expand_once(m, (form, *args[1:]))
+        if not expanded:
+            break
+        any_expanded = True
+    m.value = form
+    m.mv = (form, T if any_expanded else NIL)
+
+
+def _expand_once(m, args) -> tuple[object, bool]:
+    from cram_sfi.machine.compiler import Compiler, Scope
+
+    compiler = m.image.compiler or Compiler(m.image)
+    m.image.compiler = compiler
+    compiler.machine = m
+    scope = args[1] if len(args) > 1 and isinstance(args[1], Scope) else None
+    return compiler.macroexpand_1(args[0], scope)
+
+
+def _symbol(value: object) -> Symbol:
+    if not isinstance(value, Symbol):
+        raise LispError("TYPE-ERROR", "not a symbol", DATUM=value,
+                        EXPECTED_TYPE=cl_symbol("SYMBOL"))
+    return value
+
+
+@primitive("GET", 2, 3)
+def get(m, args, node) -> None:
+    plist = m.heap.get(("plist", _symbol(args[0])), NIL)
+    items = list(iter_list(plist))
+    for key, value in zip(items[0::2], items[1::2], strict=False):
+        if key is args[1]:
+            _return(m, value)
+            return
+    _return(m, args[2] if len(args) > 2 else NIL)
+
+
+@primitive("SYMBOL-PLIST", 1, 1)
+def symbol_plist(m, args, node) -> None:
+    _return(m, m.heap.get(("plist", _symbol(args[0])), NIL))
+
+
+def _set_get(m, args, node) -> None:
+    value, symbol, indicator = args[0], _symbol(args[1]), args[2]
+    items = list(iter_list(m.heap.get(("plist", symbol), NIL)))
+    for index in range(0, len(items) - 1, 2):
+        if items[index] is indicator:
+            items[index + 1] = value
+            break
+    else:
+        items = [indicator, value, *items]
+    m.heap = m.heap.set(("plist", symbol), lisp_list(items))
+    _return(m, value)
+
+
+@primitive("PROCLAIM", 1, 1)
+def proclaim(m, args, node) -> None:
+    declaration = args[0]
+    if isinstance(declaration, Cons) and declaration.car is cl_symbol("SPECIAL"):
+        m.image.specials.update(s for s in iter_list(declaration.cdr) if isinstance(s, Symbol))
+    _return(m, NIL)
+
+
+# -- definitions (what the compiler emits for definers) ----------------------------------------
+
+@primitive("SFI-IMPL:%DEFUN", 2, 2)
+def define_function(m, args, node) -> None:
+    m.image.define_function(args[0], args[1])
+    _return(m, args[0] if isinstance(args[0], Symbol) else lisp_list([cl_symbol("SETF"),
+                                                                       args[0][1]]))
+
+
+@primitive("SFI-IMPL:%DEFMACRO", 2, 2)
+def define_macro(m, args, node) -> None:
+    m.image.macros[args[0]] = args[1]
+    _return(m, args[0])
+
+
+@primitive("SFI-IMPL:%DEFVAR", 3, 3)
+def define_variable(m, args, node) -> None:
+    symbol, initial, always = args
+    m.image.specials.add(symbol)
+    if always is NIL and symbol in m.heap:
+        _return(m, symbol)
+        return
+    m.call_function(initial, (), partial(_store_global, symbol))
+
+
+def _store_global(symbol: Symbol, m, value: object) -> None:
+    m.heap = m.heap.set(symbol, value)
+    _return(m, symbol)
+
+
+@primitive("SFI-IMPL:%DEFCONSTANT", 2, 2)
+def define_constant(m, args, node) -> None:
+    symbol, value = args
+    m.image.constants[symbol] = value
+    m.heap = m.heap.set(symbol, value)
+    _return(m, symbol)
+
+
+@primitive("SFI-IMPL:%DEFINE-CONDITION", 1)
+def define_condition(m, args, node) -> None:
+    from cram_sfi.machine.conditions import define_condition as define
+
+    _return(m, define(m.image, args[0], tuple(args[1:])))
+
+
+@primitive("SFI-IMPL:%IN-PACKAGE", 1, 1)
+def in_package(m, args, node) -> None:
+    from cram_sfi.loader import apply_in_package
+
+    package = apply_in_package(lisp_list([cl_symbol("IN-PACKAGE"), args[0]]),
+                               m.image.registry, None)
+    m.heap = m.heap.set(cl_symbol("*PACKAGE*"), package)
+    _return(m, package)
+
+
+@primitive("SFI-IMPL:%DEFPACKAGE", 1, 1)
+def define_package(m, args, node) -> None:
+    from cram_sfi.loader import apply_defpackage
+
+    _return(m, apply_defpackage(args[0], m.image.registry, args[0].pos))
+
+
+# -- destructuring checks (see destructuring.py) ------------------------------------------------
+
+@primitive("SFI-IMPL:%CHECK-DESTRUCTURING", 3, 3)
+def check_destructuring(m, args, node) -> None:
+    value, minimum, maximum = args
+    count, tail = 0, value
+    while isinstance(tail, Cons):
+        count += 1
+        tail = tail.cdr
+    too_short = count < minimum
+    too_long = maximum is not NIL and (count > maximum or tail is not NIL)
+    if too_short or too_long or (not is_list(value)):
+        raise LispError("ERROR", f"error while parsing arguments to DESTRUCTURING-BIND: "
+                        f"{count} elements, expected at least {minimum}")
+    _return(m, NIL)
+
+
+@primitive("SFI-IMPL:%CHECK-KEYS", 3, 3)
+def check_keys(m, args, node) -> None:
+    plist, allowed, allow_other = args
+    items = list(iter_list(plist))
+    if len(items) % 2:
+        raise LispError("ERROR", "odd number of elements in keyword/value list")
+    known = set(iter_list(allowed))
+    keys = items[0::2]
+    allow = allow_other is not NIL or any(
+        k.name == "ALLOW-OTHER-KEYS" and v is not NIL
+        for k, v in zip(keys, items[1::2], strict=True) if isinstance(k, Symbol))
+    unknown = [k for k in keys if k not in known and not (
+        isinstance(k, Symbol) and k.name == "ALLOW-OTHER-KEYS" and k.is_keyword)]
+    if unknown and not allow:
+        raise LispError("ERROR", "unknown keyword in destructuring")
+    _return(m, NIL)
+
+
+@primitive("SFI-IMPL:%KEY-TAIL", 2, 2)
+def key_tail(m, args, node) -> None:
+    tail, key = args
+    while isinstance(tail, Cons) and isinstance(tail.cdr, Cons):
+        if tail.car is key:
+            _return(m, tail)
+            return
+        tail = tail.cdr.cdr
+    _return(m, NIL)
+
+
+# -- the sfi package: symbolic values written in Lisp -------------------------------------------
+
+def _symbolic_name(args, default: str) -> str:
+    return args[0] if args and isinstance(args[0], str) else default
+
+
+@primitive("SFI:SYM-INT", 0, 1)
+def sym_int(m, args, node) -> None:
+    _return(m, m.fresh("int", _symbolic_name(args, "INT")))
+
+
+@primitive("SFI:SYM-REAL", 0, 1)
+def sym_real(m, args, node) -> None:
+    _return(m, m.fresh("real", _symbolic_name(args, "REAL")))
+
+
+@primitive("SFI:SYM-BOOL", 0, 1)
+def sym_bool(m, args, node) -> None:
+    _return(m, m.fresh("bool", _symbolic_name(args, "BOOL")))
+
+
+@primitive("SFI:SYM-VALUE", 0, 1)
+def sym_value(m, args, node) -> None:
+    _return(m, m.fresh("object", _symbolic_name(args, "VALUE")))
+
+
+@primitive("SFI:ASSUME", 1, 1)
+def assume(m, args, node) -> None:
+    """Keep only the executions where the condition holds (an infeasible path just ends)."""
+    condition = args[0]
+    if condition is NIL:
+        m.stop_infeasible()
+    if type(condition) is Sym:
+        from cram_sfi.machine.symbolic import truth_of
+
+        truth = truth_of(condition)
+        if not m.solver.feasible(m.path, truth):
+            m.stop_infeasible()
+        m.path = m.path.add(truth)
+    _return(m, T)
+
+
+@primitive("SFI:CHECKPOINT", 0, 0)
+def checkpoint(m, args, node) -> None:
+    _return(m, NIL)
+
+
+def unknown_function_primitive(name: object):
+    from cram_sfi.machine.machine import Primitive
+
+    def call(m, args, node) -> None:
+        m.call_unknown(name, args)
+
+    label = name.name if isinstance(name, Symbol) else str(name)
+    return Primitive(label, call, 0, None)
+
+
+def _setf_primitives() -> dict[str, object]:
+    from cram_sfi.machine.machine import Primitive
+
+    return {"GET": Primitive("(SETF GET)", _set_get, 3, 4)}
+
+
+# Functions named (setf NAME), by NAME in COMMON-LISP.
+SETF_PRIMITIVES = _setf_primitives()

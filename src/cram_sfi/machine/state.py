@@ -1,0 +1,52 @@
+"""A machine state: an immutable snapshot of the registers, forked in O(1).
+
+Every field is an immutable value or a persistent structure (tuples, linked frames,
+`immutables.Map`), so a snapshot shares everything with the state it came from.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, replace
+
+import immutables
+
+from cram_sfi.solver import PathCondition
+
+
+@dataclass(frozen=True, slots=True)
+class State:
+    node: object            # the node to evaluate next, or None: deliver `value` to `kont`
+    value: object
+    mv: tuple | None        # all values when the last form returned several, else None
+    env: tuple              # lexical environment: (parent, value0, value1, ...)
+    kont: object            # the continuation: a linked chain of frames
+    dyn: immutables.Map     # special variable -> heap key of its current binding
+    handlers: object        # the active handler clusters (linked), or None
+    heap: immutables.Map    # heap key -> value (global values are keyed by their symbol)
+    next_location: int
+    next_symbol: int
+    path: PathCondition
+    trace: object           # linked (event, older) chain, newest first, or None
+    output: object          # linked (text, older) chain of what the program wrote, or None
+    unknown_functions: frozenset
+
+    def with_changes(self, **changes: object) -> State:
+        return replace(self, **changes)
+
+
+def empty_state() -> State:
+    from cram_sfi.machine.nodes import HALT
+
+    return State(node=None, value=None, mv=None, env=(), kont=HALT, dyn=immutables.Map(),
+                 handlers=None, heap=immutables.Map(), next_location=0, next_symbol=0,
+                 path=PathCondition(), trace=None, output=None, unknown_functions=frozenset())
+
+
+def linked_items(chain: object) -> list:
+    """The items of a (item, older) chain, oldest first."""
+    items = []
+    while chain is not None:
+        item, chain = chain
+        items.append(item)
+    items.reverse()
+    return items
