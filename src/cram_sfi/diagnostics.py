@@ -1,0 +1,73 @@
+"""Messages for the user about their input: errors, warnings and notes, with stable codes.
+
+A `Diagnostic` is data; stages append them, the CLI prints them. Printed form:
+`file:line:col: severity: message [code]` (`file: severity: message [code]` without a position).
+
+Codes used by the reader and loader:
+- `reader-error`: the text is not readable Lisp (unbalanced parentheses, bad token, `#.`, ...).
+- `unreadable-file`: the file cannot be opened or is not UTF-8 text.
+- `missing-path`: a path given on the command line does not exist.
+- `asd-error`: an `.asd` file has no usable `defsystem`, or a component is malformed or missing.
+- `unknown-package`: a package was used but never defined; it was created automatically.
+- `bad-package-form`: a malformed `defpackage` or `in-package` form.
+- `nickname-conflict`: a `defpackage` nickname already names another package.
+- `ignored-package-option`: a `defpackage` option cram-sfi does not use.
+- `malformed-definition`: a top-level `defun`, `define-condition`, ... of the wrong shape.
+- `no-lisp-files`: a directory given on the command line holds no .lisp file.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from typing import Literal
+
+from cram_sfi.lisp.data import Span
+
+Severity = Literal["error", "warning", "note"]
+
+
+@dataclass(frozen=True, slots=True)
+class Diagnostic:
+    """One message about the input, at `span` (or about a whole `file`, or neither)."""
+
+    severity: Severity
+    code: str
+    message: str
+    span: Span | None = None
+    file: str | None = None
+
+    @property
+    def location(self) -> str | None:
+        if self.span is not None:
+            return str(self.span)
+        return self.file
+
+    def __str__(self) -> str:
+        prefix = f"{self.location}: " if self.location else ""
+        return f"{prefix}{self.severity}: {self.message} [{self.code}]"
+
+
+def error(code: str, message: str, span: Span | None = None,
+          file: str | None = None) -> Diagnostic:
+    """An error diagnostic; its `file` defaults to the span's file."""
+    return Diagnostic("error", code, message, span, _file_of(span, file))
+
+
+def warning(code: str, message: str, span: Span | None = None,
+            file: str | None = None) -> Diagnostic:
+    """A warning diagnostic; its `file` defaults to the span's file."""
+    return Diagnostic("warning", code, message, span, _file_of(span, file))
+
+
+def _file_of(span: Span | None, file: str | None) -> str | None:
+    if file is None and span is not None:
+        return span.file
+    return file
+
+
+class InputError(Exception):
+    """Bad input the user must fix; carries one or more error diagnostics."""
+
+    def __init__(self, *diagnostics: Diagnostic):
+        super().__init__("\n".join(str(diagnostic) for diagnostic in diagnostics))
+        self.diagnostics: tuple[Diagnostic, ...] = diagnostics

@@ -1,0 +1,7 @@
+"""The Lisp reader: plan files as text -> Lisp data with source spans (CPL.md section 1)."""
+
+from cram_sfi.reader.errors import ReaderError
+from cram_sfi.reader.features import DEFAULT_FEATURES, feature_name
+from cram_sfi.reader.reader import EOF, Reader, read_all
+
+__all__ = ["DEFAULT_FEATURES", "EOF", "Reader", "ReaderError", "feature_name", "read_all"]

@@ -1,0 +1,54 @@
+"""Package designators, `in-package`, and packages created on first use.
+
+An unknown package is not an error: plans name many packages whose `defpackage` is not among the
+files analysed. It is created (using COMMON-LISP) with an `unknown-package` warning.
+"""
+
+from __future__ import annotations
+
+from cram_sfi.diagnostics import Diagnostic, InputError, error, warning
+from cram_sfi.lisp.data import Char, Cons, Package, PackageRegistry, Span, Symbol, list_items
+
+
+def designator_name(designator: object) -> str | None:
+    """The name a string designator (`:kw`, `"NAME"`, `#:sym`, `#\\c`) stands for, else None."""
+    if isinstance(designator, str):
+        return designator
+    if isinstance(designator, Symbol):
+        return designator.name
+    if isinstance(designator, Char):
+        return designator.char
+    return None
+
+
+def operator_name(form: object) -> str | None:
+    """The name of the symbol heading a list form, whatever its package, else None."""
+    if isinstance(form, Cons) and isinstance(form.car, Symbol):
+        return form.car.name
+    return None
+
+
+def find_or_create_package(registry: PackageRegistry, name: str, span: Span | None,
+                           diagnostics: list[Diagnostic]) -> Package:
+    """The package `name`; created (using COMMON-LISP, with a warning) if nobody defined it."""
+    package = registry.find(name)
+    if package is None:
+        package = registry.define(name)
+        package.use_list.append(registry.common_lisp)
+        diagnostics.append(warning(
+            "unknown-package",
+            f"package {name} is not defined in the files read so far: "
+            f"created it (using COMMON-LISP)", span))
+    return package
+
+
+def apply_in_package(form: object, registry: PackageRegistry, span: Span,
+                     diagnostics: list[Diagnostic] | None = None) -> Package:
+    """# (in-package name) -> the package to read the following forms in."""
+    arguments = list_items(form.cdr) if isinstance(form, Cons) else []
+    name = designator_name(arguments[0]) if len(arguments) == 1 else None
+    if name is None:
+        raise InputError(error(
+            "bad-package-form",
+            "in-package expects one package name (a keyword, a string or a #:symbol)", span))
+    return find_or_create_package(registry, name, span, [] if diagnostics is None else diagnostics)
