@@ -1,0 +1,23 @@
+"""The native builtins: importing this package registers every one in `registry.BUILTINS`."""
+
+import importlib
+import importlib.util
+
+from cram_sfi.machine.builtins import (
+    hash_tables,
+    lists,
+    numbers,
+    predicates,
+    sequences,
+    strings,
+    symbols,
+)
+
+# Written by another module owner; registered when present.
+OPTIONAL_MODULES = ("format", "printing")
+
+for _module in OPTIONAL_MODULES:
+    if importlib.util.find_spec(f"{__name__}.{_module}") is not None:
+        importlib.import_module(f"{__name__}.{_module}")
+
+__all__ = ["hash_tables", "lists", "numbers", "predicates", "sequences", "strings", "symbols"]

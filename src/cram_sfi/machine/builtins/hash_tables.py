@@ -1,0 +1,232 @@
+"""Hash tables: a `HashTable` names a heap location; its contents live in the machine's heap.
+
+The contents are a persistent `HashContents`, so a forked machine state sees its own table.
+Each entry sits in a numbered slot, and iteration (`sfi-impl:hash-table-pairs`) follows the slot
+numbers. Like SBCL, a new key takes the slot most recently freed by `remhash`, else the next new
+one, and `clrhash` starts over; so iteration order is SBCL's insertion-with-reuse order.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+from fractions import Fraction
+
+import immutables
+
+from cram_sfi.lisp.data import (
+    NIL,
+    Char,
+    Cons,
+    LispVector,
+    SingleFloat,
+    Symbol,
+    T,
+    cl_symbol,
+    lisp_list,
+)
+from cram_sfi.machine.builtins.numbers import REAL_TYPES
+from cram_sfi.machine.builtins.registry import (
+    BuiltinContext,
+    LispError,
+    Values,
+    builtin,
+    parse_keywords,
+    type_error,
+)
+from cram_sfi.machine.builtins.strings import char_equal_fold
+
+
+@dataclass(frozen=True, slots=True)
+class HashTable:
+    """A Lisp hash table: where its contents are in the heap, and its test (CL:EQ ... EQUALP)."""
+
+    location: int
+    test: Symbol
+
+    def lisp_print(self, escape: bool) -> str:
+        return f"#<HASH-TABLE :TEST {self.test.name}>"
+
+
+@dataclass(frozen=True, slots=True)
+class HashContents:
+    """entries: normalised key -> (slot, key, value); free_slots: freed slots, last freed first."""
+
+    entries: immutables.Map
+    free_slots: tuple[int, ...]
+    next_slot: int
+
+    def with_entry(self, normal_key: object, key: object, value: object) -> HashContents:
+        existing = self.entries.get(normal_key)
+        if existing is not None:
+            return HashContents(self.entries.set(normal_key, (existing[0], key, value)),
+                                self.free_slots, self.next_slot)
+        if self.free_slots:
+            slot, free_slots, next_slot = self.free_slots[0], self.free_slots[1:], self.next_slot
+        else:
+            slot, free_slots, next_slot = self.next_slot, (), self.next_slot + 1
+        return HashContents(self.entries.set(normal_key, (slot, key, value)), free_slots,
+                            next_slot)
+
+    def without_entry(self, normal_key: object) -> HashContents:
+        slot = self.entries[normal_key][0]
+        return HashContents(self.entries.delete(normal_key), (slot, *self.free_slots),
+                            self.next_slot)
+
+
+EMPTY_CONTENTS = HashContents(immutables.Map(), (), 0)
+
+
+# --- key normalisation: equal keys under the table's test give equal Python keys -------------
+
+class _Identity:
+    """A key compared by identity (strings in EQ/EQL tables, unhashable objects)."""
+
+    __slots__ = ("value",)
+
+    def __init__(self, value: object):
+        self.value = value
+
+    def __hash__(self) -> int:
+        return id(self.value)
+
+    def __eq__(self, other: object) -> bool:
+        return isinstance(other, _Identity) and other.value is self.value
+
+
+def eql_key(key: object) -> object:
+    kind = type(key)
+    if kind is float or kind is SingleFloat:
+        return (kind, key, math.copysign(1.0, key))
+    if kind is int or kind is Fraction:
+        return key
+    if kind is str:
+        return _Identity(key)
+    try:
+        hash(key)
+    except TypeError:
+        return _Identity(key)
+    return key
+
+
+def equal_key(key: object) -> object:
+    if isinstance(key, Cons):
+        items = []
+        while isinstance(key, Cons):
+            items.append(equal_key(key.car))
+            key = key.cdr
+        return ("list", tuple(items), equal_key(key))
+    if type(key) is str:
+        return ("string", key)
+    return eql_key(key)
+
+
+def equalp_key(key: object) -> object:
+    if isinstance(key, Cons):
+        items = []
+        while isinstance(key, Cons):
+            items.append(equalp_key(key.car))
+            key = key.cdr
+        return ("list", tuple(items), equalp_key(key))
+    if isinstance(key, REAL_TYPES):
+        return key    # Python compares and hashes int, Fraction and float exactly, like =
+    if type(key) is Char:
+        return ("char", char_equal_fold(key))
+    if type(key) is str:
+        return ("vector", tuple(("char", char_equal_fold(Char(ord(c)))) for c in key))
+    if type(key) is LispVector:
+        return ("vector", tuple(equalp_key(item) for item in key.items))
+    return eql_key(key)
+
+
+NORMALISERS = {cl_symbol("EQ"): eql_key, cl_symbol("EQL"): eql_key,
+               cl_symbol("EQUAL"): equal_key, cl_symbol("EQUALP"): equalp_key}
+
+
+# --- builtins -----------------------------------------------------------------------------------
+
+def _test_symbol(designator: object) -> Symbol:
+    test = getattr(designator, "lisp_function_name", designator)
+    if test not in NORMALISERS:
+        raise LispError("SIMPLE-ERROR", "MAKE-HASH-TABLE: the :TEST must be EQ, EQL, EQUAL or "
+                                        "EQUALP (as a symbol or a function)")
+    return test
+
+
+def _require_table(value: object) -> HashTable:
+    if type(value) is not HashTable:
+        raise type_error(value, "HASH-TABLE")
+    return value
+
+
+def _contents(ctx: BuiltinContext, table: HashTable) -> HashContents:
+    return ctx.heap_get(table.location)
+
+
+@builtin("MAKE-HASH-TABLE", context=True)
+def make_hash_table(ctx: BuiltinContext, *keywords: object) -> HashTable:
+    """(make-hash-table &key test size rehash-size rehash-threshold weakness synchronized)."""
+    options = parse_keywords(keywords, ("TEST", "SIZE", "REHASH-SIZE", "REHASH-THRESHOLD",
+                                        "WEAKNESS", "SYNCHRONIZED"), "MAKE-HASH-TABLE")
+    test = _test_symbol(options.get("TEST", cl_symbol("EQL")))
+    return HashTable(ctx.allocate(EMPTY_CONTENTS), test)
+
+
+@builtin("GETHASH", context=True)
+def gethash(ctx: BuiltinContext, key: object, table: object, default: object = NIL) -> Values:
+    """(gethash key table &optional default) => value, present-p."""
+    _require_table(table)
+    entry = _contents(ctx, table).entries.get(NORMALISERS[table.test](key))
+    if entry is None:
+        return Values((default, NIL))
+    return Values((entry[2], T))
+
+
+@builtin("SFI-IMPL:PUTHASH", context=True)
+def puthash(ctx: BuiltinContext, key: object, table: object, value: object) -> object:
+    """(setf (gethash key table) value) => value."""
+    _require_table(table)
+    contents = _contents(ctx, table)
+    ctx.heap_set(table.location,
+                 contents.with_entry(NORMALISERS[table.test](key), key, value))
+    return value
+
+
+@builtin("REMHASH", context=True)
+def remhash(ctx: BuiltinContext, key: object, table: object) -> object:
+    _require_table(table)
+    contents = _contents(ctx, table)
+    normal_key = NORMALISERS[table.test](key)
+    if normal_key not in contents.entries:
+        return NIL
+    ctx.heap_set(table.location, contents.without_entry(normal_key))
+    return T
+
+
+@builtin("CLRHASH", context=True)
+def clrhash(ctx: BuiltinContext, table: object) -> HashTable:
+    ctx.heap_set(_require_table(table).location, EMPTY_CONTENTS)
+    return table
+
+
+@builtin("HASH-TABLE-COUNT", context=True)
+def hash_table_count(ctx: BuiltinContext, table: object) -> int:
+    return len(_contents(ctx, _require_table(table)).entries)
+
+
+@builtin("HASH-TABLE-P")
+def hash_table_p(value: object) -> object:
+    return T if type(value) is HashTable else NIL
+
+
+@builtin("HASH-TABLE-TEST")
+def hash_table_test(table: object) -> Symbol:
+    return _require_table(table).test
+
+
+@builtin("SFI-IMPL:HASH-TABLE-PAIRS", context=True)
+def hash_table_pairs(ctx: BuiltinContext, table: object) -> object:
+    """A fresh list of (key . value), in iteration order (for MAPHASH, LOOP, ...)."""
+    entries = sorted(_contents(ctx, _require_table(table)).entries.values(),
+                     key=lambda entry: entry[0])
+    return lisp_list(Cons(key, value) for _, key, value in entries)

@@ -1,0 +1,743 @@
+"""Numbers: arithmetic with CL float contagion, comparison, rounding, irrational functions.
+
+Integers are `int`, ratios `Fraction`, double-floats `float`, single-floats `SingleFloat`.
+Contagion follows SBCL: rational op rational is exact; a rational meeting a float is converted to
+that float's format (correctly rounded); single meeting double gives double. Float operations are
+computed in double precision and rounded to the result format (exact for + - * / and sqrt, since
+a double holds more than twice a single's digits). Like SBCL by default, overflow, division by
+zero and invalid operations signal conditions instead of producing infinities or NaNs.
+
+Results that SBCL would make complex (`(sqrt -4)`, `(log -1)`, `(asin 2)`, ...) signal an error
+naming the function as unsupported.
+"""
+
+from __future__ import annotations
+
+import math
+import operator
+from collections.abc import Callable
+from fractions import Fraction
+from itertools import pairwise
+
+from cram_sfi.lisp.data import NIL, SingleFloat, T, as_bool, make_ratio
+from cram_sfi.machine.builtins.registry import LispError, Values, builtin, type_error
+
+REAL_TYPES = (int, Fraction, float)
+RATIONAL_TYPES = (int, Fraction)
+SINGLE_MANTISSA_BITS = 24
+SINGLE_LOWEST_EXPONENT = -149   # exponent of the least subnormal single-float
+SINGLE_EXPONENT_LIMIT = 128     # every finite single is below 2**128
+LOG2_E = 1.4426950408889634
+
+
+# --- checks -------------------------------------------------------------------------------------
+
+def require_number(value: object) -> object:
+    if not isinstance(value, REAL_TYPES):
+        raise type_error(value, "NUMBER")
+    return value
+
+
+def require_real(value: object) -> object:
+    if not isinstance(value, REAL_TYPES):
+        raise type_error(value, "REAL")
+    return value
+
+
+def require_integer(value: object) -> int:
+    if type(value) is not int:
+        raise type_error(value, "INTEGER")
+    return value
+
+
+def require_rational(value: object) -> int | Fraction:
+    if not isinstance(value, RATIONAL_TYPES):
+        raise type_error(value, "RATIONAL")
+    return value
+
+
+def unsupported_complex(function_name: str, *arguments: object) -> LispError:
+    shown = " ".join(str(argument) for argument in arguments)
+    return LispError("SIMPLE-ERROR",
+                     f"({function_name} {shown}) has a complex result: complex numbers are "
+                     "not supported")
+
+
+def division_by_zero(function_name: str) -> LispError:
+    return LispError("DIVISION-BY-ZERO", f"arithmetic error DIVISION-BY-ZERO signalled by "
+                                         f"{function_name}")
+
+
+def overflow() -> LispError:
+    return LispError("FLOATING-POINT-OVERFLOW", "arithmetic error FLOATING-POINT-OVERFLOW "
+                                                "signalled")
+
+
+# --- conversions --------------------------------------------------------------------------------
+
+def canonical(value: Fraction) -> int | Fraction:
+    """A ratio with denominator 1 is the integer."""
+    return value.numerator if value.denominator == 1 else value
+
+
+def to_double(value: object) -> float:
+    """A real as a double-float (rationals correctly rounded)."""
+    if type(value) is float:
+        return value
+    try:
+        return float(value)
+    except OverflowError:
+        raise overflow() from None
+
+
+def to_single(value: object) -> SingleFloat:
+    """A real as a single-float (rationals correctly rounded, as SBCL does)."""
+    if type(value) is SingleFloat:
+        return value
+    if isinstance(value, float):
+        return checked_single(value)
+    if type(value) is int and -(1 << 53) <= value <= 1 << 53:
+        return SingleFloat(float(value))
+    return _single_from_rational(value)
+
+
+def _single_from_rational(value: int | Fraction) -> SingleFloat:
+    """Round a rational to the nearest single-float, ties to even, without double rounding."""
+    numerator, denominator = abs(value.numerator), value.denominator
+    if numerator == 0:
+        return SingleFloat(0.0)
+    shift = numerator.bit_length() - denominator.bit_length() - SINGLE_MANTISSA_BITS
+    if _scaled_quotient(numerator, denominator, shift)[0] >= 1 << SINGLE_MANTISSA_BITS:
+        shift += 1
+    shift = max(shift, SINGLE_LOWEST_EXPONENT)
+    quotient, remainder, divisor = _scaled_quotient(numerator, denominator, shift)
+    if 2 * remainder > divisor or (2 * remainder == divisor and quotient & 1):
+        quotient += 1
+    if quotient.bit_length() + shift > SINGLE_EXPONENT_LIMIT:
+        raise overflow()
+    magnitude = math.ldexp(quotient, shift)
+    return SingleFloat(magnitude if value > 0 else -magnitude)
+
+
+def _scaled_quotient(numerator: int, denominator: int, shift: int) -> tuple[int, int, int]:
+    """Quotient and remainder of numerator / (denominator * 2**shift), and that divisor."""
+    if shift >= 0:
+        divisor = denominator << shift
+        return *divmod(numerator, divisor), divisor
+    return *divmod(numerator << -shift, denominator), denominator
+
+
+def checked_double(value: float) -> float:
+    if math.isinf(value) or math.isnan(value):
+        raise overflow()
+    return value
+
+
+def checked_single(value: float) -> SingleFloat:
+    single = SingleFloat(value)
+    if math.isinf(single) or math.isnan(single):
+        raise overflow()
+    return single
+
+
+def float_format(a: object, b: object) -> type | None:
+    """The float format of a result from `a` and `b`: float, SingleFloat, or None (rational)."""
+    if type(a) is float or type(b) is float:
+        return float
+    if type(a) is SingleFloat or type(b) is SingleFloat:
+        return SingleFloat
+    return None
+
+
+def in_format(value: object, format_: type) -> float:
+    return to_double(value) if format_ is float else to_single(value)
+
+
+def finish(value: float, format_: type) -> float:
+    """A computed float result rounded to `format_`, overflow signalled."""
+    return checked_double(value) if format_ is float else checked_single(value)
+
+
+def same_format(value: float, like: float) -> float:
+    """`value` (a plain float) in the format of the float `like`."""
+    return checked_single(value) if type(like) is SingleFloat else checked_double(value)
+
+
+# --- arithmetic ---------------------------------------------------------------------------------
+
+def _combine(a: object, b: object, operation: Callable[[object, object], object]) -> object:
+    """`operation` on two numbers with contagion."""
+    require_number(a)
+    require_number(b)
+    format_ = float_format(a, b)
+    if format_ is None:
+        result = operation(a, b)
+        return canonical(result) if type(result) is Fraction else result
+    return finish(operation(in_format(a, format_), in_format(b, format_)), format_)
+
+
+def add2(a: object, b: object) -> object:
+    if type(a) is int and type(b) is int:
+        return a + b
+    return _combine(a, b, operator.add)
+
+
+def subtract2(a: object, b: object) -> object:
+    if type(a) is int and type(b) is int:
+        return a - b
+    return _combine(a, b, operator.sub)
+
+
+def multiply2(a: object, b: object) -> object:
+    if type(a) is int and type(b) is int:
+        return a * b
+    return _combine(a, b, operator.mul)
+
+
+def divide2(a: object, b: object) -> object:
+    require_number(a)
+    require_number(b)
+    if b == 0:
+        if a == 0 and float_format(a, b) is not None:
+            raise LispError("FLOATING-POINT-INVALID-OPERATION",
+                            "arithmetic error FLOATING-POINT-INVALID-OPERATION signalled by /")
+        raise division_by_zero("/")
+    if type(a) is int and type(b) is int:
+        return make_ratio(a, b)
+    return _combine(a, b, _exact_or_float_divide)
+
+
+def _exact_or_float_divide(a: object, b: object) -> object:
+    return a / b if isinstance(a, float) else Fraction(a) / b
+
+
+@builtin("+")
+def lisp_add(*numbers: object) -> object:
+    if len(numbers) == 2:
+        return add2(numbers[0], numbers[1])
+    return _fold(numbers, add2, 0)
+
+
+@builtin("*")
+def lisp_multiply(*numbers: object) -> object:
+    if len(numbers) == 2:
+        return multiply2(numbers[0], numbers[1])
+    return _fold(numbers, multiply2, 1)
+
+
+def _fold(numbers: tuple[object, ...], operation: Callable, identity: int) -> object:
+    if not numbers:
+        return identity
+    result = require_number(numbers[0])
+    for number in numbers[1:]:
+        result = operation(result, number)
+    return result
+
+
+@builtin("-")
+def lisp_subtract(number: object, *more: object) -> object:
+    """(- number) negates; (- a b ...) subtracts from left to right."""
+    if len(more) == 1:
+        return subtract2(number, more[0])
+    if not more:
+        return negate(number)
+    return _fold((number, *more), subtract2, 0)
+
+
+@builtin("/")
+def lisp_divide(number: object, *more: object) -> object:
+    """(/ number) is the reciprocal; (/ a b ...) divides from left to right."""
+    if not more:
+        return divide2(1, number)
+    return _fold((number, *more), divide2, 1)
+
+
+def negate(number: object) -> object:
+    require_number(number)
+    if type(number) is SingleFloat:
+        return SingleFloat(-number)
+    return -number
+
+
+@builtin("1+")
+def one_plus(number: object) -> object:
+    return add2(number, 1)
+
+
+@builtin("1-")
+def one_minus(number: object) -> object:
+    return subtract2(number, 1)
+
+
+@builtin("ABS")
+def lisp_abs(number: object) -> object:
+    require_number(number)
+    if type(number) is SingleFloat:
+        return SingleFloat(abs(number))
+    return abs(number)
+
+
+# --- comparison ---------------------------------------------------------------------------------
+
+def _compare_chain(numbers: tuple[object, ...], test: Callable, check: Callable) -> object:
+    for number in numbers:
+        check(number)
+    return as_bool(all(test(a, b) for a, b in pairwise(numbers)))
+
+
+@builtin("=")
+def lisp_num_equal(number: object, *more: object) -> object:
+    if len(more) == 1 and type(number) is int and type(more[0]) is int:
+        return T if number == more[0] else NIL
+    return _compare_chain((number, *more), operator.eq, require_number)
+
+
+@builtin("/=")
+def lisp_num_not_equal(number: object, *more: object) -> object:
+    numbers = (number, *more)
+    for each in numbers:
+        require_number(each)
+    distinct = all(a != b for index, a in enumerate(numbers) for b in numbers[index + 1:])
+    return as_bool(distinct)
+
+
+def _define_order(name: str, test: Callable[[object, object], bool]) -> None:
+    def compare(number: object, *more: object) -> object:
+        if len(more) == 1 and type(number) is int and type(more[0]) is int:
+            return T if test(number, more[0]) else NIL
+        return _compare_chain((number, *more), test, require_real)
+
+    compare.__name__ = f"lisp_{test.__name__}"
+    builtin(name)(compare)
+
+
+for _name, _test in (("<", operator.lt), (">", operator.gt), ("<=", operator.le),
+                     (">=", operator.ge)):
+    _define_order(_name, _test)
+
+
+@builtin("MAX")
+def lisp_max(number: object, *more: object) -> object:
+    """The first of the greatest arguments, unconverted (as SBCL returns it)."""
+    result = require_real(number)
+    for each in more:
+        if require_real(each) > result:
+            result = each
+    return result
+
+
+@builtin("MIN")
+def lisp_min(number: object, *more: object) -> object:
+    result = require_real(number)
+    for each in more:
+        if require_real(each) < result:
+            result = each
+    return result
+
+
+# --- predicates ---------------------------------------------------------------------------------
+
+@builtin("NUMBERP")
+def numberp(value: object) -> object:
+    return as_bool(isinstance(value, REAL_TYPES))
+
+
+@builtin("REALP")
+def realp(value: object) -> object:
+    return as_bool(isinstance(value, REAL_TYPES))
+
+
+@builtin("RATIONALP")
+def rationalp(value: object) -> object:
+    return as_bool(isinstance(value, RATIONAL_TYPES))
+
+
+@builtin("INTEGERP")
+def integerp(value: object) -> object:
+    return as_bool(type(value) is int)
+
+
+@builtin("FLOATP")
+def floatp(value: object) -> object:
+    return as_bool(isinstance(value, float))
+
+
+@builtin("ZEROP")
+def zerop(number: object) -> object:
+    return as_bool(require_number(number) == 0)
+
+
+@builtin("PLUSP")
+def plusp(number: object) -> object:
+    return as_bool(require_real(number) > 0)
+
+
+@builtin("MINUSP")
+def minusp(number: object) -> object:
+    return as_bool(require_real(number) < 0)
+
+
+@builtin("EVENP")
+def evenp(number: object) -> object:
+    return as_bool(require_integer(number) % 2 == 0)
+
+
+@builtin("ODDP")
+def oddp(number: object) -> object:
+    return as_bool(require_integer(number) % 2 == 1)
+
+
+# --- rounding -----------------------------------------------------------------------------------
+
+def truncate2(number: object, divisor: object) -> tuple[int, object]:
+    """Quotient rounded toward zero and remainder, with SBCL's float steps."""
+    require_real(number)
+    require_real(divisor)
+    format_ = float_format(number, divisor)
+    if format_ is None:
+        if divisor == 0:
+            raise division_by_zero("TRUNCATE")
+        quotient, remainder = divmod(number, divisor)
+        if remainder != 0 and (number < 0) != (divisor < 0):
+            quotient, remainder = quotient + 1, remainder - divisor
+        return int(quotient), _canonical_rational(remainder)
+    if type(divisor) is int and divisor == 1:
+        quotient = math.trunc(number)
+        return quotient, same_format(number - quotient, number)
+    return _float_truncate(in_format(number, format_), in_format(divisor, format_), format_)
+
+
+def _canonical_rational(value: int | Fraction) -> int | Fraction:
+    return canonical(value) if type(value) is Fraction else value
+
+
+def _float_truncate(number: float, divisor: float, format_: type) -> tuple[int, float]:
+    """SBCL: q = (truncate (/ n d)), r = (- n (* (float q) d)), each step in `format_`."""
+    if divisor == 0:
+        raise division_by_zero("TRUNCATE")
+    quotient = math.trunc(finish(number / divisor, format_))
+    product = finish(in_format(quotient, format_) * divisor, format_)
+    return quotient, finish(number - product, format_)
+
+
+def _floor_pair(number: object, divisor: object) -> tuple[int, object]:
+    quotient, remainder = truncate2(number, divisor)
+    if remainder != 0 and (number > 0 if divisor < 0 else number < 0):
+        return quotient - 1, add2(remainder, divisor)
+    return quotient, remainder
+
+
+def _ceiling_pair(number: object, divisor: object) -> tuple[int, object]:
+    quotient, remainder = truncate2(number, divisor)
+    if remainder != 0 and (number < 0 if divisor < 0 else number > 0):
+        return quotient + 1, subtract2(remainder, divisor)
+    return quotient, remainder
+
+
+def _round_pair(number: object, divisor: object) -> tuple[int, object]:
+    """Round to nearest, ties to even, as SBCL computes it."""
+    if type(divisor) is int and divisor == 1 and isinstance(require_real(number), float):
+        quotient = round(number)
+        return quotient, same_format(number - quotient, number)
+    quotient, remainder = truncate2(number, divisor)
+    if remainder == 0:
+        return quotient, remainder
+    threshold = divide2(lisp_abs(divisor), 2)
+    if remainder > threshold or (remainder == threshold and quotient % 2):
+        step = -1 if divisor < 0 else 1
+    elif remainder < -threshold or (remainder == -threshold and quotient % 2):
+        step = 1 if divisor < 0 else -1
+    else:
+        return quotient, remainder
+    return quotient + step, subtract2(remainder, multiply2(step, divisor))
+
+
+@builtin("TRUNCATE")
+def lisp_truncate(number: object, divisor: object = 1) -> Values:
+    return Values(truncate2(number, divisor))
+
+
+@builtin("FLOOR")
+def lisp_floor(number: object, divisor: object = 1) -> Values:
+    return Values(_floor_pair(number, divisor))
+
+
+@builtin("CEILING")
+def lisp_ceiling(number: object, divisor: object = 1) -> Values:
+    return Values(_ceiling_pair(number, divisor))
+
+
+@builtin("ROUND")
+def lisp_round(number: object, divisor: object = 1) -> Values:
+    return Values(_round_pair(number, divisor))
+
+
+@builtin("MOD")
+def lisp_mod(number: object, divisor: object) -> object:
+    return _floor_pair(number, divisor)[1]
+
+
+@builtin("REM")
+def lisp_rem(number: object, divisor: object) -> object:
+    return truncate2(number, divisor)[1]
+
+
+# --- integers -----------------------------------------------------------------------------------
+
+@builtin("GCD")
+def lisp_gcd(*integers: object) -> int:
+    return math.gcd(*(require_integer(each) for each in integers))
+
+
+@builtin("LCM")
+def lisp_lcm(*integers: object) -> int:
+    return math.lcm(*(require_integer(each) for each in integers))
+
+
+@builtin("ISQRT")
+def lisp_isqrt(integer: object) -> int:
+    if type(integer) is not int or integer < 0:
+        raise type_error(integer, "UNSIGNED-BYTE")
+    return math.isqrt(integer)
+
+
+@builtin("SIGNUM")
+def lisp_signum(number: object) -> object:
+    require_number(number)
+    if isinstance(number, float):
+        return number if number == 0 else same_format(math.copysign(1.0, number), number)
+    return (number > 0) - (number < 0)
+
+
+@builtin("NUMERATOR")
+def lisp_numerator(rational: object) -> int:
+    return require_rational(rational).numerator
+
+
+@builtin("DENOMINATOR")
+def lisp_denominator(rational: object) -> int:
+    return require_rational(rational).denominator
+
+
+# --- float and rational conversion --------------------------------------------------------------
+
+@builtin("FLOAT")
+def lisp_float(number: object, prototype: object = None) -> float:
+    require_real(number)
+    if prototype is None:
+        return number if isinstance(number, float) else to_single(number)
+    if not isinstance(prototype, float):
+        raise type_error(prototype, "FLOAT")
+    return in_format(number, type(prototype))
+
+
+@builtin("RATIONAL")
+def lisp_rational(number: object) -> int | Fraction:
+    if isinstance(require_real(number), float):
+        return canonical(Fraction(number))
+    return number
+
+
+@builtin("RATIONALIZE")
+def lisp_rationalize(number: object) -> int | Fraction:
+    """The simplest rational that reads back as the same float (SBCL's interval)."""
+    if not isinstance(require_real(number), float):
+        return number
+    mantissa, exponent = _integer_decode(number)
+    if mantissa == 0 or exponent >= 0:
+        return int(number)
+    scale = 1 << (1 - exponent)
+    simplest = _simplest_between(Fraction(2 * abs(mantissa) - 1, scale),
+                                 Fraction(2 * abs(mantissa) + 1, scale))
+    return canonical(simplest if mantissa > 0 else -simplest)
+
+
+def _integer_decode(number: float) -> tuple[int, int]:
+    """Signed integer mantissa and exponent, with the format's precision (INTEGER-DECODE-FLOAT)."""
+    if number == 0:
+        return 0, 0
+    single = type(number) is SingleFloat
+    precision, lowest = (SINGLE_MANTISSA_BITS, SINGLE_LOWEST_EXPONENT) if single else (53, -1074)
+    exponent = max(math.frexp(number)[1] - precision, lowest)
+    return int(math.ldexp(number, -exponent)), exponent
+
+
+def _simplest_between(low: Fraction, high: Fraction) -> Fraction:
+    """The rational with the smallest denominator strictly between 0 < low < high."""
+    ceiling = math.ceil(low)
+    if ceiling < high:
+        return Fraction(ceiling)
+    whole = ceiling - 1
+    return whole + 1 / _simplest_between(1 / (high - whole), 1 / (low - whole))
+
+
+# --- irrational functions -----------------------------------------------------------------------
+
+def _real_function(function: Callable[[float], float], number: object) -> float:
+    """SBCL's pattern: doubles stay double; rationals and singles go through single-float."""
+    require_number(number)
+    try:
+        if type(number) is float:
+            return checked_double(function(number))
+        return checked_single(function(float(to_single(number))))
+    except OverflowError:
+        raise overflow() from None
+
+
+@builtin("EXP")
+def lisp_exp(number: object) -> float:
+    return _real_function(math.exp, number)
+
+
+@builtin("SIN")
+def lisp_sin(number: object) -> float:
+    return _real_function(math.sin, number)
+
+
+@builtin("COS")
+def lisp_cos(number: object) -> float:
+    return _real_function(math.cos, number)
+
+
+@builtin("TAN")
+def lisp_tan(number: object) -> float:
+    return _real_function(math.tan, number)
+
+
+@builtin("ASIN")
+def lisp_asin(number: object) -> float:
+    if not -1 <= require_real(number) <= 1:
+        raise unsupported_complex("ASIN", number)
+    return _real_function(math.asin, number)
+
+
+@builtin("ACOS")
+def lisp_acos(number: object) -> float:
+    if not -1 <= require_real(number) <= 1:
+        raise unsupported_complex("ACOS", number)
+    return _real_function(math.acos, number)
+
+
+@builtin("ATAN")
+def lisp_atan(y: object, x: object = None) -> float:
+    if x is None:
+        return _real_function(math.atan, y)
+    require_real(y)
+    require_real(x)
+    if float_format(y, x) is float:
+        return math.atan2(to_double(y), to_double(x))
+    return SingleFloat(math.atan2(to_single(y), to_single(x)))
+
+
+@builtin("SQRT")
+def lisp_sqrt(number: object) -> float:
+    if require_real(number) < 0:
+        raise unsupported_complex("SQRT", number)
+    if isinstance(number, float):
+        return same_format(math.sqrt(number), number)
+    return checked_single(math.sqrt(to_double(number)))
+
+
+@builtin("LOG")
+def lisp_log(number: object, base: object = None) -> float:
+    require_real(number)
+    if base is None:
+        return _log1(number)
+    require_real(base)
+    if base == 0:
+        return 0.0 if float_format(number, base) is float else SingleFloat(0.0)
+    if number == 0:
+        raise division_by_zero("LOG")
+    if number < 0 or base < 0:
+        raise unsupported_complex("LOG", number, base)
+    return _log_in_base(number, base)
+
+
+def _log1(number: object) -> float:
+    if number == 0:
+        raise division_by_zero("LOG")
+    if number < 0:
+        raise unsupported_complex("LOG", number)
+    if isinstance(number, float):
+        return same_format(math.log(number), number)
+    if type(number) is Fraction and Fraction(3, 4) <= number <= Fraction(5, 4):
+        return checked_single(math.log1p(to_double(number - 1)))
+    return checked_single(_rational_log2(number) / LOG2_E)
+
+
+def _log_in_base(number: object, base: object) -> float:
+    """(log number base) for positive reals, by SBCL's argument-type cases."""
+    number_is_rational = isinstance(number, RATIONAL_TYPES)
+    if number_is_rational and isinstance(base, RATIONAL_TYPES):
+        return checked_single(_quotient(_rational_log2(number), _rational_log2(base)))
+    if number_is_rational:
+        return same_format(_quotient(_rational_log2(number), math.log2(base)), base)
+    if isinstance(base, RATIONAL_TYPES):
+        return same_format(_quotient(math.log2(number), _rational_log2(base)), number)
+    return divide2(_log1(number), _log1(base))
+
+
+def _quotient(dividend: float, divisor: float) -> float:
+    if divisor == 0:
+        raise division_by_zero("LOG")
+    return dividend / divisor
+
+
+def _rational_log2(value: int | Fraction) -> float:
+    if type(value) is Fraction:
+        return _integer_log2(value.numerator) - _integer_log2(value.denominator)
+    return _integer_log2(value)
+
+
+def _integer_log2(value: int) -> float:
+    """log2 of a positive integer, from its leading 53 bits when it is too big for a double."""
+    length = value.bit_length()
+    if length < 53:
+        return math.log2(value)
+    leading = value >> (length - 53)
+    return length + math.log2(math.ldexp(leading, -53))
+
+
+@builtin("EXPT")
+def lisp_expt(base: object, power: object) -> object:
+    require_number(base)
+    require_number(power)
+    if power == 0:
+        if base == 0 and isinstance(power, float):
+            raise LispError("ARITHMETIC-ERROR", f"(EXPT {base} {power}): argument out of domain")
+        return add2(multiply2(base, power), 1)
+    if type(power) is int and isinstance(base, RATIONAL_TYPES):
+        return _exact_expt(base, power)
+    return _float_expt(to_double(base), to_double(power), _expt_format(base, power))
+
+
+def _exact_expt(base: int | Fraction, power: int) -> int | Fraction:
+    if base == 0 and power < 0:
+        raise division_by_zero("EXPT")
+    if type(base) is int and power >= 0:
+        return base ** power
+    return canonical(Fraction(base) ** power)
+
+
+def _expt_format(base: object, power: object) -> type:
+    if type(power) is float or type(base) is float:
+        return float
+    return SingleFloat
+
+
+def _float_expt(x: float, y: float, format_: type) -> float:
+    """SBCL's REAL-EXPT: pow on doubles, with the signs of negative bases worked out first."""
+    odd_integer_power = y.is_integer() and abs(y) < 2 ** 53 and int(y) % 2 == 1
+    if x < 0 or math.copysign(1.0, x) < 0:
+        if not y.is_integer():
+            raise unsupported_complex("EXPT", x, y)
+        magnitude = _float_expt(-x, y, format_)
+        return negate(magnitude) if odd_integer_power else magnitude
+    if x == 0:
+        if y < 0:
+            raise division_by_zero("EXPT")
+        return finish(0.0, format_)
+    try:
+        return finish(math.pow(x, y), format_)
+    except OverflowError:
+        raise overflow() from None

@@ -1,0 +1,334 @@
+"""Equality (EQ, EQL, EQUAL, EQUALP), test designators, and the built-in type specifiers.
+
+EQ is EQL here: numbers and characters that are EQL are also EQ (SBCL agrees for fixnums,
+single-floats and characters; for equal bignums, ratios and double-floats SBCL's EQ may be false).
+Hash tables are EQUALP only when they are the same table (CL compares their contents).
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Callable
+from fractions import Fraction
+
+from cram_sfi.lisp.data import (
+    COMMON_LISP,
+    NIL,
+    Char,
+    Cons,
+    LispVector,
+    Package,
+    SingleFloat,
+    Symbol,
+    T,
+    cl_symbol,
+    iter_list,
+)
+from cram_sfi.machine.builtins.hash_tables import HashTable
+from cram_sfi.machine.builtins.numbers import REAL_TYPES, require_number
+from cram_sfi.machine.builtins.registry import LispError, builtin
+from cram_sfi.machine.builtins.strings import (
+    char_equal_fold,
+    downcase,
+    require_char,
+    string_designator,
+)
+
+FIXNUM_LIMIT = 1 << 62   # SBCL x86-64: fixnums are 63-bit signed
+
+
+# --- equality -----------------------------------------------------------------------------------
+
+def is_eql(a: object, b: object) -> bool:
+    if a is b:
+        return True
+    kind = type(a)
+    if kind is not type(b):
+        return False
+    if kind is float or kind is SingleFloat:
+        return a == b and math.copysign(1.0, a) == math.copysign(1.0, b)
+    return (kind is int or kind is Fraction) and a == b
+
+
+is_eq = is_eql
+
+
+def is_equal(a: object, b: object) -> bool:
+    """EQUAL: conses and strings by structure, everything else by EQL."""
+    while True:
+        if a is b:
+            return True
+        if isinstance(a, Cons):
+            if not (isinstance(b, Cons) and is_equal(a.car, b.car)):
+                return False
+            a, b = a.cdr, b.cdr
+            continue
+        if type(a) is str:
+            return type(b) is str and a == b
+        return is_eql(a, b)
+
+
+def is_equalp(a: object, b: object) -> bool:
+    """EQUALP: numbers by =, characters and strings ignoring case, vectors element-wise."""
+    while True:
+        if a is b:
+            return True
+        if isinstance(a, Cons):
+            if not (isinstance(b, Cons) and is_equalp(a.car, b.car)):
+                return False
+            a, b = a.cdr, b.cdr
+            continue
+        if isinstance(a, REAL_TYPES):
+            return isinstance(b, REAL_TYPES) and a == b
+        if type(a) is Char:
+            return type(b) is Char and char_equal_fold(a) == char_equal_fold(b)
+        if type(a) is str and type(b) is str:
+            return len(a) == len(b) and _fold(a) == _fold(b)
+        if _is_vector(a):
+            return _is_vector(b) and _vectors_equalp(a, b)
+        return is_eql(a, b)
+
+
+def _fold(text: str) -> str:
+    return "".join(map(downcase, text))
+
+
+def _is_vector(value: object) -> bool:
+    return type(value) is str or type(value) is LispVector
+
+
+def _vector_items(vector: str | LispVector) -> tuple[object, ...]:
+    if type(vector) is str:
+        return tuple(Char(ord(char)) for char in vector)
+    return vector.items
+
+
+def _vectors_equalp(a: str | LispVector, b: str | LispVector) -> bool:
+    items_a, items_b = _vector_items(a), _vector_items(b)
+    return len(items_a) == len(items_b) and all(map(is_equalp, items_a, items_b))
+
+
+@builtin("EQ")
+def lisp_eq(a: object, b: object) -> object:
+    return T if a is b or is_eql(a, b) else NIL
+
+
+@builtin("EQL")
+def lisp_eql(a: object, b: object) -> object:
+    return T if is_eql(a, b) else NIL
+
+
+@builtin("EQUAL")
+def lisp_equal(a: object, b: object) -> object:
+    return T if is_equal(a, b) else NIL
+
+
+@builtin("EQUALP")
+def lisp_equalp(a: object, b: object) -> object:
+    return T if is_equalp(a, b) else NIL
+
+
+@builtin("NOT")
+def lisp_not(value: object) -> object:
+    return T if value is NIL else NIL
+
+
+@builtin("NULL")
+def lisp_null(value: object) -> object:
+    return T if value is NIL else NIL
+
+
+@builtin("IDENTITY")
+def identity(value: object) -> object:
+    return value
+
+
+# --- test designators ---------------------------------------------------------------------------
+
+def _string_test(a: object, b: object) -> bool:
+    return string_designator(a) == string_designator(b)
+
+
+def _string_test_ignoring_case(a: object, b: object) -> bool:
+    return _fold(string_designator(a)) == _fold(string_designator(b))
+
+
+def _char_test(a: object, b: object) -> bool:
+    return require_char(a) is require_char(b)
+
+
+def _char_test_ignoring_case(a: object, b: object) -> bool:
+    return char_equal_fold(require_char(a)) == char_equal_fold(require_char(b))
+
+
+def _number_test(a: object, b: object) -> bool:
+    return require_number(a) == require_number(b)
+
+
+TEST_FUNCTIONS: dict[Symbol, Callable[[object, object], bool]] = {
+    cl_symbol("EQ"): is_eq,
+    cl_symbol("EQL"): is_eql,
+    cl_symbol("EQUAL"): is_equal,
+    cl_symbol("EQUALP"): is_equalp,
+    cl_symbol("STRING="): _string_test,
+    cl_symbol("CHAR="): _char_test,
+    cl_symbol("STRING-EQUAL"): _string_test_ignoring_case,
+    cl_symbol("CHAR-EQUAL"): _char_test_ignoring_case,
+    cl_symbol("="): _number_test,
+}
+
+
+def test_function(designator: object, function_name: str) -> Callable[[object, object], bool]:
+    """The two-argument test named by `designator` (NIL: EQL), a symbol or a function object
+    carrying `lisp_function_name`; any other test is for the Lisp definition to handle."""
+    if designator is NIL:
+        return is_eql
+    test = TEST_FUNCTIONS.get(getattr(designator, "lisp_function_name", designator))
+    if test is None:
+        raise LispError("SIMPLE-ERROR",
+                        f"{function_name}: the native version only supports the tests EQ, "
+                        "EQL, EQUAL, EQUALP, STRING=, STRING-EQUAL, CHAR=, CHAR-EQUAL and =, "
+                        f"not {_describe(designator)}")
+    return test
+
+
+def _describe(value: object) -> str:
+    return value.qualified_name() if isinstance(value, Symbol) else f"a {type(value).__name__}"
+
+
+# --- type specifiers ----------------------------------------------------------------------------
+
+def _is_list(value: object) -> bool:
+    return value is NIL or isinstance(value, Cons)
+
+
+def _is_standard_char(value: object) -> bool:
+    return type(value) is Char and (31 < value.code < 127 or value.code == 10)
+
+
+ATOMIC_TYPES: dict[str, Callable[[object], bool]] = {
+    "T": lambda value: True,
+    "NIL": lambda value: False,
+    "ATOM": lambda value: not isinstance(value, Cons),
+    "LIST": _is_list,
+    "CONS": lambda value: isinstance(value, Cons),
+    "NULL": lambda value: value is NIL,
+    "SYMBOL": lambda value: type(value) is Symbol,
+    "KEYWORD": lambda value: type(value) is Symbol and value.is_keyword,
+    "BOOLEAN": lambda value: value is T or value is NIL,
+    "NUMBER": lambda value: isinstance(value, REAL_TYPES),
+    "REAL": lambda value: isinstance(value, REAL_TYPES),
+    "RATIONAL": lambda value: isinstance(value, (int, Fraction)),
+    "INTEGER": lambda value: type(value) is int,
+    "FIXNUM": lambda value: type(value) is int and -FIXNUM_LIMIT <= value < FIXNUM_LIMIT,
+    "BIGNUM": lambda value: type(value) is int and not -FIXNUM_LIMIT <= value < FIXNUM_LIMIT,
+    "UNSIGNED-BYTE": lambda value: type(value) is int and value >= 0,
+    "BIT": lambda value: type(value) is int and 0 <= value <= 1,
+    "RATIO": lambda value: type(value) is Fraction,
+    "FLOAT": lambda value: isinstance(value, float),
+    "SINGLE-FLOAT": lambda value: type(value) is SingleFloat,
+    "SHORT-FLOAT": lambda value: type(value) is SingleFloat,
+    "DOUBLE-FLOAT": lambda value: type(value) is float,
+    "LONG-FLOAT": lambda value: type(value) is float,
+    "CHARACTER": lambda value: type(value) is Char,
+    "BASE-CHAR": lambda value: type(value) is Char and value.code < 128,
+    "STANDARD-CHAR": _is_standard_char,
+    "STRING": lambda value: type(value) is str,
+    "SIMPLE-STRING": lambda value: type(value) is str,
+    "VECTOR": _is_vector,
+    "ARRAY": _is_vector,
+    "SIMPLE-ARRAY": _is_vector,
+    "SIMPLE-VECTOR": lambda value: type(value) is LispVector,
+    "SEQUENCE": lambda value: _is_list(value) or _is_vector(value),
+    "HASH-TABLE": lambda value: type(value) is HashTable,
+    "PACKAGE": lambda value: type(value) is Package,
+}
+
+NUMERIC_RANGE_TYPES = ("INTEGER", "RATIONAL", "REAL", "FLOAT", "SINGLE-FLOAT", "DOUBLE-FLOAT",
+                       "SHORT-FLOAT", "LONG-FLOAT")
+
+
+def builtin_typep(value: object, type_spec: object) -> bool | None:
+    """Whether `value` is of the built-in type `type_spec`; None when this module cannot tell
+    (FUNCTION, SATISFIES, classes, conditions, user-defined types)."""
+    if isinstance(type_spec, Symbol):
+        if type_spec.package is not COMMON_LISP:
+            return None
+        check = ATOMIC_TYPES.get(type_spec.name)
+        return None if check is None else check(value)
+    if isinstance(type_spec, Cons) and isinstance(type_spec.car, Symbol) \
+            and type_spec.car.package is COMMON_LISP:
+        return _compound_typep(value, type_spec.car.name, list(iter_list(type_spec.cdr)))
+    return None
+
+
+def _compound_typep(value: object, head: str, arguments: list[object]) -> bool | None:
+    if head == "OR":
+        return _any_of(builtin_typep(value, each) for each in arguments)
+    if head == "AND":
+        return _all_of(builtin_typep(value, each) for each in arguments)
+    if head == "NOT" and len(arguments) == 1:
+        inner = builtin_typep(value, arguments[0])
+        return None if inner is None else not inner
+    if head == "MEMBER":
+        return any(is_eql(value, each) for each in arguments)
+    if head == "EQL" and len(arguments) == 1:
+        return is_eql(value, arguments[0])
+    if head == "CONS":
+        return _cons_typep(value, arguments)
+    if head == "MOD" and len(arguments) == 1:
+        return type(value) is int and 0 <= value < arguments[0]
+    if head in NUMERIC_RANGE_TYPES:
+        return _range_typep(value, head, arguments)
+    return None
+
+
+def _any_of(answers) -> bool | None:
+    unknown = False
+    for answer in answers:
+        if answer:
+            return True
+        unknown = unknown or answer is None
+    return None if unknown else False
+
+
+def _all_of(answers) -> bool | None:
+    unknown = False
+    for answer in answers:
+        if answer is False:
+            return False
+        unknown = unknown or answer is None
+    return None if unknown else True
+
+
+def _cons_typep(value: object, arguments: list[object]) -> bool | None:
+    if not isinstance(value, Cons):
+        return False
+    star = cl_symbol("*")
+    parts = [builtin_typep(part, spec) if spec is not star else True
+             for part, spec in zip((value.car, value.cdr), arguments, strict=False)]
+    return _all_of(parts)
+
+
+def _range_typep(value: object, head: str, bounds: list[object]) -> bool | None:
+    if not ATOMIC_TYPES[head](value):
+        return False
+    low, high = (bounds + [cl_symbol("*")] * 2)[:2]
+    return _at_least(value, low) and _below(value, high)
+
+
+def _at_least(value: object, bound: object) -> bool:
+    if bound is cl_symbol("*"):
+        return True
+    if isinstance(bound, Cons):
+        return value > bound.car
+    return value >= bound
+
+
+def _below(value: object, bound: object) -> bool:
+    if bound is cl_symbol("*"):
+        return True
+    if isinstance(bound, Cons):
+        return value < bound.car
+    return value <= bound
+

@@ -1,0 +1,509 @@
+"""Sequences (proper lists, strings, simple vectors): access, copying, conversion, and the
+first-order forms of FIND, POSITION, COUNT, REMOVE, SUBSTITUTE, REMOVE-DUPLICATES and SEARCH.
+
+The CL functions accept the keywords :TEST (one of the tests `predicates.test_function` knows),
+:FROM-END, :START, :END and :COUNT (and :KEY NIL); any other test or key is signalled as
+unsupported, for the Lisp definitions to handle. The SFI-IMPL:%... forms take positional
+arguments, `(sfi-impl:%find item sequence &optional test from-end)`, for the Lisp fast path.
+DELETE and NREVERSE are REMOVE and REVERSE: conses are immutable.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable, Sequence
+
+from cram_sfi.lisp.data import (
+    COMMON_LISP,
+    NIL,
+    Char,
+    Cons,
+    LispVector,
+    Symbol,
+    as_bool,
+    cl_symbol,
+    lisp_list,
+)
+from cram_sfi.machine.builtins.numbers import REAL_TYPES, to_double, to_single
+from cram_sfi.machine.builtins.predicates import ATOMIC_TYPES, builtin_typep, test_function
+from cram_sfi.machine.builtins.registry import LispError, builtin, parse_keywords, type_error
+from cram_sfi.machine.builtins.strings import bounding_indices, index_error, string_designator
+
+Test = Callable[[object, object], bool]
+
+
+# --- items of sequences -------------------------------------------------------------------------
+
+def list_items(value: object) -> list[object]:
+    """The elements of a proper list; a dotted list or a non-list is a TYPE-ERROR."""
+    items = []
+    cell = value
+    while isinstance(cell, Cons):
+        items.append(cell.car)
+        cell = cell.cdr
+    if cell is not NIL:
+        raise type_error(value, "LIST")
+    return items
+
+
+def sequence_items(value: object) -> Sequence[object]:
+    if value is NIL or isinstance(value, Cons):
+        return list_items(value)
+    if type(value) is str:
+        return [Char(ord(char)) for char in value]
+    if type(value) is LispVector:
+        return value.items
+    raise type_error(value, "SEQUENCE")
+
+
+def string_from_items(items: Sequence[object]) -> str:
+    for item in items:
+        if type(item) is not Char:
+            raise type_error(item, "CHARACTER")
+    return "".join(item.char for item in items)
+
+
+def like(sequence: object, items: Sequence[object]) -> object:
+    """A new sequence of the same kind as `sequence` holding `items`."""
+    if type(sequence) is str:
+        return string_from_items(items)
+    if type(sequence) is LispVector:
+        return LispVector(items)
+    return lisp_list(items)
+
+
+@builtin("LENGTH")
+def length(sequence: object) -> int:
+    if type(sequence) is str:
+        return len(sequence)
+    if type(sequence) is LispVector:
+        return len(sequence.items)
+    count = 0
+    cell = sequence
+    while isinstance(cell, Cons):
+        count += 1
+        cell = cell.cdr
+    if cell is not NIL:
+        raise type_error(sequence, "LIST" if count else "SEQUENCE")
+    return count
+
+
+@builtin("ELT")
+def elt(sequence: object, index: object) -> object:
+    items = sequence_items(sequence)
+    if type(index) is not int or not 0 <= index < len(items):
+        raise index_error(index, len(items))
+    return items[index]
+
+
+@builtin("SUBSEQ")
+def subseq(sequence: object, start: object, end: object = NIL) -> object:
+    if type(sequence) is str:
+        first, last = bounding_indices(len(sequence), start, end)
+        return sequence[first:last]
+    items = sequence_items(sequence)
+    first, last = bounding_indices(len(items), start, end)
+    return like(sequence, items[first:last])
+
+
+@builtin("COPY-SEQ")
+def copy_seq(sequence: object) -> object:
+    return like(sequence, sequence_items(sequence))
+
+
+@builtin("REVERSE")
+def reverse(sequence: object) -> object:
+    if type(sequence) is str:
+        return sequence[::-1]
+    return like(sequence, sequence_items(sequence)[::-1])
+
+
+@builtin("NREVERSE")
+def nreverse(sequence: object) -> object:
+    return reverse(sequence)
+
+
+# --- vectors ------------------------------------------------------------------------------------
+
+@builtin("VECTOR")
+def vector(*items: object) -> LispVector:
+    return LispVector(items)
+
+
+@builtin("VECTORP")
+def vectorp(value: object) -> object:
+    return as_bool(type(value) is str or type(value) is LispVector)
+
+
+@builtin("SIMPLE-VECTOR-P")
+def simple_vector_p(value: object) -> object:
+    return as_bool(type(value) is LispVector)
+
+
+@builtin("ARRAYP")
+def arrayp(value: object) -> object:
+    return as_bool(type(value) is str or type(value) is LispVector)
+
+
+@builtin("AREF")
+def aref(array: object, *subscripts: object) -> object:
+    if type(array) is not str and type(array) is not LispVector:
+        raise type_error(array, "ARRAY")
+    if len(subscripts) != 1:
+        raise LispError("SIMPLE-ERROR", f"AREF: wrong number of subscripts, {len(subscripts)}, "
+                                        "for an array of rank 1")
+    return _vector_ref(array, subscripts[0])
+
+
+@builtin("SVREF")
+def svref(vector: object, index: object) -> object:
+    if type(vector) is not LispVector:
+        raise type_error(vector, "SIMPLE-VECTOR")
+    return _vector_ref(vector, index)
+
+
+def _vector_ref(vector: str | LispVector, index: object) -> object:
+    size = len(vector) if type(vector) is str else len(vector.items)
+    if type(index) is not int or not 0 <= index < size:
+        raise index_error(index, size)
+    return Char(ord(vector[index])) if type(vector) is str else vector.items[index]
+
+
+_STRING_ELEMENT_TYPES = {"CHARACTER", "BASE-CHAR", "STANDARD-CHAR"}
+
+
+@builtin("MAKE-ARRAY")
+def make_array(dimensions: object, *keywords: object) -> object:
+    """(make-array n &key element-type initial-element initial-contents) for simple vectors;
+    a character element type makes a string."""
+    options = parse_keywords(keywords, ("ELEMENT-TYPE", "INITIAL-ELEMENT", "INITIAL-CONTENTS",
+                                        "ADJUSTABLE", "FILL-POINTER", "DISPLACED-TO"),
+                             "MAKE-ARRAY")
+    size = _vector_size(dimensions)
+    for option in ("ADJUSTABLE", "FILL-POINTER", "DISPLACED-TO"):
+        if options.get(option, NIL) is not NIL:
+            raise LispError("SIMPLE-ERROR", f"MAKE-ARRAY: :{option} is not supported "
+                                            "(only simple vectors are)")
+    element_type = options.get("ELEMENT-TYPE", NIL)
+    is_string = isinstance(element_type, Symbol) and element_type.name in _STRING_ELEMENT_TYPES
+    items = _initial_items(options, size, Char(0) if is_string else 0)
+    return string_from_items(items) if is_string else LispVector(items)
+
+
+def _vector_size(dimensions: object) -> int:
+    if isinstance(dimensions, Cons) and dimensions.cdr is NIL:
+        dimensions = dimensions.car
+    if isinstance(dimensions, Cons):
+        raise LispError("SIMPLE-ERROR", "MAKE-ARRAY: only one-dimensional arrays are supported")
+    if type(dimensions) is not int or dimensions < 0:
+        raise type_error(dimensions, "UNSIGNED-BYTE")
+    return dimensions
+
+
+def _initial_items(options: dict[str, object], size: int, default: object) -> Sequence[object]:
+    if "INITIAL-CONTENTS" in options:
+        items = sequence_items(options["INITIAL-CONTENTS"])
+        if len(items) != size:
+            raise LispError("SIMPLE-ERROR", f"MAKE-ARRAY: :INITIAL-CONTENTS has {len(items)} "
+                                            f"elements, the array {size}")
+        return items
+    return [options.get("INITIAL-ELEMENT", default)] * size
+
+
+# --- conversion ---------------------------------------------------------------------------------
+
+_SEQUENCE_KINDS = {"LIST": "list", "CONS": "list", "STRING": "string", "SIMPLE-STRING": "string",
+                   "BASE-STRING": "string", "SIMPLE-BASE-STRING": "string", "VECTOR": "vector",
+                   "SIMPLE-VECTOR": "vector", "ARRAY": "vector", "SIMPLE-ARRAY": "vector"}
+
+
+def _sequence_kind(type_spec: object) -> str | None:
+    """"list", "string" or "vector" for a sequence type specifier, else None."""
+    if isinstance(type_spec, Cons):
+        head, arguments = type_spec.car, type_spec.cdr
+        element = arguments.car if isinstance(arguments, Cons) else cl_symbol("*")
+        if isinstance(element, Symbol) and element.name in _STRING_ELEMENT_TYPES \
+                and head in (cl_symbol("VECTOR"), cl_symbol("SIMPLE-ARRAY"), cl_symbol("ARRAY")):
+            return "string"
+        type_spec = head
+    if isinstance(type_spec, Symbol) and type_spec.package is COMMON_LISP:
+        return _SEQUENCE_KINDS.get(type_spec.name)
+    return None
+
+
+def _as_kind(kind: str, items: Sequence[object]) -> object:
+    if kind == "list":
+        return lisp_list(items)
+    if kind == "string":
+        return string_from_items(items)
+    return LispVector(items)
+
+
+@builtin("CONCATENATE")
+def concatenate(result_type: object, *sequences: object) -> object:
+    kind = _sequence_kind(result_type)
+    if kind is None:
+        raise _unsupported_type("CONCATENATE", result_type)
+    if kind == "string" and all(type(each) is str for each in sequences):
+        return "".join(sequences)
+    items: list[object] = []
+    for sequence in sequences:
+        items.extend(sequence_items(sequence))
+    return _as_kind(kind, items)
+
+
+_FLOAT_CONVERSIONS = {"FLOAT": to_single, "SINGLE-FLOAT": to_single, "SHORT-FLOAT": to_single,
+                      "DOUBLE-FLOAT": to_double, "LONG-FLOAT": to_double}
+
+
+@builtin("COERCE")
+def coerce(value: object, result_type: object) -> object:
+    """COERCE to the sequence types, CHARACTER and the float types."""
+    if builtin_typep(value, result_type):
+        return value
+    kind = _sequence_kind(result_type)
+    if kind is not None:
+        return _as_kind(kind, sequence_items(value))
+    name = result_type.name if isinstance(result_type, Symbol) \
+        and result_type.package is COMMON_LISP else None
+    if name in _FLOAT_CONVERSIONS:
+        if not isinstance(value, REAL_TYPES):
+            raise type_error(value, "REAL")
+        return _FLOAT_CONVERSIONS[name](value)
+    if name == "CHARACTER":
+        return _character_from(value)
+    if name in ATOMIC_TYPES:
+        raise type_error(value, name)
+    raise _unsupported_type("COERCE", result_type)
+
+
+def _character_from(value: object) -> Char:
+    text = string_designator(value)
+    if len(text) != 1:
+        raise type_error(value, "CHARACTER")
+    return Char(ord(text))
+
+
+def _unsupported_type(function_name: str, type_spec: object) -> LispError:
+    shown = type_spec.qualified_name() if isinstance(type_spec, Symbol) else "a compound type"
+    return LispError("SIMPLE-ERROR", f"{function_name}: the result type {shown} is not "
+                                     "supported")
+
+
+# --- keyword arguments of the searching functions ----------------------------------------------
+
+def sequence_options(keywords: tuple[object, ...], function_name: str,
+                     supported: tuple[str, ...]) -> dict[str, object]:
+    """Keyword arguments, rejecting the valid CL ones that the native version cannot handle."""
+    options = parse_keywords(keywords, (*supported, "TEST", "TEST-NOT", "KEY"), function_name)
+    if "TEST-NOT" in options or options.get("KEY", NIL) is not NIL:
+        rejected = "TEST-NOT" if "TEST-NOT" in options else "KEY"
+        raise LispError("SIMPLE-ERROR", f"{function_name}: :{rejected} is not supported by the "
+                                        "native version")
+    return options
+
+
+def _bounds(options: dict[str, object], size: int) -> tuple[int, int]:
+    return bounding_indices(size, options.get("START", 0), options.get("END", NIL))
+
+
+def _flag(options: dict[str, object], name: str) -> bool:
+    return options.get(name, NIL) is not NIL
+
+
+def _count_limit(count: object) -> int | None:
+    if count is NIL:
+        return None
+    if type(count) is not int:
+        raise type_error(count, "INTEGER")
+    return max(count, 0)
+
+
+# --- searching cores: Python sequences of items in, Python results out ------------------------
+
+def _scan_order(start: int, end: int, from_end: bool) -> range:
+    return range(end - 1, start - 1, -1) if from_end else range(start, end)
+
+
+def position_of(item: object, items: Sequence[object], test: Test, start: int, end: int,
+                from_end: bool) -> int | None:
+    for index in _scan_order(start, end, from_end):
+        if test(item, items[index]):
+            return index
+    return None
+
+
+def _matching_indices(item: object, items: Sequence[object], test: Test, start: int, end: int,
+                      from_end: bool, limit: int | None) -> set[int]:
+    matches = set()
+    for index in _scan_order(start, end, from_end):
+        if limit is not None and len(matches) >= limit:
+            break
+        if test(item, items[index]):
+            matches.add(index)
+    return matches
+
+
+def duplicate_free(items: Sequence[object], test: Test, start: int, end: int,
+                   from_end: bool) -> list[object]:
+    """Without the earlier of two matching items in [start, end) (the later one if from_end)."""
+    kept = list(items[:start])
+    for index in range(start, end):
+        if from_end:
+            repeated = any(test(items[other], items[index]) for other in range(start, index))
+        else:
+            repeated = any(test(items[index], items[other]) for other in range(index + 1, end))
+        if not repeated:
+            kept.append(items[index])
+    return kept + list(items[end:])
+
+
+def subsequence_position(pattern: Sequence[object], items: Sequence[object], test: Test,
+                         start: int, end: int, from_end: bool) -> int | None:
+    size = len(pattern)
+    for index in _scan_order(start, end - size + 1, from_end):
+        if all(test(pattern[offset], items[index + offset]) for offset in range(size)):
+            return index
+    return None
+
+
+def mismatch_index(items1: Sequence[object], items2: Sequence[object], test: Test,
+                   from_end: bool) -> int | None:
+    """Where two item sequences first differ (from_end: one past where they last differ)."""
+    if from_end:
+        items1, items2 = items1[::-1], items2[::-1]
+    same = 0
+    for a, b in zip(items1, items2, strict=False):
+        if not test(a, b):
+            break
+        same += 1
+    if same == len(items1) == len(items2):
+        return None
+    return len(items1) - same if from_end else same
+
+
+# --- FIND, POSITION, COUNT, REMOVE, SUBSTITUTE, REMOVE-DUPLICATES -------------------------------
+
+def _find(item: object, sequence: object, test: Test, options: dict[str, object]) -> object:
+    items = sequence_items(sequence)
+    start, end = _bounds(options, len(items))
+    index = position_of(item, items, test, start, end, _flag(options, "FROM-END"))
+    return NIL if index is None else items[index]
+
+
+def _position(item: object, sequence: object, test: Test, options: dict[str, object]) -> object:
+    items = sequence_items(sequence)
+    start, end = _bounds(options, len(items))
+    index = position_of(item, items, test, start, end, _flag(options, "FROM-END"))
+    return NIL if index is None else index
+
+
+def _count(item: object, sequence: object, test: Test, options: dict[str, object]) -> int:
+    items = sequence_items(sequence)
+    start, end = _bounds(options, len(items))
+    return sum(1 for index in range(start, end) if test(item, items[index]))
+
+
+def _remove(item: object, sequence: object, test: Test, options: dict[str, object]) -> object:
+    items = sequence_items(sequence)
+    start, end = _bounds(options, len(items))
+    removed = _matching_indices(item, items, test, start, end, _flag(options, "FROM-END"),
+                                _count_limit(options.get("COUNT", NIL)))
+    if not removed:
+        return sequence
+    return like(sequence, [each for index, each in enumerate(items) if index not in removed])
+
+
+def _substitute(new: object, old: object, sequence: object, test: Test,
+                options: dict[str, object]) -> object:
+    items = sequence_items(sequence)
+    start, end = _bounds(options, len(items))
+    replaced = _matching_indices(old, items, test, start, end, _flag(options, "FROM-END"),
+                                 _count_limit(options.get("COUNT", NIL)))
+    return like(sequence, [new if index in replaced else each
+                           for index, each in enumerate(items)])
+
+
+def _remove_duplicates(sequence: object, test: Test, options: dict[str, object]) -> object:
+    items = sequence_items(sequence)
+    start, end = _bounds(options, len(items))
+    return like(sequence, duplicate_free(items, test, start, end, _flag(options, "FROM-END")))
+
+
+def _search(pattern: object, sequence: object, test: Test, options: dict[str, object]) -> object:
+    pattern_items = sequence_items(pattern)
+    items = sequence_items(sequence)
+    start1, end1 = bounding_indices(len(pattern_items), options.get("START1", 0),
+                                    options.get("END1", NIL))
+    start2, end2 = bounding_indices(len(items), options.get("START2", 0),
+                                    options.get("END2", NIL))
+    index = subsequence_position(pattern_items[start1:end1], items, test, start2, end2,
+                                 _flag(options, "FROM-END"))
+    return NIL if index is None else index
+
+
+_ITEM_KEYWORDS = ("FROM-END", "START", "END")
+_COUNTED_KEYWORDS = ("FROM-END", "START", "END", "COUNT")
+
+
+def _define_item_function(name: str, core: Callable, supported: tuple[str, ...]) -> None:
+    """The CL function NAME (item sequence &key ...) over `core`."""
+    def with_keywords(item: object, sequence: object, *keywords: object) -> object:
+        options = sequence_options(keywords, name, supported)
+        return core(item, sequence, test_function(options.get("TEST", NIL), name), options)
+
+    with_keywords.__name__ = name.lower().replace("-", "_")
+    builtin(name)(with_keywords)
+
+
+def _define_positional_function(name: str, core: Callable) -> None:
+    """SFI-IMPL:%NAME (item sequence &optional test from-end) over `core`."""
+    def positional(item: object, sequence: object, test: object = NIL,
+                   from_end: object = NIL) -> object:
+        return core(item, sequence, test_function(test, name), {"FROM-END": from_end})
+
+    positional.__name__ = f"impl_{name.lower()}"
+    builtin(f"SFI-IMPL:%{name}")(positional)
+
+
+for _name, _core, _supported in (("FIND", _find, _ITEM_KEYWORDS),
+                                 ("POSITION", _position, _ITEM_KEYWORDS),
+                                 ("COUNT", _count, _ITEM_KEYWORDS),
+                                 ("REMOVE", _remove, _COUNTED_KEYWORDS),
+                                 ("DELETE", _remove, _COUNTED_KEYWORDS),
+                                 ("SEARCH", _search, ("FROM-END", "START1", "END1", "START2",
+                                                      "END2"))):
+    _define_item_function(_name, _core, _supported)
+    _define_positional_function(_name, _core)
+
+
+@builtin("SUBSTITUTE")
+def substitute(new: object, old: object, sequence: object, *keywords: object) -> object:
+    options = sequence_options(keywords, "SUBSTITUTE", _COUNTED_KEYWORDS)
+    return _substitute(new, old, sequence, test_function(options.get("TEST", NIL), "SUBSTITUTE"),
+                       options)
+
+
+@builtin("SFI-IMPL:%SUBSTITUTE")
+def impl_substitute(new: object, old: object, sequence: object, test: object = NIL) -> object:
+    return _substitute(new, old, sequence, test_function(test, "SUBSTITUTE"), {})
+
+
+@builtin("REMOVE-DUPLICATES")
+def remove_duplicates(sequence: object, *keywords: object) -> object:
+    options = sequence_options(keywords, "REMOVE-DUPLICATES", _ITEM_KEYWORDS)
+    test = test_function(options.get("TEST", NIL), "REMOVE-DUPLICATES")
+    return _remove_duplicates(sequence, test, options)
+
+
+@builtin("SFI-IMPL:%REMOVE-DUPLICATES")
+def impl_remove_duplicates(sequence: object, test: object = NIL, from_end: object = NIL) -> object:
+    return _remove_duplicates(sequence, test_function(test, "REMOVE-DUPLICATES"),
+                              {"FROM-END": from_end})
+
+
+@builtin("SFI-IMPL:%MISMATCH")
+def impl_mismatch(sequence1: object, sequence2: object, test: object = NIL,
+                  from_end: object = NIL) -> object:
+    index = mismatch_index(sequence_items(sequence1), sequence_items(sequence2),
+                           test_function(test, "MISMATCH"), from_end is not NIL)
+    return NIL if index is None else index

@@ -1,0 +1,41 @@
+"""Numbers: recorded SBCL cases, and the documented deviations."""
+
+from fractions import Fraction
+
+import pytest
+
+from cram_sfi.lisp.data import SingleFloat
+from cram_sfi.machine.builtins.numbers import add2, lisp_add, to_single
+from test_builtins_support import check_case, python_outcome, recorded_cases
+
+
+@pytest.mark.parametrize("case", recorded_cases("numbers"), ids=lambda case: case.form)
+def test_number_builtin_agrees_with_sbcl(case):
+    check_case(case)
+
+
+@pytest.mark.parametrize("form", ["(sqrt -4)", "(sqrt -2.0d0)", "(log -1)", "(log -2.0 2)",
+                                  "(asin 2)", "(acos -1.5d0)", "(expt -8 1/3)",
+                                  "(expt -2.0 0.5)"])
+def test_complex_results_signal_an_unsupported_error(form):
+    assert python_outcome(form) == ["error", "SIMPLE-ERROR"]
+
+
+def test_adding_two_fixnums_takes_the_integer_fast_path():
+    assert add2(2, 3) == 5 and type(add2(2, 3)) is int
+
+
+def test_ratio_sum_with_denominator_one_is_an_integer():
+    result = lisp_add(Fraction(1, 2), Fraction(1, 2))
+    assert result == 1 and type(result) is int
+
+
+def test_single_float_sum_stays_single():
+    assert type(lisp_add(SingleFloat(1.5), 2)) is SingleFloat
+
+
+def test_rational_to_single_rounds_once_to_nearest_even():
+    # 2**60 + 2**36 + 1 lies just above a midpoint of singles: rounding through a double
+    # would land on the midpoint and go down to 2**60.
+    assert to_single(2 ** 60 + 2 ** 36 + 1) == 2 ** 60 + 2 ** 37
+    assert to_single(Fraction(2 ** 60 + 2 ** 36 + 1, 2 ** 80)) == (2 ** 60 + 2 ** 37) / 2 ** 80

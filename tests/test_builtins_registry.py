@@ -1,0 +1,23 @@
+"""The builtins package: importing it registers everything, with the declared names."""
+
+import cram_sfi.machine.builtins as builtins_package
+from cram_sfi.lisp.data import COMMON_LISP
+from cram_sfi.machine.builtins.registry import BUILTINS
+
+
+def test_importing_the_package_registers_the_builtins():
+    for name in ("CAR", "+", "GETHASH", "SFI-IMPL:%FIND", "SFI-IMPL:PUTHASH", "STRING="):
+        assert name in BUILTINS
+
+
+def test_unqualified_builtin_names_are_common_lisp_symbols():
+    unqualified = [name for name in BUILTINS if ":" not in name]
+    assert [name for name in unqualified if name not in COMMON_LISP.external] == []
+
+
+def test_optional_modules_of_other_owners_are_named():
+    assert builtins_package.OPTIONAL_MODULES == ("format", "printing")
+
+
+def test_only_context_builtins_are_impure():
+    assert all(builtin.pure == (not builtin.context) for builtin in BUILTINS.values())
