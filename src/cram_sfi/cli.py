@@ -1,0 +1,91 @@
+"""The `cram-sfi` command line.
+
+Each subcommand is one `add_<name>_command(subcommands)` function that registers its parser and
+sets `run` to its handler, `run_<name>(options) -> exit code`; list it in `COMMANDS`.
+Exit codes: 0 success, 2 bad input (diagnostics on stderr) or bad usage (argparse).
+"""
+
+from __future__ import annotations
+
+import argparse
+import os
+import sys
+from collections.abc import Callable, Iterable
+
+from cram_sfi import __version__
+from cram_sfi.diagnostics import Diagnostic, InputError
+from cram_sfi.loader import load_paths
+from cram_sfi.loader.inventory import inventory_report, render_json, render_text
+from cram_sfi.reader import DEFAULT_FEATURES, feature_name
+
+EXIT_OK = 0
+EXIT_INPUT_ERROR = 2
+
+
+def add_input_arguments(parser: argparse.ArgumentParser) -> None:
+    """PATH... and --feature: what every command that reads plans accepts."""
+    parser.add_argument("paths", nargs="+", metavar="PATH",
+                        help="a .lisp file, a directory (every *.lisp below it) or an .asd file")
+    default = " ".join(":" + name.lower() for name in sorted(DEFAULT_FEATURES))
+    parser.add_argument("--feature", action="append", metavar="NAME",
+                        help=f"a feature that #+/#- test for; repeat it for several. Replaces "
+                             f"the default feature set ({default})")
+
+
+def features_of(options: argparse.Namespace) -> frozenset[str]:
+    if not options.feature:
+        return DEFAULT_FEATURES
+    return frozenset(feature_name(name) for name in options.feature)
+
+
+def print_diagnostics(diagnostics: Iterable[Diagnostic]) -> None:
+    for diagnostic in diagnostics:
+        print(diagnostic, file=sys.stderr)
+
+
+# cram-sfi inventory PATH... [--format text|json]
+def add_inventory_command(subcommands: argparse._SubParsersAction) -> None:
+    parser = subcommands.add_parser(
+        "inventory", help="list the packages, plans, functions, macros, conditions and fact "
+                          "groups found in the given files",
+        description="Read the plan files without running anything and list what they define.")
+    add_input_arguments(parser)
+    parser.add_argument("--format", choices=("text", "json"), default="text",
+                        help="text (default) or JSON (deterministic)")
+    parser.set_defaults(run=run_inventory)
+
+
+def run_inventory(options: argparse.Namespace) -> int:
+    result = load_paths(options.paths, features_of(options))
+    report = inventory_report(result)
+    print(render_json(report) if options.format == "json" else render_text(report))
+    print_diagnostics(result.diagnostics)
+    return EXIT_INPUT_ERROR if result.has_errors else EXIT_OK
+
+
+COMMANDS: list[Callable[[argparse._SubParsersAction], None]] = [add_inventory_command]
+
+
+def build_parser() -> argparse.ArgumentParser:
+    parser = argparse.ArgumentParser(
+        prog="cram-sfi",
+        description="Symbolic fault injection for CRAM plans: finds every failure that can "
+                    "escape a CPL plan, or proves that none can.")
+    parser.add_argument("--version", action="version", version=f"cram-sfi {__version__}")
+    subcommands = parser.add_subparsers(dest="command", metavar="COMMAND", required=True)
+    for add_command in COMMANDS:
+        add_command(subcommands)
+    return parser
+
+
+def main(argv: list[str] | None = None) -> int:
+    options = build_parser().parse_args(argv)
+    try:
+        return options.run(options)
+    except InputError as problem:
+        print_diagnostics(problem.diagnostics)
+        return EXIT_INPUT_ERROR
+    except BrokenPipeError:
+        # The reader of our output went away (`cram-sfi ... | head`): stop quietly.
+        os.dup2(os.open(os.devnull, os.O_WRONLY), sys.stdout.fileno())
+        return EXIT_OK

@@ -1,0 +1,55 @@
+"""Differential test: our reader and SBCL's read the same snippets as the same data."""
+
+import shutil
+import subprocess
+
+import pytest
+
+from cram_sfi.lisp.data import PackageRegistry
+from cram_sfi.loader.inventory import render_form
+from cram_sfi.reader import read_all
+
+SNIPPETS = [
+    # symbols
+    "fetch", "Fetch", "|Mixed|", "ab|cD|e", r"a\bc", "|a:b|", ":kw", "::kw", "#:un", "1+",
+    "a.b", "1.2.3", "+.", "-", "?object", "<-", "1/-2",
+    # numbers
+    "42", "-7", "+3", "1.", "1/2", "-2/4", "4/2", "1.0", "1.5e3", "1.0e7", "123456.7", "0.001",
+    "1.0e-4", "-0.0", "1d20", "2.5d-7", ".5", "-.5", "1e3", "1.e2", "1.0d0", "-1.5d-3", "2D1",
+    "#x1F", "#b101", "#o17", "#x1/2", "#X-ff",
+    # strings, characters, vectors
+    '"a\\"b\\\\c"', '"a\\nb"', r"#\a", r"#\(", r"#\Newline", r"#\Tab", r"#\Page",
+    "#(1 a \"s\")", "#()",
+    # quote, function, backquote, lists
+    "'x", "#'car", "`(a ,b ,@c)", "(a . b)", "(a b . c)", "(a . (b c))", "()", "nil",
+    # comments and feature expressions
+    "(a #| c |# b ; d\n)", "(a #+sbcl b #-sbcl c)", "(a #-(or ccl sbcl) b c)",
+    "(#+(and sbcl (not ccl)) x)", "(#+nil #+sbcl a b c)", "(#+nil #-sbcl a b c)",
+    "(a . #+nil b c)",
+]
+
+
+def sbcl_prints(snippets):
+    program = "\n".join(
+        f'(write-line (let ((*package* (find-package "CL-USER"))) '
+        f'(prin1-to-string (read-from-string {lisp_string(snippet)}))))'
+        for snippet in snippets)
+    completed = subprocess.run(["sbcl", "--script"], input=program, capture_output=True,
+                               text=True, check=True, timeout=60)
+    return completed.stdout.splitlines()
+
+
+def lisp_string(text):
+    return '"' + text.replace("\\", "\\\\").replace('"', '\\"') + '"'
+
+
+def our_print(snippet):
+    registry = PackageRegistry()
+    [form] = read_all(snippet, "snippet.lisp", registry, features=frozenset({"SBCL"}))
+    return render_form(form, registry.cl_user)
+
+
+@pytest.mark.skipif(shutil.which("sbcl") is None, reason="needs sbcl")
+def test_snippets_read_as_sbcl_reads_them():
+    expected = sbcl_prints(SNIPPETS)
+    assert [our_print(snippet) for snippet in SNIPPETS] == expected
