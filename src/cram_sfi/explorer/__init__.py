@@ -41,6 +41,8 @@ class Exploration:
     states: int = 0
     steps: int = 0
     paths: int = 0
+    solver_queries: int = 0
+    solver_z3_calls: int = 0
 
     @property
     def complete(self) -> bool:
@@ -57,6 +59,15 @@ class Explorer:
         exploration = Exploration()
         worklist: deque[State] = deque([initial])
         started = time.monotonic()
+        queries, z3_calls = self.solver.stats.queries, self.solver.stats.z3_calls
+        try:
+            self._search(worklist, exploration, started)
+        finally:
+            exploration.solver_queries = self.solver.stats.queries - queries
+            exploration.solver_z3_calls = self.solver.stats.z3_calls - z3_calls
+        return exploration
+
+    def _search(self, worklist: deque, exploration: Exploration, started: float) -> None:
         while worklist:
             if self._out_of_budget(exploration, started):
                 break
@@ -66,7 +77,6 @@ class Explorer:
             result = machine.run(max(1, self.limits.max_steps - exploration.steps))
             exploration.steps += machine.steps
             self._record(result, exploration, worklist)
-        return exploration
 
     def _out_of_budget(self, exploration: Exploration, started: float) -> bool:
         limits = self.limits

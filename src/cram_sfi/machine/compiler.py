@@ -69,19 +69,6 @@ class SignalError(n.Node):
         raise self.error
 
 
-class SignalCondition(n.Node):
-    """Signals a condition object as an error when reached (a failed macro expansion)."""
-
-    __slots__ = ("condition",)
-
-    def __init__(self, condition: object, form: object = None):
-        self.condition = condition
-        self.form = form
-
-    def eval(self, m) -> None:
-        m.signal(self.condition, True)
-
-
 class Unsupported(n.Node):
     """A construct the machine does not execute: the path stops, marked incomplete."""
 
@@ -153,6 +140,9 @@ class Compiler:
         self.image = image
         self.standard_macros = STANDARD_MACROS
         self.machine = None  # the machine whose state macro expanders run in
+        # Loading a system's files (as compile-file + load would) rather than `eval`: then
+        # (eval-when (:load-toplevel) ...) runs too.
+        self.file_compilation = False
         self.special_forms = {_sym(name): getattr(self, method)
                               for name, method in _SPECIAL_FORMS.items()}
         self.special_forms.update({impl_symbol(name): getattr(self, method)
@@ -175,7 +165,13 @@ class Compiler:
         except LispError as error:
             return SignalError(error, form)
         except ExpansionError as error:
-            return SignalCondition(error.condition, form)
+            # As in SBCL's compiled code: an error while expanding a macro is a compile-time
+            # error, signalled as a PROGRAM-ERROR when the form is reached.
+            from cram_sfi.lisp.printer import princ_to_string
+
+            message = (f"error while expanding {_show(form)}{_where(form)}: "
+                       f"{princ_to_string(error.condition)}")
+            return SignalError(LispError("PROGRAM-ERROR", message), form)
 
     def _compile(self, form: object, scope: Scope | None) -> n.Node:
         if isinstance(form, Symbol):
@@ -372,11 +368,10 @@ class Compiler:
         return info
 
     def _lambda_mode(self, marker: Symbol, mode: str, lambda_list: object) -> str:
-        modes = {"&OPTIONAL": "optional", "&REST": "rest", "&BODY": "rest", "&KEY": "key",
-                 "&AUX": "aux", "&ALLOW-OTHER-KEYS": "key"}
-        new_mode = modes.get(marker.name)
-        if new_mode is None:
-            raise CompileError(f"{marker.name} is not allowed in an ordinary lambda list "
+        new_mode = _LAMBDA_MODES.get(marker.name)
+        if new_mode is None or _MODE_ORDER.index(new_mode) <= _MODE_ORDER.index(mode) and \
+                not (marker.name == "&ALLOW-OTHER-KEYS" and mode == "key"):
+            raise CompileError(f"{marker.name} is misplaced or not allowed in the lambda list "
                                f"{_show(lambda_list)}")
         return new_mode
 
@@ -411,9 +406,11 @@ class Compiler:
         rib.add_slot(("var", symbol), binding)
         return binding
 
-    def _free_specials(self, scope: Scope | None, declared: set[Symbol]) -> Scope | None:
-        """A static scope for special declarations of variables not bound here."""
-        bound = {key[1] for key in scope.entries} if scope is not None and scope.rib else set()
+    def _free_specials(self, scope: Scope | None, declared: set[Symbol],
+                       binds: bool = True) -> Scope | None:
+        """A static scope for special declarations of variables the form does not bind
+        (`binds`: `scope` is the rib of the form's own bindings)."""
+        bound = {key[1] for key in scope.entries} if binds and scope is not None else set()
         free = [symbol for symbol in declared if symbol not in bound]
         if not free:
             return scope
@@ -534,7 +531,7 @@ class Compiler:
             static.entries[("macro", parts[0])] = self.make_macro_function(
                 parts[0], parts[1], parts[2:], definition)
         body, declared = parse_body(args[1:])
-        return self.compile_body(body, self._free_specials(static, declared))
+        return self.compile_body(body, self._free_specials(static, declared, binds=False))
 
     def form_symbol_macrolet(self, form: Cons, scope) -> n.Node:
         """(symbol-macrolet ((symbol expansion)...) body...)"""
@@ -548,7 +545,7 @@ class Compiler:
                 raise CompileError(f"SYMBOL-MACROLET: malformed binding {_show(binding)}")
             static.entries[("symbol-macro", parts[0])] = parts[1]
         body, declared = parse_body(args[1:])
-        return self.compile_body(body, self._free_specials(static, declared))
+        return self.compile_body(body, self._free_specials(static, declared, binds=False))
 
     def form_block(self, form: Cons, scope) -> n.Node:
         """(block name body...)"""
@@ -645,13 +642,16 @@ class Compiler:
 
     def form_the(self, form: Cons, scope) -> n.Node:
         """(the type form)"""
-        _, value = _exactly(form, 2, "(the type form)")
-        return self.compile(value, scope)
+        value_type, value = _exactly(form, 2, "(the type form)")
+        node = self.compile(value, scope)
+        if isinstance(value_type, Cons) and value_type.car is _sym("VALUES"):
+            return node
+        return n.Call(impl_symbol("%CHECK-TYPE"), (node, n.Const(value_type)), form)
 
     def form_locally(self, form: Cons, scope) -> n.Node:
         """(locally declaration... body...)"""
         body, declared = parse_body(_proper(form.cdr, form))
-        return self.compile_body(body, self._free_specials(scope, declared))
+        return self.compile_body(body, self._free_specials(scope, declared, binds=False))
 
     def form_eval_when(self, form: Cons, scope) -> n.Node:
         """(eval-when (situation...) body...)"""
@@ -659,7 +659,10 @@ class Compiler:
         if not args:
             raise CompileError("EVAL-WHEN: expected (eval-when (situations...) body...)")
         situations = {s.name for s in iter_list(args[0]) if isinstance(s, Symbol)}
-        if situations & {"EXECUTE", "LOAD-TOPLEVEL", "EVAL", "LOAD"}:
+        executed = {"EXECUTE", "EVAL"}
+        if self.file_compilation:  # as ASDF does: compile-file, then load the fasl
+            executed |= {"LOAD-TOPLEVEL", "LOAD", "COMPILE-TOPLEVEL", "COMPILE"}
+        if situations & executed:
             return self.compile_body(args[1:], scope)
         return n.Const(NIL)
 
@@ -871,6 +874,10 @@ def parse_body(forms: list, allow_docstring: bool = False) -> tuple[list, set[Sy
         index += 1
     return forms[index:], declared
 
+
+_LAMBDA_MODES = {"&OPTIONAL": "optional", "&REST": "rest", "&BODY": "rest", "&KEY": "key",
+                 "&AUX": "aux", "&ALLOW-OTHER-KEYS": "key"}
+_MODE_ORDER = ["required", "optional", "rest", "key", "aux"]
 
 _SPECIAL_FORMS = {
     "QUOTE": "form_quote", "FUNCTION": "form_function", "IF": "form_if",

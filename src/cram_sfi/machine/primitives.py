@@ -140,6 +140,16 @@ def typep(m, args, node) -> None:
     _return(m, T if m.image.typep(m, args[0], args[1]) else NIL)
 
 
+@primitive("SFI-IMPL:%CHECK-TYPE", 2, 2)
+def check_type(m, args, node) -> None:
+    """(the type value): a value not of the type is a TYPE-ERROR, as SBCL checks it."""
+    value, value_type = args
+    if type(value) is not Sym and not m.image.typep(m, value, value_type):
+        raise LispError("TYPE-ERROR", "The value is not of the declared type", DATUM=value,
+                        EXPECTED_TYPE=value_type)
+    _return(m, value)
+
+
 @primitive("SUBTYPEP", 2, 3)
 def subtypep(m, args, node) -> None:
     classes = m.image.condition_classes
@@ -466,3 +476,26 @@ def _setf_primitives() -> dict[str, object]:
 
 # Functions named (setf NAME), by NAME in COMMON-LISP.
 SETF_PRIMITIVES = _setf_primitives()
+
+
+# -- tasks and nondeterminism (CPL) -------------------------------------------------------------
+
+@primitive("SFI-IMPL:%IN-NEW-TASK", 2, 2)
+def in_new_task(m, args, node) -> None:
+    """Call the thunk with no handlers active: a task sees only its own (R14)."""
+    from cram_sfi.machine.nodes import RestoreHandlers
+
+    m.kont = RestoreHandlers(m.handlers, m.kont)
+    m.handlers = None
+    m.apply(args[1], ())
+
+
+@primitive("SFI-IMPL:%CHOOSE", 1, 1)
+def choose(m, args, node) -> None:
+    """Any one element of the list: one successor state per element."""
+    from cram_sfi.machine.nodes import Const
+
+    items = list(iter_list(args[0]))
+    if not items:
+        m.stop_infeasible()
+    m.fork_outcomes([m.snapshot(node=Const(item), mv=None) for item in items])

@@ -54,7 +54,7 @@ class Domain:
 class PathCondition:
     """The constraints a path has assumed, newest first, with the exact integer domains."""
 
-    constraints: tuple[Sym, ...] = ()
+    constraints: tuple | None = None  # linked (constraint, older) chain, newest first
     domains: immutables.Map = field(default_factory=immutables.Map)
     # Variables that appear in some constraint that is not a simple atom.
     complex_variables: frozenset[str] = frozenset()
@@ -67,13 +67,20 @@ class PathCondition:
             domains = domains.set(atom.variable, current.restrict(atom))
         else:
             complex_variables = complex_variables | condition.variables
-        return PathCondition((condition, *self.constraints), domains, complex_variables)
+        return PathCondition((condition, self.constraints), domains, complex_variables)
+
+    def __iter__(self):
+        """The constraints, newest first."""
+        chain = self.constraints
+        while chain is not None:
+            constraint, chain = chain
+            yield constraint
 
     def variables(self) -> frozenset[str]:
         return frozenset(self.domains.keys()) | self.complex_variables
 
     def terms(self) -> list[z3.BoolRef]:
-        return [c.term for c in reversed(self.constraints)]
+        return [c.term for c in reversed(list(self))]
 
 
 @dataclass
@@ -146,7 +153,7 @@ def _is_literal(term: z3.ExprRef) -> bool:
 def _slice(path: PathCondition, variables: frozenset[str]) -> list[Sym]:
     """The constraints connected to `variables` through shared variables."""
     wanted = set(variables)
-    remaining = list(path.constraints)
+    remaining = list(path)
     chosen: list[Sym] = []
     changed = True
     while changed:

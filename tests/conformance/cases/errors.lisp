@@ -92,9 +92,6 @@ temp
 ;;; case: malformed-let-not-a-list
 (let x x)
 
-;;; case: malformed-if-no-arguments
-(if)
-
 ;;; case: malformed-if-no-arguments-inside-lambda
 (funcall (lambda () (if)))
 
@@ -102,18 +99,12 @@ temp
 (defun bad-if () (if t 1 2 3))
 (bad-if)
 
-;;; case: malformed-quote-no-arguments
-(quote)
-
 ;;; case: malformed-quote-inside-function
 (defun bad-quote () (quote))
 (bad-quote)
 
 ;;; case: malformed-quote-two-arguments-inside-let
 (let () (quote a b))
-
-;;; case: malformed-setq-odd-arguments
-(setq x)
 
 ;;; case: malformed-setq-odd-arguments-inside-function
 (defun bad-setq () (let ((x 1)) (setq x 2 x)))

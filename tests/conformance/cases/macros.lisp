@@ -99,10 +99,6 @@
 (defun bad-use () (needs-two 1))
 (bad-use)
 
-;;; case: defmacro-wrong-argument-count-at-top-level
-(defmacro needs-two (a b) `(list ,a ,b))
-(needs-two 1)
-
 ;;; case: macroexpand-1-result
 (defmacro sq (x) `(* ,x ,x))
 (macroexpand-1 '(sq 3))

@@ -574,14 +574,14 @@ def _simplest_between(low: Fraction, high: Fraction) -> Fraction:
 # --- irrational functions -----------------------------------------------------------------------
 
 def _real_function(function: Callable[[float], float], number: object) -> float:
-    """SBCL's pattern: doubles stay double; rationals and singles go through single-float."""
+    """SBCL's pattern: computed on a double; the result is single unless the argument was a
+    double (a rational argument is converted straight to double, as SBCL 2.2.9 does)."""
     require_number(number)
     try:
-        if type(number) is float:
-            return checked_double(function(number))
-        return checked_single(function(float(to_single(number))))
+        result = function(to_double(number))
     except OverflowError:
         raise overflow() from None
+    return checked_double(result) if type(number) is float else checked_single(result)
 
 
 @builtin("EXP")
@@ -624,9 +624,8 @@ def lisp_atan(y: object, x: object = None) -> float:
         return _real_function(math.atan, y)
     require_real(y)
     require_real(x)
-    if float_format(y, x) is float:
-        return math.atan2(to_double(y), to_double(x))
-    return SingleFloat(math.atan2(to_single(y), to_single(x)))
+    result = math.atan2(to_double(y), to_double(x))
+    return result if float_format(y, x) is float else SingleFloat(result)
 
 
 @builtin("SQRT")

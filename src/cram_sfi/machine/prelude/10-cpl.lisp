@@ -1,0 +1,280 @@
+;;;; The CRAM Planning Language, written from CPL.md over the machine's Common Lisp core.
+;;;; Failure handling is handler-bind, retries are tagbody/go, tasks hide their callers'
+;;;; handlers: the semantics of sections 2 and 3 of CPL.md come out by construction.
+
+(defpackage :cram-language
+  (:nicknames :cpl :cpl-impl)
+  (:use :common-lisp)
+  (:shadow #:sleep)
+  (:export #:plan-failure #:simple-plan-failure #:composite-failure #:composite-failures
+           #:fail #:with-failure-handling #:retry #:with-retry-counters #:do-retry
+           #:reset-counter #:get-counter #:def-cram-function #:def-top-level-cram-function
+           #:top-level #:named-top-level #:seq #:par #:pursue #:try-in-order #:try-all
+           #:with-tags #:sleep #:*debug-on-lisp-errors* #:def-plan #:def-top-level-plan))
+
+(in-package :cram-language)
+
+;;; R7: failures
+
+(define-condition plan-failure (serious-condition) ())
+
+(define-condition simple-plan-failure (simple-condition plan-failure) ())
+
+(define-condition composite-failure (plan-failure)
+  ((failures :initarg :failures :initform nil :reader composite-failures)))
+
+(defvar *debug-on-lisp-errors* t
+  "R14: when true, a Lisp error (not a plan failure) leaving a task escapes at once.")
+
+;;; R8: fail
+
+(defun make-failure (arguments)
+  (let ((datum (first arguments)))
+    (cond ((null arguments)
+           (make-condition 'simple-plan-failure :format-control "Plan failure."
+                                                :format-arguments nil))
+          ((stringp datum)
+           (make-condition 'simple-plan-failure :format-control datum
+                                                :format-arguments (rest arguments)))
+          ((typep datum 'condition) datum)
+          ((and (symbolp datum) (subtypep datum 'condition))
+           (apply #'make-condition datum (rest arguments)))
+          (t (error "CPL:FAIL: ~s is neither a condition, a condition type nor a format string"
+                    datum)))))
+
+(defun fail (&rest arguments)
+  "Signal a plan failure; it never returns (a task's outermost handler always exits)."
+  (error (make-failure arguments)))
+
+;;; R13-R16: tasks
+
+(defun sfi-impl::call-as-task (name thunk)
+  "Run THUNK as a child task: the caller's handlers are invisible inside; a plan failure
+that leaves it unwinds the child completely and is then signalled again at the call site."
+  (let ((failure nil))
+    (block task
+      (return-from sfi-impl::call-as-task
+        (sfi-impl::%in-new-task
+         name
+         (lambda ()
+           (handler-bind ((plan-failure (lambda (condition)
+                                          (setq failure condition)
+                                          (return-from task)))
+                          (error (lambda (condition)
+                                   (if *debug-on-lisp-errors*
+                                       (invoke-debugger condition)
+                                       (progn (setq failure condition)
+                                              (return-from task))))))
+             (funcall thunk))))))
+    (error failure)))
+
+(defun sfi-impl::split-body (body)
+  "Docstring and declarations of BODY (as a list of forms) and the rest."
+  (let ((declarations '()))
+    (when (and (stringp (first body)) (rest body))
+      (setq body (rest body)))
+    (loop while (and (consp (first body)) (eq (car (first body)) 'declare))
+          do (push (pop body) declarations))
+    (values (nreverse declarations) body)))
+
+(defmacro def-cram-function (name lambda-list &body body)
+  "R13: a function whose call runs its body as a child task."
+  (multiple-value-bind (declarations forms) (sfi-impl::split-body body)
+    `(defun ,name ,lambda-list
+       ,@declarations
+       (sfi-impl::call-as-task ',name (lambda () ,@forms)))))
+
+(defmacro def-plan (name lambda-list &body body)
+  `(def-cram-function ,name ,lambda-list ,@body))
+
+(defmacro top-level (&body body)
+  "R16: run BODY as the root task."
+  `(sfi-impl::call-as-task nil (lambda () ,@body)))
+
+(defmacro named-top-level ((&key name) &body body)
+  `(sfi-impl::call-as-task ',name (lambda () ,@body)))
+
+(defmacro def-top-level-cram-function (name lambda-list &body body)
+  (multiple-value-bind (declarations forms) (sfi-impl::split-body body)
+    `(defun ,name ,lambda-list
+       ,@declarations
+       (top-level (sfi-impl::call-as-task ',name (lambda () ,@forms))))))
+
+(defmacro def-top-level-plan (name lambda-list &body body)
+  `(def-top-level-cram-function ,name ,lambda-list ,@body))
+
+;;; R9-R11: with-failure-handling
+
+(defun sfi-impl::clause-bindings (clauses handler-variables)
+  "One handler-bind binding per type; an (or a b) clause gives one binding per type (R10)."
+  (loop for clause in clauses
+        for variable in handler-variables
+        for type = (first clause)
+        append (if (and (consp type) (eq (first type) 'or))
+                   (mapcar (lambda (each) (list each variable)) (rest type))
+                   (list (list type variable)))))
+
+(defun sfi-impl::check-clause (clause)
+  (unless (and (consp clause) (consp (rest clause)) (listp (second clause))
+               (<= (length (second clause)) 1))
+    (error "CPL:WITH-FAILURE-HANDLING: malformed clause ~s, expected (type (variable) body...)"
+           clause)))
+
+(defmacro with-failure-handling (clauses &body body)
+  "R9: (block nil), a retry tag, and one handler-bind cluster of the clauses in order."
+  (unless (listp clauses)
+    (error "CPL:WITH-FAILURE-HANDLING: expected a list of clauses, got ~s" clauses))
+  (mapc #'sfi-impl::check-clause clauses)
+  (let ((retry-tag (gensym "RETRY"))
+        (handler-variables (mapcar (lambda (clause) (declare (ignore clause)) (gensym "HANDLER"))
+                                   clauses)))
+    `(block nil
+       (tagbody
+          ,retry-tag
+          (return
+            (let ,(loop for clause in clauses
+                        for variable in handler-variables
+                        collect (let ((parameter (or (first (second clause)) (gensym "FAILURE"))))
+                                  `(,variable
+                                    (flet ((retry () (go ,retry-tag)))
+                                      (declare (ignorable (function retry)))
+                                      (lambda (,parameter)
+                                        (declare (ignorable ,parameter))
+                                        ,@(cddr clause))))))
+              (handler-bind ,(sfi-impl::clause-bindings clauses handler-variables)
+                ,@body)))))))
+
+(defun retry ()
+  (error "CPL:RETRY is only allowed inside a handler clause of CPL:WITH-FAILURE-HANDLING"))
+
+;;; R12: retry counters
+
+(defmacro sfi-impl::%retry-counters ()
+  "Expands (through the lexical environment) to the counters visible here."
+  nil)
+
+(defun sfi-impl::counter-variable (name kind)
+  (intern (format nil "~a-~a::~a" kind (package-name (symbol-package name)) (symbol-name name))
+          "SFI-IMPL"))
+
+(defun sfi-impl::visible-counters (environment)
+  (macroexpand-1 '(sfi-impl::%retry-counters) environment))
+
+(defun sfi-impl::check-counter (name environment form)
+  (unless (member name (sfi-impl::visible-counters environment))
+    (error "~s: there is no retry counter named ~s here (use CPL:WITH-RETRY-COUNTERS)"
+           form name)))
+
+(defmacro with-retry-counters (definitions &body body &environment environment)
+  "R12: one hidden counter per name, with its initial value, for BODY."
+  (let ((names (mapcar (lambda (definition)
+                         (unless (and (consp definition) (symbolp (first definition))
+                                      (consp (rest definition)))
+                           (error "CPL:WITH-RETRY-COUNTERS: malformed counter ~s, expected ~
+                                   (name initial-value)" definition))
+                         (first definition))
+                       definitions)))
+    `(let* ,(loop for (name initial) in definitions
+                  append `((,(sfi-impl::counter-variable name "INITIAL") ,initial)
+                           (,(sfi-impl::counter-variable name "COUNTER")
+                            ,(sfi-impl::counter-variable name "INITIAL"))))
+       (macrolet ((sfi-impl::%retry-counters ()
+                    '(,@names ,@(sfi-impl::visible-counters environment))))
+         ,@body))))
+
+(defmacro do-retry (name &body body &environment environment)
+  "(when (> counter 0) (decf counter) body...)"
+  (sfi-impl::check-counter name environment 'do-retry)
+  (let ((counter (sfi-impl::counter-variable name "COUNTER")))
+    `(when (> ,counter 0)
+       (setq ,counter (- ,counter 1))
+       ,@body)))
+
+(defmacro reset-counter (name &environment environment)
+  (sfi-impl::check-counter name environment 'reset-counter)
+  `(setq ,(sfi-impl::counter-variable name "COUNTER")
+         ,(sfi-impl::counter-variable name "INITIAL")))
+
+(defmacro get-counter (name &environment environment)
+  (sfi-impl::check-counter name environment 'get-counter)
+  (sfi-impl::counter-variable name "COUNTER"))
+
+;;; R17: composing plans
+
+(defmacro seq (&body body)
+  `(progn ,@body))
+
+(defun sfi-impl::run-capturing-failure (thunk)
+  "Run THUNK as a task; (values :value v) or (values :failure condition)."
+  (block run
+    (handler-bind ((plan-failure (lambda (condition)
+                                   (return-from run (values :failure condition)))))
+      (values :value (sfi-impl::call-as-task nil thunk)))))
+
+(defun sfi-impl::run-all (thunks)
+  "The (kind . value) outcome of every child, run to its end in order (see par)."
+  (mapcar (lambda (thunk)
+            (multiple-value-bind (kind value) (sfi-impl::run-capturing-failure thunk)
+              (cons kind value)))
+          thunks))
+
+(defun sfi-impl::par (thunks)
+  "Every child runs; if any fails, par fails with one failure, any of those that occurred:
+the one deliberate abstraction of concurrency (which child fails first is timing)."
+  (let* ((outcomes (sfi-impl::run-all thunks))
+         (failures (loop for (kind . value) in outcomes
+                         when (eq kind :failure) collect value)))
+    (if failures
+        (error (sfi-impl::%choose failures))
+        (cdr (first outcomes)))))
+
+(defmacro par (&body forms)
+  `(sfi-impl::par (list ,@(mapcar (lambda (form) `(lambda () ,form)) forms))))
+
+(defun sfi-impl::pursue (thunks)
+  "Ends when the first child ends; any child may be the first."
+  (when thunks
+    (sfi-impl::call-as-task nil (sfi-impl::%choose thunks))))
+
+(defmacro pursue (&body forms)
+  `(sfi-impl::pursue (list ,@(mapcar (lambda (form) `(lambda () ,form)) forms))))
+
+(defun sfi-impl::try-in-order (thunks)
+  (let ((failures '()))
+    (dolist (thunk thunks)
+      (multiple-value-bind (kind value) (sfi-impl::run-capturing-failure thunk)
+        (if (eq kind :value)
+            (return-from sfi-impl::try-in-order value)
+            (push value failures))))
+    (error 'composite-failure :failures (nreverse failures))))
+
+(defmacro try-in-order (&body forms)
+  `(sfi-impl::try-in-order (list ,@(mapcar (lambda (form) `(lambda () ,form)) forms))))
+
+(defun sfi-impl::try-all (thunks)
+  (let* ((outcomes (sfi-impl::run-all thunks))
+         (success (find :value outcomes :key #'car)))
+    (if success
+        (cdr success)
+        (error 'composite-failure :failures (mapcar #'cdr outcomes)))))
+
+(defmacro try-all (&body forms)
+  `(sfi-impl::try-all (list ,@(mapcar (lambda (form) `(lambda () ,form)) forms))))
+
+(defun sfi-impl::strip-tags (form)
+  "(:tag name body...) -> (progn body...), anywhere in FORM."
+  (cond ((atom form) form)
+        ((and (eq (first form) :tag) (consp (rest form)))
+         `(progn ,@(mapcar #'sfi-impl::strip-tags (cddr form))))
+        ((eq (first form) 'quote) form)
+        (t (let ((result '()) (rest form))
+             (loop while (consp rest)
+                   do (push (sfi-impl::strip-tags (pop rest)) result))
+             (nreconc result rest)))))
+
+(defmacro with-tags (&body body)
+  `(progn ,@(mapcar #'sfi-impl::strip-tags body)))
+
+(defun sleep (seconds)
+  (declare (ignore seconds))
+  nil)
