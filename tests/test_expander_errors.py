@@ -36,8 +36,8 @@ MALFORMED = [
     ("(loop for x in)", "LOOP: expected a form after IN"),
     ("(loop for x from 1 to)", "LOOP: expected a form after TO"),
     ("(loop for x upfrom 1 downto 0)", "LOOP: FOR X cannot count both up and down"),
-    ("(loop for x downto 0)", "LOOP: counting down in FOR needs FROM or DOWNFROM"),
-    ("(loop for x from 1 from 2)", "LOOP: FROM given twice in FOR"),
+    ("(loop for x downto 0)", "LOOP: counting down in FOR X needs FROM or DOWNFROM"),
+    ("(loop for x from 1 from 2)", "LOOP: FROM given twice in FOR X"),
     ("(loop for (a b) from 1)", "LOOP: expected a variable before FROM, not a destructuring "
                                 "pattern"),
     ("(loop foo)", "LOOP: expected a loop keyword, got FOO"),
@@ -50,8 +50,7 @@ MALFORMED = [
     ("(loop when x)", "LOOP: expected a clause after WHEN"),
     ("(loop when x collect y and)", "LOOP: expected a clause after AND"),
     ("(loop when x foo)", "LOOP: expected an accumulation, DO, RETURN or WHEN clause, got FOO"),
-    ("(loop for x in l and y in m)", "LOOP: AND between FOR clauses (parallel stepping) is not "
-                                     "supported"),
+    ("(loop for x in l and)", "LOOP: expected a variable or a destructuring pattern after FOR"),
     ("(loop do (f) for x in l)", "LOOP: FOR after a main clause is not supported: put FOR, AS, "
                                  "WITH and REPEAT clauses before the body clauses"),
     ("(loop for x in l collect x sum x)", "LOOP: SUM cannot accumulate into the same result as a "

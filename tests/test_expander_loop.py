@@ -48,6 +48,16 @@ CASES = [Case(name, code) for name, code in [
     ("across-string", "(loop for c across \"abc\" collect (char-upcase c))"),
     ("across-empty", "(loop for x across #() collect x)"),
     ("across-once", "(let ((n 0)) (loop for x across (progn (incf n) (vector 1 2)) sum x) n)"),
+    ("and-swap", "(loop for x = 1 then y and y = 2 then x repeat 4 collect (list x y))"),
+    ("and-previous-value", "(loop for x in '(1 2 3) and y = 0 then x collect (list x y))"),
+    ("and-arithmetic", "(loop for i from 1 to 3 and j from 10 collect (+ i j))"),
+    ("and-binding-scope", "(let ((x 100)) (loop for x from 1 to 2 and y = x then x "
+                          "collect (list x y)))"),
+    ("and-destructure", "(loop for (a b) in '((1 2) (3 4)) and c from 0 collect (list a b c))"),
+    ("and-three", "(loop for a in '(1 2 3) and b in '(x y z) and c = 0 then (+ a 10) "
+                  "collect (list a b c))"),
+    ("and-then-sequential", "(loop for x in '(1 2 3) and y = 0 then x for z = (list x y) "
+                            "collect z)"),
     ("parallel-drivers-shortest", "(loop for x in '(a b c) for i from 1 collect (list i x))"),
     ("repeat", "(loop repeat 3 collect 'a)"),
     ("repeat-zero", "(loop repeat 0 collect 'a)"),

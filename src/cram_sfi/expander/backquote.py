@@ -19,10 +19,12 @@ from cram_sfi.lisp.data import (
     lisp_list,
 )
 
-from .forms import CL, call, form, quoted
+from .forms import QUOTE, call, form, quoted
 from .syntax import MacroEnvironment, Malformed, arguments, macro
 
 MARKERS = (QUASIQUOTE, UNQUOTE, UNQUOTE_SPLICING)
+LIST, LIST_STAR, CONS, APPEND, VECTOR = map(cl_symbol, ("LIST", "LIST*", "CONS", "APPEND",
+                                                        "VECTOR"))
 
 
 @macro("QUASIQUOTE", QUASIQUOTE)
@@ -112,10 +114,10 @@ def _cons_onto(origin: Cons, item: object, rest: object | None) -> object:
         return quoted(origin, Cons(_constant_value(item), tail))
     if rest is None:
         return call(origin, "LIST", item)
-    if isinstance(rest, Cons) and rest.car in (CL["LIST"], CL["LIST*"]):
+    if isinstance(rest, Cons) and rest.car in (LIST, LIST_STAR):
         return form(origin, rest.car, item, tail=rest.cdr)
-    if isinstance(rest, Cons) and rest.car is CL["CONS"]:
-        return form(origin, CL["LIST*"], item, tail=rest.cdr)
+    if isinstance(rest, Cons) and rest.car is CONS:
+        return form(origin, LIST_STAR, item, tail=rest.cdr)
     return call(origin, "CONS", item, rest)
 
 
@@ -123,22 +125,22 @@ def _append_onto(origin: Cons, spliced: object, rest: object | None) -> object:
     """A form appending the list `spliced` to rest (shared when it is the last segment)."""
     if rest is None:
         return spliced
-    if isinstance(rest, Cons) and rest.car is CL["APPEND"]:
-        return form(origin, CL["APPEND"], spliced, tail=rest.cdr)
+    if isinstance(rest, Cons) and rest.car is APPEND:
+        return form(origin, APPEND, spliced, tail=rest.cdr)
     return call(origin, "APPEND", spliced, rest)
 
 
 def _vector(origin: Cons, items: object) -> object:
     """A form building a simple vector from the list form `items`."""
-    if isinstance(items, Cons) and items.car is CL["LIST"]:
-        return form(origin, CL["VECTOR"], tail=items.cdr)
-    return call(origin, "APPLY", call(origin, "FUNCTION", cl_symbol("VECTOR")), items)
+    if isinstance(items, Cons) and items.car is LIST:
+        return form(origin, VECTOR, tail=items.cdr)
+    return call(origin, "APPLY", call(origin, "FUNCTION", VECTOR), items)
 
 
 def _is_constant_form(value: object) -> bool:
     """Quoted data or a self-evaluating atom (what `quoted` returns)."""
     if isinstance(value, Cons):
-        return value.car is CL["QUOTE"]
+        return value.car is QUOTE
     return quoted(None, value) is value
 
 

@@ -23,20 +23,9 @@ from cram_sfi.lisp.data import (
 
 from .syntax import is_declaration
 
+QUOTE = cl_symbol("QUOTE")
 
-def _symbols(names: str) -> dict[str, Symbol]:
-    return {name: cl_symbol(name) for name in names.split()}
-
-
-CL = _symbols(
-    "QUOTE FUNCTION IF PROGN LET LET* SETQ BLOCK RETURN-FROM TAGBODY GO LAMBDA THE "
-    "MULTIPLE-VALUE-CALL SYMBOL-MACROLET HANDLER-BIND DECLARE IGNORE IGNORABLE LOCALLY "
-    "&OPTIONAL &REST LIST LIST* APPEND CONS CAR CDR NTH NTHCDR VECTOR APPLY FUNCALL VALUES "
-    "EQL TYPEP ENDP NOT NULL ATOM OR AND MEMBER ERROR SET ADJOIN + - 1+ 1- > < >= <= "
-    "LENGTH AREF SLOT-VALUE GETHASH SETF PSETQ PROG1 COND WHEN UNLESS MULTIPLE-VALUE-BIND "
-    "TYPE-ERROR SIMPLE-ERROR SIMPLE-TYPE-ERROR HANDLER-CASE"
-)
-
+# The SFI-IMPL functions expansions call (places.py and loop.py say what each does).
 IMPL = {name: impl_symbol(name) for name in (
     "PUTHASH", "SET-SLOT-VALUE", "WITH-CAR", "WITH-CDR", "WITH-NTH", "WITH-NTHCDR",
     "WITH-GETF", "WITH-ELT", "WITH-AREF", "HASH-TABLE-PAIRS")}
@@ -98,5 +87,5 @@ def is_self_evaluating(value: object) -> bool:
 
 def is_constant(value: object) -> bool:
     """A form whose value cannot change and whose evaluation has no effect."""
-    return is_self_evaluating(value) or (isinstance(value, Cons) and value.car is CL["QUOTE"])
+    return is_self_evaluating(value) or (isinstance(value, Cons) and value.car is QUOTE)
 

@@ -17,9 +17,12 @@ When the first and later iteration steps are the same (IN, ON, ACROSS, REPEAT, `
 THEN), they are emitted once, after `next`. Loop variables are bound once and assigned (SETQ), as
 in SBCL. Accumulation is functional: COLLECT, APPEND and NCONC all rebuild the list with APPEND
 (the machine's conses are immutable), so an INTO variable always holds the list so far.
+FOR ... BEING THE HASH-KEYS/HASH-VALUES iterates `(sfi-impl::hash-table-pairs table)`, which the
+machine implements: a fresh list of the table's entries as (key . value) conses, in its iteration
+order, taken when the loop starts.
 
-Not supported (reported as errors): AND between FOR clauses (parallel stepping), iteration
-clauses after main clauses, and the rarer clauses (BEING THE ELEMENTS/SYMBOLS, LOOP-FINISH).
+Not supported: iteration clauses after main clauses (reported as errors), FOR ... BEING over
+packages' symbols (an error), and the LOOP-FINISH macro (left as a call).
 """
 
 from __future__ import annotations
@@ -92,6 +95,7 @@ class _LoopParser:
         self.final_value: object = None
         self.quantified = False
         self.its: list[list[Symbol]] = []
+        self.where = ""  # the FOR clause being read, for error messages
         self.end_tag = env.gensym("END")
 
     # --- tokens
@@ -241,20 +245,57 @@ class _LoopParser:
             self.groups.append(destructured)
 
     def for_clause(self, keyword: Symbol) -> None:
-        """for var [type] {in | on | = | across | being | from ...} ..."""
-        pattern = self.next_token(f"a variable or a destructuring pattern after {keyword.name}")
-        expect(is_variable(pattern) or isinstance(pattern, Cons), self.whole,
-               f"expected a variable or a destructuring pattern after {keyword.name}")
-        self.skip_type()
-        where = f"{keyword.name} {pattern.name}" if isinstance(pattern, Symbol) else keyword.name
-        what = f"IN, ON, =, ACROSS, BEING or FROM/TO/BELOW/... after {where}"
-        preposition = self.next_token(what)
-        driver = _FOR_DRIVERS.get(preposition.name) if isinstance(preposition, Symbol) else None
-        if driver is None:
-            raise Malformed(self.whole, f"expected {what}")
-        driver(self, keyword, pattern, preposition)
-        expect(not self.peek_is("AND"), self.whole,
-               "AND between FOR clauses (parallel stepping) is not supported")
+        """for var [type] {in | on | = | across | being | from ...} ... {and var ...}*
+
+        Each driver steps stand-ins for its variables. Drivers joined by AND step in parallel:
+        the variables get their stand-ins' values once all have stepped (and are bound after all
+        of them). A lone driver's stand-ins are replaced by its variables.
+        """
+        marks = (len(self.groups), len(self.first), len(self.later))
+        stand_ins: VariableBindings = []
+        joined = False
+        while True:
+            pattern = self.next_token(
+                f"a variable or a destructuring pattern after {keyword.name}")
+            expect(is_variable(pattern) or isinstance(pattern, Cons), self.whole,
+                   f"expected a variable or a destructuring pattern after {keyword.name}")
+            self.skip_type()
+            self.where = (f"{keyword.name} {pattern.name}" if isinstance(pattern, Symbol)
+                          else keyword.name)
+            what = f"IN, ON, =, ACROSS, BEING or FROM/TO/BELOW/... after {self.where}"
+            preposition = self.next_token(what)
+            driver = (_FOR_DRIVERS.get(preposition.name) if isinstance(preposition, Symbol)
+                      else None)
+            if driver is None:
+                raise Malformed(self.whole, f"expected {what}")
+            renaming = {variable: self.gensym(variable.name)
+                        for variable in _pattern_variables(self.whole, pattern)}
+            driver(self, keyword, _substituted(pattern, renaming), preposition)
+            stand_ins += renaming.items()
+            if not self.take("AND"):
+                break
+            joined = True
+        if joined:
+            self.assign_in_parallel(stand_ins)
+        else:
+            self.rename_since(marks, {stand_in: variable for variable, stand_in in stand_ins})
+
+    def assign_in_parallel(self, stand_ins: VariableBindings) -> None:
+        """The variables of AND-joined drivers take their stand-ins' values together."""
+        if not stand_ins:
+            return
+        assign = call(self.whole, "SETQ", *(item for pair in stand_ins for item in pair))
+        self.first.append(assign)
+        self.later.append(assign)
+        self.groups.append(list(stand_ins))
+
+    def rename_since(self, marks: tuple[int, int, int], renaming: dict[Symbol, Symbol]) -> None:
+        """Replace symbols in what was added since `marks` (bindings, first and later steps)."""
+        groups, first, later = marks
+        self.groups[groups:] = [[(_substituted(variable, renaming), _substituted(value, renaming))
+                                 for variable, value in group] for group in self.groups[groups:]]
+        self.first[first:] = [_substituted(step, renaming) for step in self.first[first:]]
+        self.later[later:] = [_substituted(step, renaming) for step in self.later[later:]]
 
     def for_in(self, keyword: Symbol, pattern: object, preposition: Symbol) -> None:
         """for var in list [by step-function]"""
@@ -346,7 +387,7 @@ class _LoopParser:
         word = preposition.name
         while True:
             role = "by" if word == "BY" else "start" if word.endswith("FROM") else "limit"
-            expect(role not in phrases, self.whole, f"{word} given twice in {keyword.name}")
+            expect(role not in phrases, self.whole, f"{word} given twice in {self.where}")
             phrases[role] = (word, self.form_after(word))
             if not self.peek_is(*_ARITHMETIC):
                 break
@@ -354,9 +395,9 @@ class _LoopParser:
         words = {word for word, _form in phrases.values()}
         down = bool(words & {"DOWNFROM", "DOWNTO", "ABOVE"})
         expect(not (down and words & {"UPFROM", "UPTO", "BELOW"}), self.whole,
-               f"{keyword.name} {pattern.name} cannot count both up and down")
+               f"{self.where} cannot count both up and down")
         expect(not down or "start" in phrases, self.whole,
-               f"counting down in {keyword.name} needs FROM or DOWNFROM")
+               f"counting down in {self.where} needs FROM or DOWNFROM")
         self.add_counter(keyword, pattern, phrases, down)
 
     def add_counter(self, keyword: Symbol, var: Symbol, phrases: dict[str, tuple[str, object]],
@@ -556,6 +597,18 @@ def _assign_pattern(parser: _LoopParser, pattern: object, value: object) -> list
     whole_value = parser.gensym("VALUE")
     assignments = [item for pair in _pattern_pairs(whole, pattern, whole_value) for item in pair]
     return [let(whole, "LET", [(whole_value, value)], [call(whole, "SETQ", *assignments)])]
+
+
+def _substituted(value: object, renaming: dict[Symbol, Symbol]) -> object:
+    """`value` with the symbols in `renaming` replaced (unchanged parts are shared)."""
+    if isinstance(value, Symbol):
+        return renaming.get(value, value)
+    if not isinstance(value, Cons):
+        return value
+    car, cdr = _substituted(value.car, renaming), _substituted(value.cdr, renaming)
+    if car is value.car and cdr is value.cdr:
+        return value
+    return Cons(car, cdr, value.pos, value.car_pos)
 
 
 def _bind_groups(origin: Cons, groups: list[VariableBindings], body: object) -> object:
