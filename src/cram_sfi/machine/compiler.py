@@ -132,10 +132,7 @@ def _where(form: object) -> str:
 
 class Compiler:
     def __init__(self, image):
-        try:
-            from cram_sfi.expander.standard_macros import STANDARD_MACROS
-        except ImportError:  # TEMPORARY
-            STANDARD_MACROS = {}
+        from cram_sfi.expander.standard_macros import STANDARD_MACROS
 
         self.image = image
         self.standard_macros = STANDARD_MACROS

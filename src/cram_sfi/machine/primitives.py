@@ -150,6 +150,71 @@ def check_type(m, args, node) -> None:
     _return(m, value)
 
 
+@primitive("TYPE-OF", 1, 1)
+def type_of(m, args, node) -> None:
+    from cram_sfi.machine.values import ConditionObject
+
+    value = args[0]
+    if isinstance(value, ConditionObject):
+        _return(m, value.cls.name)
+    else:
+        _return(m, _type_of_builtin(value))
+
+
+_FIXNUM_MAX = 4611686018427387903
+
+
+def _type_of_builtin(value: object) -> object:
+    """What SBCL's TYPE-OF answers for the built-in kinds of object."""
+    from fractions import Fraction
+
+    from cram_sfi.lisp.data import Char, LispVector, SingleFloat
+
+    if isinstance(value, Symbol):
+        if value is NIL:
+            return cl_symbol("NULL")
+        if value is T:
+            return cl_symbol("BOOLEAN")
+        return cl_symbol("KEYWORD") if value.is_keyword else cl_symbol("SYMBOL")
+    if isinstance(value, bool) or not isinstance(value, int | float | Fraction | str | Cons
+                                                 | Char | LispVector):
+        return _other_type_name(value)
+    if isinstance(value, Cons):
+        return cl_symbol("CONS")
+    if isinstance(value, int):
+        return _integer_type(value)
+    if isinstance(value, Fraction):
+        return cl_symbol("RATIO")
+    if isinstance(value, float):
+        return cl_symbol("SINGLE-FLOAT" if isinstance(value, SingleFloat) else "DOUBLE-FLOAT")
+    if isinstance(value, str):
+        return lisp_list([cl_symbol("SIMPLE-ARRAY"), cl_symbol("CHARACTER"),
+                          lisp_list([len(value)])])
+    if isinstance(value, Char):
+        return cl_symbol("STANDARD-CHAR" if value.code == 10 or 32 <= value.code < 127
+                         else "CHARACTER")
+    return lisp_list([cl_symbol("SIMPLE-VECTOR"), len(value.items)])
+
+
+def _integer_type(value: int) -> object:
+    if value in (0, 1):
+        return cl_symbol("BIT")
+    if 0 <= value <= _FIXNUM_MAX:
+        return lisp_list([cl_symbol("INTEGER"), 0, _FIXNUM_MAX])
+    if -_FIXNUM_MAX - 1 <= value < 0:
+        return cl_symbol("FIXNUM")
+    if value > _FIXNUM_MAX:
+        return lisp_list([cl_symbol("INTEGER"), _FIXNUM_MAX + 1])
+    return cl_symbol("BIGNUM")
+
+
+def _other_type_name(value: object) -> object:
+    if isinstance(value, Closure | NativeFunction):
+        return cl_symbol("COMPILED-FUNCTION")
+    name = type(value).__name__
+    return cl_symbol("HASH-TABLE") if name == "HashTable" else cl_symbol("T")
+
+
 @primitive("SUBTYPEP", 2, 3)
 def subtypep(m, args, node) -> None:
     classes = m.image.condition_classes

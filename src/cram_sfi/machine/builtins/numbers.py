@@ -68,6 +68,15 @@ def division_by_zero(function_name: str) -> LispError:
                                          f"{function_name}")
 
 
+def zero_divisor_error(dividend: object, in_floats: bool, function_name: str) -> LispError:
+    """Dividing by zero; 0/0 in floats is an invalid operation, as SBCL's traps report it."""
+    if in_floats and dividend == 0:
+        return LispError("FLOATING-POINT-INVALID-OPERATION",
+                         f"arithmetic error FLOATING-POINT-INVALID-OPERATION signalled by "
+                         f"{function_name}")
+    return division_by_zero(function_name)
+
+
 def overflow() -> LispError:
     return LispError("FLOATING-POINT-OVERFLOW", "arithmetic error FLOATING-POINT-OVERFLOW "
                                                 "signalled")
@@ -198,10 +207,7 @@ def divide2(a: object, b: object) -> object:
     require_number(a)
     require_number(b)
     if b == 0:
-        if a == 0 and float_format(a, b) is not None:
-            raise LispError("FLOATING-POINT-INVALID-OPERATION",
-                            "arithmetic error FLOATING-POINT-INVALID-OPERATION signalled by /")
-        raise division_by_zero("/")
+        raise zero_divisor_error(a, float_format(a, b) is not None, "/")
     if type(a) is int and type(b) is int:
         return make_ratio(a, b)
     return _combine(a, b, _exact_or_float_divide)
@@ -414,7 +420,7 @@ def _canonical_rational(value: int | Fraction) -> int | Fraction:
 def _float_truncate(number: float, divisor: float, format_: type) -> tuple[int, float]:
     """SBCL: q = (truncate (/ n d)), r = (- n (* (float q) d)), each step in `format_`."""
     if divisor == 0:
-        raise division_by_zero("TRUNCATE")
+        raise zero_divisor_error(number, True, "TRUNCATE")
     quotient = math.trunc(finish(number / divisor, format_))
     product = finish(in_format(quotient, format_) * divisor, format_)
     return quotient, finish(number - product, format_)

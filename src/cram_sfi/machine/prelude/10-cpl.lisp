@@ -154,7 +154,8 @@ that leaves it unwinds the child completely and is then signalled again at the c
   nil)
 
 (defun sfi-impl::counter-variable (name kind)
-  (intern (format nil "~a-~a::~a" kind (package-name (symbol-package name)) (symbol-name name))
+  (intern (concatenate 'string kind "-" (package-name (symbol-package name)) "::"
+                       (symbol-name name))
           "SFI-IMPL"))
 
 (defun sfi-impl::visible-counters (environment)

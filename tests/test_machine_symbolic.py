@@ -1,0 +1,140 @@
+"""Symbolic values in the machine: forks exactly where both branches are feasible."""
+
+from __future__ import annotations
+
+import z3
+
+from cram_sfi.explorer import Limits, evaluate_source
+
+
+def outcomes(source: str, **options) -> list[str]:
+    return [o.printed for o in evaluate_source(source, **options).outcomes]
+
+
+def model_of(result, name_prefix: str) -> int:
+    """The value a solver model gives the first variable named `name_prefix!N` on a path."""
+    solver = z3.Solver()
+    solver.add(*result.state.path.terms())
+    assert solver.check() == z3.sat
+    model = solver.model()
+    for declaration in model.decls():
+        if declaration.name().startswith(name_prefix + "!"):
+            return model[declaration].as_long()
+    raise AssertionError(f"no variable {name_prefix} in the model")
+
+
+def test_a_branch_on_a_fresh_integer_forks_into_both_sides():
+    assert outcomes("(if (= (sfi:sym-int) 1) :one :other)") == [":ONE", ":OTHER"]
+
+
+def test_a_branch_on_concrete_values_does_not_fork():
+    assert outcomes("(if (= 1 1) :one :other)") == [":ONE"]
+
+
+def test_an_infeasible_inner_branch_is_pruned():
+    source = """(let ((x (sfi:sym-int "x")))
+                  (if (= x 1) (if (= x 2) :impossible :one) :other))"""
+    assert outcomes(source) == [":ONE", ":OTHER"]
+
+
+def test_interval_constraints_prune_contradicting_comparisons():
+    source = """(let ((x (sfi:sym-int "x")))
+                  (if (> x 5) (if (< x 3) :impossible :big) :small))"""
+    assert outcomes(source) == [":BIG", ":SMALL"]
+
+
+def test_a_branch_that_the_path_already_decides_does_not_fork():
+    source = """(let ((x (sfi:sym-int "x")))
+                  (if (= x 4) (if (> x 3) :yes :no) :other))"""
+    assert outcomes(source) == [":YES", ":OTHER"]
+
+
+def test_the_path_condition_of_each_outcome_has_a_model_that_reproduces_it():
+    source = """(let ((x (sfi:sym-int "x")))
+                  (if (= (+ x 1) 3) :two :not-two))"""
+    result = evaluate_source(source)
+    by_value = {o.printed: o.result for o in result.outcomes}
+    assert model_of(by_value[":TWO"], "x") == 2
+    assert model_of(by_value[":NOT-TWO"], "x") != 2
+
+
+def test_a_symbolic_boolean_forks():
+    assert outcomes("(if (sfi:sym-bool) 1 2)") == ["1", "2"]
+
+
+def test_an_opaque_symbolic_value_can_be_nil_or_not():
+    assert outcomes("(if (sfi:sym-value) :true :false)") == [":TRUE", ":FALSE"]
+
+
+def test_not_of_a_symbolic_boolean_reverses_the_branches():
+    source = "(let ((b (sfi:sym-bool))) (if (not b) (if b :impossible :false) :true))"
+    assert outcomes(source) == [":FALSE", ":TRUE"]
+
+
+def test_a_number_is_never_nil_so_a_symbolic_integer_as_test_does_not_fork():
+    assert outcomes("(if (sfi:sym-int) :true :false)") == [":TRUE"]
+
+
+def test_assume_keeps_only_the_executions_where_it_holds():
+    source = """(let ((x (sfi:sym-int "x")))
+                  (sfi:assume (> x 10))
+                  (if (< x 5) :impossible :big))"""
+    assert outcomes(source) == [":BIG"]
+
+
+def test_the_worst_case_grasp_of_the_papers_figure_4_has_three_outcomes():
+    source = """
+      (define-condition gripper-goal-not-reached (error) ())
+      (define-condition gripper-closed-completely (error) ())
+      (defun grasp ()
+        (let ((c (sfi:sym-int "c")))
+          (if (= c 1) (error 'gripper-goal-not-reached)
+              (if (= c 2) (error 'gripper-closed-completely) :grasped))))
+      (grasp)"""
+    assert outcomes(source) == ["COMMON-LISP-USER:GRIPPER-GOAL-NOT-REACHED",
+                                "COMMON-LISP-USER:GRIPPER-CLOSED-COMPLETELY", ":GRASPED"]
+
+
+def test_chains_of_equalities_on_one_variable_need_no_z3_call():
+    source = """(let ((c (sfi:sym-int "c")))
+                  (if (= c 1) 1 (if (= c 2) 2 (if (= c 3) 3 4))))"""
+    result = evaluate_source(source)
+    assert [o.printed for o in result.outcomes] == ["1", "2", "3", "4"]
+    assert result.exploration.solver_z3_calls == 0
+
+
+def test_symbolic_arithmetic_is_decided_by_z3():
+    source = """(let ((x (sfi:sym-int "x")) (y (sfi:sym-int "y")))
+                  (if (> (+ x y) 10) (if (and (< x 3) (< y 3)) :impossible :sum) :small))"""
+    assert outcomes(source) == [":SUM", ":SMALL"]
+
+
+def test_a_call_of_an_unknown_function_gives_any_value_and_is_listed():
+    result = evaluate_source("(if (robot-is-happy) :happy :sad)")
+    assert [o.printed for o in result.outcomes] == [":HAPPY", ":SAD"]
+    assert result.unknown_functions == ["COMMON-LISP-USER:ROBOT-IS-HAPPY"]
+    assert not result.complete
+
+
+def test_assume_unknown_accepts_unknown_functions_as_complete():
+    result = evaluate_source("(robot-is-happy)", assume_unknown=True)
+    assert result.complete
+
+
+def test_a_symbolic_value_reaching_a_concrete_only_builtin_makes_the_path_incomplete():
+    result = evaluate_source('(string-upcase (sfi:sym-value "s"))')
+    assert [o.kind for o in result.outcomes] == ["incomplete"]
+    assert "STRING-UPCASE" in result.incomplete_reasons[0]
+
+
+def test_the_step_limit_makes_an_endless_loop_incomplete():
+    result = evaluate_source("(loop)", limits=Limits(max_steps=10_000))
+    assert not result.complete
+    assert "step limit" in result.incomplete_reasons[0]
+
+
+def test_breadth_first_search_finds_the_same_outcomes():
+    source = "(list (if (sfi:sym-bool) 1 2) (if (sfi:sym-bool) 3 4))"
+    depth_first = set(outcomes(source))
+    breadth_first = set(outcomes(source, limits=Limits(search="bfs")))
+    assert depth_first == breadth_first == {"(1 3)", "(1 4)", "(2 3)", "(2 4)"}
