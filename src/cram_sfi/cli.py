@@ -63,7 +63,63 @@ def run_inventory(options: argparse.Namespace) -> int:
     return EXIT_INPUT_ERROR if result.has_errors else EXIT_OK
 
 
-COMMANDS: list[Callable[[argparse._SubParsersAction], None]] = [add_inventory_command]
+# cram-sfi eval [PATH...] --expr FORM [--format text|json]
+def add_eval_command(subcommands: argparse._SubParsersAction) -> None:
+    parser = subcommands.add_parser(
+        "eval", help="print every possible outcome of evaluating a form",
+        description="Load the plan files, then evaluate FORM under the worst case and print "
+                    "each possible outcome once: 'value: ...', 'condition: PACKAGE:TYPE' or "
+                    "'incomplete: reason'.")
+    parser.add_argument("paths", nargs="*", metavar="PATH",
+                        help="files, directories or .asd files to load first")
+    parser.add_argument("--feature", action="append", metavar="NAME",
+                        help="a feature for #+/#- (repeatable; replaces the default set)")
+    parser.add_argument("--expr", required=True, metavar="FORM",
+                        help="the Lisp form(s) to evaluate, read in COMMON-LISP-USER")
+    parser.add_argument("--format", choices=("text", "json"), default="text")
+    add_exploration_arguments(parser)
+    parser.set_defaults(run=run_eval)
+
+
+def add_exploration_arguments(parser: argparse.ArgumentParser) -> None:
+    parser.add_argument("--search", choices=("dfs", "bfs"), default="dfs",
+                        help="the order states are explored in (default: depth first)")
+    parser.add_argument("--max-steps", type=positive_int, default=50_000_000, metavar="N",
+                        help="machine steps over all paths before giving up (incomplete)")
+    parser.add_argument("--assume-unknown", action="store_true",
+                        help="accept calls of functions nobody defines (they return any "
+                             "value) without marking the result incomplete")
+
+
+def positive_int(text: str) -> int:
+    value = int(text)
+    if value <= 0:
+        raise argparse.ArgumentTypeError(f"expected a positive number, got {text}")
+    return value
+
+
+def run_eval(options: argparse.Namespace) -> int:
+    from cram_sfi.explorer import Limits, LoadError, Session, evaluate_in_session
+    from cram_sfi.reader import ReaderError
+    from cram_sfi.report.eval_report import render_eval_json, render_eval_text
+
+    session = Session(Limits(max_steps=options.max_steps, search=options.search))
+    try:
+        session.load_paths(options.paths, features_of(options))
+        print_diagnostics(session.warnings)
+        result = evaluate_in_session(session, options.expr, options.assume_unknown)
+    except LoadError as error:
+        print_diagnostics([error.diagnostic()])
+        return EXIT_INPUT_ERROR
+    except ReaderError as error:
+        print_diagnostics(error.diagnostics)
+        return EXIT_INPUT_ERROR
+    print(render_eval_json(result) if options.format == "json" else render_eval_text(result))
+    return EXIT_OK
+
+
+COMMANDS: list[Callable[[argparse._SubParsersAction], None]] = [add_inventory_command,
+                                                                  add_eval_command]
 
 
 def build_parser() -> argparse.ArgumentParser:

@@ -116,6 +116,18 @@ PRELUDE_DIRECTORY = Path(__file__).resolve().parent.parent / "machine" / "prelud
 class LoadError(Exception):
     """Loading the sources failed (a condition escaped a top-level form, or it forked)."""
 
+    def __init__(self, message: str, form: object = None):
+        super().__init__(message)
+        self.message = message
+        self.form = form
+
+    def diagnostic(self):
+        from cram_sfi.diagnostics import Diagnostic
+
+        span = self.form.pos if isinstance(self.form, Cons) else None
+        return Diagnostic("error", "load-error", self.message, span,
+                          span.file if span else None)
+
 
 class Session:
     """An image with the prelude and sources loaded, and the state after loading them."""
@@ -132,13 +144,32 @@ class Session:
     def load_text(self, text: str, filename: str) -> None:
         self.load_forms(read_toplevel(text, filename, self.registry))
 
+    def load_paths(self, paths: list[str], features: frozenset[str] | None = None) -> None:
+        """Load plan sources as ASDF would build them; bad input raises InputError."""
+        from cram_sfi.diagnostics import InputError
+        from cram_sfi.loader import load_paths
+        from cram_sfi.reader import DEFAULT_FEATURES
+
+        loaded = load_paths(paths, features or DEFAULT_FEATURES, self.registry)
+        self.warnings = [d for d in loaded.diagnostics if d.severity != "error"]
+        if loaded.has_errors:
+            raise InputError(loaded.diagnostics)
+        self.image.compiler_options(file_compilation=True)
+        try:
+            for source in loaded.files:
+                self.load_forms([(top.form, top.package) for top in source.forms])
+        finally:
+            self.image.compiler_options(file_compilation=False)
+
     def load_forms(self, forms: list[tuple[object, object]]) -> None:
-        exploration = self.run(TopLevelForms(tuple(forms)))
-        results = exploration.results
-        if len(results) != 1 or results[0].kind != "value":
-            raise LoadError(describe_failure(exploration))
-        self.state = results[0].state.with_changes(node=None, kont=self.state.kont,
-                                                   env=(), mv=None)
+        """Run top-level forms one by one, on one concrete path each."""
+        for form, package in forms:
+            exploration = self.run(TopLevelForms(((form, package),)))
+            results = exploration.results
+            if len(results) != 1 or results[0].kind != "value":
+                raise LoadError(describe_failure(exploration), form)
+            self.state = results[0].state.with_changes(node=None, kont=self.state.kont,
+                                                       env=(), mv=None)
 
     def run(self, node) -> Exploration:
         initial = self.state.with_changes(node=node, env=())
@@ -224,6 +255,13 @@ def evaluate_source(source: str, filename: str = "<eval>", limits: Limits = Limi
     forms = read_toplevel(source, filename, session.registry)
     exploration = session.run(TopLevelForms(tuple(forms)))
     return evaluation_result(session, exploration, assume_unknown)
+
+
+def evaluate_in_session(session: Session, expression: str,
+                        assume_unknown: bool = False) -> EvalResult:
+    """Every possible outcome of the forms in `expression`, after what the session loaded."""
+    forms = read_toplevel(expression, "<expr>", session.registry)
+    return evaluation_result(session, session.run(TopLevelForms(tuple(forms))), assume_unknown)
 
 
 def evaluation_result(session: Session, exploration: Exploration,

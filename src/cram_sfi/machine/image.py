@@ -102,12 +102,18 @@ class Image:
 
     # -- compiling ------------------------------------------------------------------------------
 
-    def compile_toplevel(self, form: object, package, m):
+    def compiler_options(self, *, file_compilation: bool) -> None:
+        self.get_compiler().file_compilation = file_compilation
+
+    def get_compiler(self):
         from cram_sfi.machine.compiler import Compiler
 
         if self.compiler is None:
             self.compiler = Compiler(self)
-        return self.compiler.compile_toplevel(form, package, m)
+        return self.compiler
+
+    def compile_toplevel(self, form: object, package, m):
+        return self.get_compiler().compile_toplevel(form, package, m)
 
     # -- conditions -----------------------------------------------------------------------------
 

@@ -315,10 +315,9 @@ def macroexpand(m, args, node) -> None:
 
 
 def _expand_once(m, args) -> tuple[object, bool]:
-    from cram_sfi.machine.compiler import Compiler, Scope
+    from cram_sfi.machine.compiler import Scope
 
-    compiler = m.image.compiler or Compiler(m.image)
-    m.image.compiler = compiler
+    compiler = m.image.get_compiler()
     compiler.machine = m
     scope = args[1] if len(args) > 1 and isinstance(args[1], Scope) else None
     return compiler.macroexpand_1(args[0], scope)

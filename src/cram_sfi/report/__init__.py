@@ -1,0 +1,1 @@
+"""Reports: the canonical results of an analysis and their text and JSON views."""
