@@ -110,7 +110,8 @@ class Explorer:
 # ---------------------------------------------------------------------------------------------
 # Sessions: an image with the prelude and the user's sources loaded
 
-PRELUDE_DIRECTORY = Path(__file__).resolve().parent.parent / "machine" / "prelude"
+PRELUDE_DIRECTORIES = (Path(__file__).resolve().parent.parent / "machine" / "prelude",
+                       Path(__file__).resolve().parent.parent / "model" / "prelude")
 
 
 class LoadError(Exception):
@@ -138,8 +139,23 @@ class Session:
         self.solver = Solver()
         self.limits = limits
         self.state = empty_state()
-        for path in sorted(PRELUDE_DIRECTORY.glob("*.lisp")):
-            self.load_text(path.read_text(), str(path))
+        self.warnings: list = []
+        for directory in PRELUDE_DIRECTORIES:
+            for path in sorted(directory.glob("*.lisp")):
+                self.load_text(path.read_text(), str(path))
+        from cram_sfi.model import load_model
+        from cram_sfi.model.runtime import install_model, install_runtime
+
+        install_runtime(self.image)
+        install_model(self.image, load_model(self.image))
+
+    def use_model(self, path: str | None) -> None:
+        """The default model extended by the user's model file (after loading the sources,
+        whose failure types it may name)."""
+        from cram_sfi.model import load_model
+        from cram_sfi.model.runtime import install_model
+
+        install_model(self.image, load_model(self.image, path))
 
     def load_text(self, text: str, filename: str) -> None:
         self.load_forms(read_toplevel(text, filename, self.registry))

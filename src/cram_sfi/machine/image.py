@@ -49,7 +49,8 @@ class Image:
             self.functions[("SETF", cl_symbol(name))] = NativeFunction(cl_symbol(name), primitive)
         self.specials.update({cl_symbol("*PACKAGE*"), cl_symbol("*PRINT-PRETTY*")})
         define_standard_conditions(self)
-        self.compiler = None  # set by the compiler module on first use
+        self.compiler = None  # made on first use (get_compiler)
+        self.model = None     # the worst-case model (cram_sfi.model), once installed
 
     # -- names ----------------------------------------------------------------------------------
 
@@ -96,6 +97,11 @@ class Image:
         if isinstance(function, Closure) and function.info.name is None:
             function.info.name = name
         self.functions[name] = function
+
+    def ground_action(self, m, designator) -> tuple | None:
+        """(function, arguments) of the first action grounding of `designator`, or None.
+        Grounding rules (def-fact-group) are not executed yet."""
+        return None
 
     def constant_value(self, symbol: Symbol) -> object:
         return self.constants.get(symbol)

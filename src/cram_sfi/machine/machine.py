@@ -316,6 +316,10 @@ class Machine:
         self.kont = ContinueWith(then, self.kont)
         self.apply(function, args)
 
+    def record(self, event) -> None:
+        """Add an event to this path's trace (the witness)."""
+        self.trace = (event, self.trace)
+
     def deliver(self, value: object, mv: tuple | None = None) -> None:
         self.value = value
         self.mv = mv

@@ -14,6 +14,15 @@ from cram_sfi.solver import PathCondition
 
 
 @dataclass(frozen=True, slots=True)
+class TraceEvent:
+    """One step of a witness: an injected outcome, a handler decision, a failure."""
+
+    kind: str            # "inject" "plan" "failure" "handler" ...
+    text: str
+    span: object = None  # data.Span of the source form, when known
+
+
+@dataclass(frozen=True, slots=True)
 class State:
     node: object            # the node to evaluate next, or None: deliver `value` to `kont`
     value: object

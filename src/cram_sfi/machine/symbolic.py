@@ -12,7 +12,7 @@ from functools import reduce
 
 import z3
 
-from cram_sfi.lisp.data import NIL, T, Symbol
+from cram_sfi.lisp.data import NIL, T
 from cram_sfi.machine.builtins.registry import Builtin, LispError
 from cram_sfi.machine.values import IncompletePath
 from cram_sfi.solver.terms import TRUTHY, Atom, Sym
@@ -134,6 +134,8 @@ def _not(value: Sym) -> object:
 
 
 def _eq(left: object, right: object) -> object:
+    if left is right:
+        return T
     if type(left) is not Sym:
         left, right = right, left
     if right is NIL:
@@ -188,4 +190,3 @@ SYMBOLIC = {
     "REALP": lambda x: T if type(x) is Sym and x.sort in ("int", "real") else NIL,
 }
 
-_UNUSED_SYMBOL = Symbol

@@ -1,0 +1,115 @@
+"""Designators (R18, R19): descriptions of actions, motions, locations and objects.
+
+A `Designator` is immutable: its kind, its property list and its identity (a heap key). What
+changes over a run (the successor chain of `equate`/`next-solution`, whether it was referenced,
+the value it resolved to) lives in the heap under its identity, so forked states each see their
+own.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, replace
+
+from cram_sfi.lisp.data import NIL, Cons, Symbol, iter_list, keyword, lisp_list
+from cram_sfi.machine.builtins.registry import LispError
+
+
+@dataclass(frozen=True, slots=True)
+class Designator:
+    kind: Symbol            # :action :motion :location :object :human
+    properties: object      # Lisp list of (key value...) lists
+    quantifier: Symbol      # :a or :all
+    identity: int           # heap key of its Links
+
+    def property(self, key: Symbol) -> object:
+        for entry in iter_list(self.properties):
+            if isinstance(entry, Cons) and entry.car is key:
+                rest = entry.cdr
+                return rest.car if isinstance(rest, Cons) else NIL
+        return NIL
+
+    def type_name(self) -> str | None:
+        value = self.property(keyword("TYPE"))
+        return value.name if isinstance(value, Symbol) and value is not NIL else None
+
+    def lisp_print(self, escape: bool) -> str:
+        from cram_sfi.lisp.printer import prin1_to_string
+
+        return f"#<{self.kind.name}-DESIGNATOR {prin1_to_string(self.properties)}>"
+
+
+@dataclass(frozen=True, slots=True)
+class Links:
+    """The changing part of a designator, kept in the heap."""
+
+    successor: Designator | None = None
+    predecessor: Designator | None = None
+    effective: bool = False
+    data: object = None     # what `reference` resolved it to (None: not yet)
+
+
+def make_designator(m, kind: Symbol, properties: object, quantifier: Symbol) -> Designator:
+    if not isinstance(kind, Symbol) or not kind.is_keyword:
+        raise LispError("TYPE-ERROR", "MAKE-DESIGNATOR: the kind must be a keyword", DATUM=kind)
+    _check_properties(properties)
+    identity = m.allocate(Links())
+    return Designator(kind, properties, quantifier, identity)
+
+
+def _check_properties(properties: object) -> None:
+    for entry in iter_list(properties):
+        if not isinstance(entry, Cons):
+            raise LispError("SIMPLE-ERROR", "a designator property must be a (key value) list",
+                            DATUM=entry)
+
+
+def links(m, designator: Designator) -> Links:
+    return m.heap[designator.identity]
+
+
+def set_links(m, designator: Designator, **changes: object) -> None:
+    m.heap = m.heap.set(designator.identity, replace(links(m, designator), **changes))
+
+
+def equate(m, parent: Designator, child: Designator) -> None:
+    """Make `child` the newest designator of `parent`'s chain."""
+    newest = current(m, parent)
+    if newest is child:
+        return
+    set_links(m, newest, successor=child)
+    set_links(m, child, predecessor=newest)
+
+
+def current(m, designator: Designator) -> Designator:
+    """The newest designator in the chain `designator` belongs to."""
+    while True:
+        successor = links(m, designator).successor
+        if successor is None:
+            return designator
+        designator = successor
+
+
+def newest_effective(m, designator: Designator) -> object:
+    """The newest designator of the chain that was referenced, or NIL."""
+    candidate: Designator | None = current(m, designator)
+    while candidate is not None:
+        if links(m, candidate).effective:
+            return candidate
+        candidate = links(m, candidate).predecessor
+    return NIL
+
+
+def copy_designator(m, designator: Designator, new_description: object) -> Designator:
+    properties = designator.properties
+    if new_description is not NIL:
+        overridden = {entry.car for entry in iter_list(new_description) if isinstance(entry, Cons)}
+        kept = [entry for entry in iter_list(properties)
+                if not (isinstance(entry, Cons) and entry.car in overridden)]
+        properties = lisp_list([*iter_list(new_description), *kept])
+    return make_designator(m, designator.kind, properties, designator.quantifier)
+
+
+def designator_argument(value: object, function: str) -> Designator:
+    if not isinstance(value, Designator):
+        raise LispError("TYPE-ERROR", f"{function}: not a designator", DATUM=value)
+    return value
