@@ -90,15 +90,16 @@ def generate(lines: int) -> str:
     return "".join(chunks)
 
 
-def measure(text: str, repeat: int) -> float:
-    """The best time of `repeat` reads of `text`, in seconds."""
-    best = float("inf")
+def measure(text: str, repeat: int) -> tuple[float, float]:
+    """The best wall-clock and the best CPU time of `repeat` reads of `text`, in seconds."""
+    best_wall = best_cpu = float("inf")
     for _ in range(repeat):
         registry = PackageRegistry()
-        started = time.perf_counter()
+        wall, cpu = time.perf_counter(), time.process_time()
         read_all(text, "bench.lisp", registry)
-        best = min(best, time.perf_counter() - started)
-    return best
+        best_wall = min(best_wall, time.perf_counter() - wall)
+        best_cpu = min(best_cpu, time.process_time() - cpu)
+    return best_wall, best_cpu
 
 
 def main() -> None:
@@ -108,9 +109,9 @@ def main() -> None:
     options = parser.parse_args()
     text = generate(options.lines)
     lines = text.count("\n")
-    seconds = measure(text, options.repeat)
-    print(f"read {lines} lines ({len(text)} characters) in {seconds:.3f} s: "
-          f"{lines / seconds:,.0f} lines/s")
+    wall, cpu = measure(text, options.repeat)
+    print(f"read {lines} lines ({len(text)} characters) in {wall:.3f} s: "
+          f"{lines / wall:,.0f} lines/s ({lines / cpu:,.0f} lines per CPU second)")
 
 
 if __name__ == "__main__":

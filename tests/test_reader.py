@@ -377,6 +377,10 @@ def test_top_level_form_is_dropped():
     assert [form.cdr.car.name for form in forms] == ["B"]
 
 
+def test_feature_expression_is_read_in_keyword_even_after_the_same_token():
+    assert names(read_one("(or #+(or sbcl) x)")) == ["OR", "X"]
+
+
 def test_features_can_be_replaced():
     features = frozenset({"MY-ROBOT"})
     assert names(read_one("(#+my-robot x #+sbcl y)", features=features)) == ["X"]

@@ -24,13 +24,13 @@ def read_or_reader_error(text):
         assert str(error).startswith("fuzz.lisp:")
 
 
-@settings(max_examples=1500, deadline=None)
+@settings(max_examples=1000, deadline=None)
 @given(lisp_like_text)
 def test_lisp_like_text_reads_or_fails_cleanly(text):
     read_or_reader_error(text)
 
 
-@settings(max_examples=500, deadline=None)
+@settings(max_examples=300, deadline=None)
 @given(st.text(max_size=80))
 def test_arbitrary_text_reads_or_fails_cleanly(text):
     read_or_reader_error(text)

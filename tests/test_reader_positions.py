@@ -115,3 +115,9 @@ def test_span_prints_as_file_line_column():
 def test_columns_count_characters_not_bytes():
     form = read_one('("ü" x)')
     assert form.cdr.car_pos == Span("plan.lisp", 1, 5, 1, 6)
+
+
+def test_spans_equal_and_hash_like_spans_built_directly():
+    span = read_one("(a b)").pos
+    direct = Span("plan.lisp", 1, 0, 1, 5)
+    assert span == direct and hash(span) == hash(direct)

@@ -71,6 +71,24 @@ CHARACTER_NAMES = {
     "backspace": 8, "rubout": 127, "nul": 0, "escape": 27,
 }
 
+_new_object = object.__new__
+_SET_FILE, _SET_LINE, _SET_COLUMN, _SET_END_LINE, _SET_END_COLUMN = (
+    Span.file.__set__, Span.line.__set__, Span.column.__set__, Span.end_line.__set__,
+    Span.end_column.__set__)
+
+
+def _make_span(file: str, line: int, column: int, end_line: int, end_column: int) -> Span:
+    """`Span(file, line, column, end_line, end_column)`, without the frozen dataclass's slow
+    `__init__` (the reader makes one per form and sub-form; this is a tenth of its time)."""
+    span = _new_object(Span)
+    _SET_FILE(span, file)
+    _SET_LINE(span, line)
+    _SET_COLUMN(span, column)
+    _SET_END_LINE(span, end_line)
+    _SET_END_COLUMN(span, end_column)
+    return span
+
+
 _QUOTE = cl_symbol("QUOTE")
 _FUNCTION = cl_symbol("FUNCTION")
 
@@ -140,8 +158,9 @@ class Reader:
         line_start = starts[line - 1]
         if line < len(starts) and end >= starts[line]:
             end_line = bisect_right(starts, end, line)
-            return Span(self.file, line, start - line_start, end_line, end - starts[end_line - 1])
-        return Span(self.file, line, start - line_start, line, end - line_start)
+            return _make_span(self.file, line, start - line_start, end_line,
+                              end - starts[end_line - 1])
+        return _make_span(self.file, line, start - line_start, line, end - line_start)
 
     def _error(self, message: str, start: int, end: int) -> ReaderError:
         return ReaderError(message, self._span(start, end))
