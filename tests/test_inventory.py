@@ -4,10 +4,8 @@ import json
 
 import pytest
 
-from cram_sfi.lisp.data import PackageRegistry
 from cram_sfi.loader import load_paths
-from cram_sfi.loader.inventory import inventory_report, render_form, render_json, render_text
-from cram_sfi.reader import read_all
+from cram_sfi.loader.inventory import inventory_report, render_json, render_text
 
 PLANS = """(defpackage :plans (:nicknames :p) (:use :cl))
 (in-package :plans)
@@ -111,26 +109,3 @@ def test_file_without_definitions_is_listed(tmp_path):
     (tmp_path / "empty.lisp").write_text(";; nothing yet\n")
     text = render_text(inventory_report(load_paths([str(tmp_path)])))
     assert "(no top-level forms)" in text
-
-
-def form_text(text, package_name=None):
-    registry = PackageRegistry()
-    if package_name:
-        read_all(f"(in-package :{package_name})", "a.lisp", registry)
-    [form] = read_all(text, "a.lisp", registry, registry.find(package_name or "CL-USER"))
-    return render_form(form, registry.find(package_name or "CL-USER"))
-
-
-@pytest.mark.parametrize(("text", "expected"), [
-    ("(a 'b #'c `(d ,e ,@f))", "(A 'B #'C `(D ,E ,@F))"),
-    ("(|Mixed| |a b| \\1 |1.5|)", "(|Mixed| |a b| |1| |1.5|)"),
-    ('("say \\"x\\"" #\\Space #\\a #(1 2))', '("say \\"x\\"" #\\Space #\\a #(1 2))'),
-    ("(1/2 1.5 1.5d0 1e10 (a . b))", "(1/2 1.5 1.5d0 1.0e10 (A . B))"),
-    ("(:kw #:un cl:car)", "(:KW #:UN CAR)"),
-])
-def test_forms_render_as_lisp_prints_them(text, expected):
-    assert form_text(text) == expected
-
-
-def test_symbols_of_other_packages_are_qualified():
-    assert form_text("(cpl:fail cpl::helper)") == "(CPL:FAIL CPL::HELPER)"

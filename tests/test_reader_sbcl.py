@@ -1,4 +1,5 @@
-"""Differential test: our reader and SBCL's read the same snippets as the same data."""
+"""Differential test: our reader and SBCL's read the same snippets as the same data (each
+side prints what it read with its own printer)."""
 
 import shutil
 import subprocess
@@ -6,7 +7,7 @@ import subprocess
 import pytest
 
 from cram_sfi.lisp.data import PackageRegistry
-from cram_sfi.loader.inventory import render_form
+from cram_sfi.lisp.printer import prin1_to_string
 from cram_sfi.reader import read_all
 
 SNIPPETS = [
@@ -18,7 +19,7 @@ SNIPPETS = [
     "1.0e-4", "-0.0", "1d20", "2.5d-7", ".5", "-.5", "1e3", "1.e2", "1.0d0", "-1.5d-3", "2D1",
     "#x1F", "#b101", "#o17", "#x1/2", "#X-ff",
     # strings, characters, vectors
-    '"a\\"b\\\\c"', '"a\\nb"', r"#\a", r"#\(", r"#\Newline", r"#\Tab", r"#\Page",
+    '"a\\"b\\\\c"', '"a\\nb"', r"#\a", r"#\(", r"#\Space", r"#\Newline", r"#\Tab", r"#\Page",
     "#(1 a \"s\")", "#()",
     # quote, function, backquote, lists
     "'x", "#'car", "`(a ,b ,@c)", "(a . b)", "(a b . c)", "(a . (b c))", "()", "nil",
@@ -46,7 +47,7 @@ def lisp_string(text):
 def our_print(snippet):
     registry = PackageRegistry()
     [form] = read_all(snippet, "snippet.lisp", registry, features=frozenset({"SBCL"}))
-    return render_form(form, registry.cl_user)
+    return prin1_to_string(form, registry.cl_user)
 
 
 @pytest.mark.skipif(shutil.which("sbcl") is None, reason="needs sbcl")

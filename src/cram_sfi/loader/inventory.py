@@ -3,29 +3,11 @@
 from __future__ import annotations
 
 import json
-import math
-import re
-from decimal import Decimal
-from fractions import Fraction
 
 from cram_sfi.diagnostics import Diagnostic
-from cram_sfi.lisp.data import (
-    COMMON_LISP,
-    KEYWORD,
-    QUASIQUOTE,
-    SFI_IMPL,
-    UNQUOTE,
-    UNQUOTE_SPLICING,
-    Char,
-    Cons,
-    LispVector,
-    Package,
-    SingleFloat,
-    Symbol,
-    cl_symbol,
-)
+from cram_sfi.lisp.data import COMMON_LISP, KEYWORD, SFI_IMPL, Package
+from cram_sfi.lisp.printer import prin1_to_string
 from cram_sfi.loader.model import Definition, LoadResult
-from cram_sfi.reader.reader import CHARACTER_NAMES
 
 # Kinds in the order the summary counts them: (singular, plural).
 _KINDS = {
@@ -79,7 +61,7 @@ def _entry(definition: Definition) -> dict:
     entry: dict = {"kind": definition.kind, "name": _name(definition),
                    "line": definition.span.line, "column": definition.span.column}
     if "lambda_list" in details:
-        entry["lambda_list"] = render_form(details["lambda_list"], package)
+        entry["lambda_list"] = prin1_to_string(details["lambda_list"], package)
     if details.get("docstring"):
         entry["docstring"] = details["docstring"]
     if definition.kind == "plan":
@@ -90,12 +72,12 @@ def _entry(definition: Definition) -> dict:
         entry["nicknames"] = details["nicknames"]
         entry["use"] = details["use"]
     if definition.kind == "fact-group":
-        entry["predicates"] = [render_form(predicate, package)
+        entry["predicates"] = [prin1_to_string(predicate, package)
                                for predicate in details["predicates"]]
-        entry["rules"] = [{"head": render_form(head, package), "line": span.line}
+        entry["rules"] = [{"head": prin1_to_string(head, package), "line": span.line}
                           for head, span in details["rules"]]
     if definition.kind == "other":
-        entry["form"] = _shortened(render_form(details["form"], package))
+        entry["form"] = _shortened(prin1_to_string(details["form"], package))
     return entry
 
 
@@ -173,96 +155,3 @@ def _summary_line(summary: dict) -> str:
 
 def _counted(count: int, singular: str, plural: str) -> str:
     return f"{count} {singular if count == 1 else plural}"
-
-
-# -- Lisp forms as text, as `prin1` would write them in `package` ------------------------------
-
-_PREFIXES = {cl_symbol("QUOTE"): "'", cl_symbol("FUNCTION"): "#'", QUASIQUOTE: "`", UNQUOTE: ",",
-             UNQUOTE_SPLICING: ",@"}
-_CHARACTER_NAMES = {code: name.capitalize() for name, code in reversed(CHARACTER_NAMES.items())}
-_NEEDS_BARS = set(" \t\n\r\f()'\";`,|\\:#")
-# Tokens that could be numbers in some syntax (CLHS 2.3.1.1) are written between bars.
-_POTENTIAL_NUMBER = re.compile(r"[+-]?\.?[0-9][0-9A-Z+\-./^_]*")
-
-
-def render_form(form: object, package: Package) -> str:
-    if isinstance(form, Symbol):
-        return _symbol_text(form, package)
-    if isinstance(form, Cons):
-        return _list_text(form, package)
-    if isinstance(form, str):
-        return '"' + form.replace("\\", "\\\\").replace('"', '\\"') + '"'
-    if isinstance(form, Char):
-        return "#\\" + _CHARACTER_NAMES.get(form.code, form.char)
-    if isinstance(form, LispVector):
-        return "#(" + " ".join(render_form(item, package) for item in form.items) + ")"
-    return _number_text(form)
-
-
-def _list_text(form: Cons, package: Package) -> str:
-    prefix = _PREFIXES.get(form.car)
-    rest = form.cdr
-    if prefix and isinstance(rest, Cons) and not isinstance(rest.cdr, Cons):
-        return prefix + render_form(rest.car, package)
-    parts = []
-    cell: object = form
-    while isinstance(cell, Cons):
-        parts.append(render_form(cell.car, package))
-        cell = cell.cdr
-    if not (isinstance(cell, Symbol) and cell.name == "NIL" and cell.package is COMMON_LISP):
-        parts.extend((".", render_form(cell, package)))
-    return "(" + " ".join(parts) + ")"
-
-
-def _symbol_text(symbol: Symbol, package: Package) -> str:
-    name = _symbol_name_text(symbol.name)
-    if symbol.package is None:
-        return "#:" + name
-    if symbol.is_keyword:
-        return ":" + name
-    if package.find_symbol(symbol.name) is symbol:
-        return name
-    marker = ":" if symbol.package.external.get(symbol.name) is symbol else "::"
-    return _symbol_name_text(symbol.package.name) + marker + name
-
-
-def _symbol_name_text(name: str) -> str:
-    """`name` as a token would write it: plain, or between bars when reading it back needs them."""
-    if _reads_back_plain(name):
-        return name
-    return "|" + name.replace("\\", "\\\\").replace("|", "\\|") + "|"
-
-
-def _reads_back_plain(name: str) -> bool:
-    if not name.strip(".") or name != name.upper() or _NEEDS_BARS.intersection(name):
-        return False
-    return _POTENTIAL_NUMBER.fullmatch(name) is None or name[-1] in "+-"
-
-
-def _number_text(number: object) -> str:
-    if isinstance(number, Fraction):
-        return f"{number.numerator}/{number.denominator}"
-    if isinstance(number, float) and math.isfinite(number):
-        return _float_text(number, single=isinstance(number, SingleFloat))
-    return repr(number)
-
-
-def _float_text(number: float, single: bool) -> str:
-    """Shortest digits that read back; fixed notation from 1e-3 to 1e7, as SBCL prints."""
-    digits = _shortest_digits(number, single)
-    mantissa, exponent = digits.split("e")
-    if -3 <= int(exponent) < 7:
-        fixed = format(Decimal(digits).normalize(), "f")
-        fixed = fixed if "." in fixed else fixed + ".0"
-        return fixed if single else fixed + "d0"
-    mantissa = mantissa if "." in mantissa else mantissa + ".0"
-    return f"{mantissa}{'e' if single else 'd'}{int(exponent)}"
-
-
-def _shortest_digits(number: float, single: bool) -> str:
-    for precision in range(17):
-        digits = f"{number:.{precision}e}"
-        read_back = SingleFloat(float(digits)) if single else float(digits)
-        if read_back == number:
-            return digits
-    return f"{number:.17e}"

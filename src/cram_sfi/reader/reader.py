@@ -66,7 +66,7 @@ _TOKEN_END = frozenset(" \t\n\r\f\"'(),;`")
 _INVALID_CONSTITUENTS = {"\b": "Backspace", "\x7f": "Rubout"}
 _LOCKED_PACKAGES = (COMMON_LISP, KEYWORD, SFI_IMPL)
 
-CHARACTER_NAMES = {
+_CHARACTER_NAMES = {
     "space": 32, "newline": 10, "tab": 9, "return": 13, "linefeed": 10, "page": 12,
     "backspace": 8, "rubout": 127, "nul": 0, "escape": 27,
 }
@@ -489,7 +489,7 @@ class Reader:
             return NIL
         if len(token) == 1:
             return Char(ord(token))
-        code = CHARACTER_NAMES.get(token.lower())
+        code = _CHARACTER_NAMES.get(token.lower())
         if code is None:
             raise self._error(f"unknown character name #\\{token}: expected one character or "
                               f"one of Space, Newline, Tab, Return, Linefeed, Page, Backspace, "
