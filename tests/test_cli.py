@@ -109,3 +109,10 @@ def test_console_script_is_installed():
     script = Path(sys.executable).parent / "cram-sfi"
     completed = subprocess.run([str(script), "--version"], capture_output=True, text=True)
     assert completed.stdout.strip() == f"cram-sfi {__version__}"
+
+
+def test_unreadable_file_gives_an_error_and_exit_2(capsys, tmp_path):
+    (tmp_path / "latin1.lisp").write_bytes("(defun caf\xe9 ())".encode("latin-1"))
+    code, _out, err = run(capsys, "inventory", str(tmp_path / "latin1.lisp"))
+    assert code == 2
+    assert err.startswith(f"{tmp_path / 'latin1.lisp'}: error: not UTF-8 text")
