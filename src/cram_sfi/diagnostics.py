@@ -14,6 +14,10 @@ Codes used by the reader and loader:
 - `ignored-package-option`: a `defpackage` option cram-sfi does not use.
 - `malformed-definition`: a top-level `defun`, `define-condition`, ... of the wrong shape.
 - `no-lisp-files`: a directory given on the command line holds no .lisp file.
+
+Codes used by the analysis:
+- `model-error`: a model file (cram-sfi.toml) is not valid TOML or does not fit the schema.
+- `load-error`: a top-level form of the plan sources signalled while being loaded.
 """
 
 from __future__ import annotations

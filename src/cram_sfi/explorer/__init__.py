@@ -169,7 +169,7 @@ class Session:
         loaded = load_paths(paths, features or DEFAULT_FEATURES, self.registry)
         self.warnings = [d for d in loaded.diagnostics if d.severity != "error"]
         if loaded.has_errors:
-            raise InputError(loaded.diagnostics)
+            raise InputError(*[d for d in loaded.diagnostics if d.severity == "error"])
         self.image.compiler_options(file_compilation=True)
         try:
             for source in loaded.files:

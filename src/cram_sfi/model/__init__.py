@@ -88,12 +88,12 @@ class ModelReader:
 
     def read(self) -> Model:
         if self.text is None:
-            raise InputError([Diagnostic("error", "model-error", "model file not found",
-                                         None, self.path)])
+            raise InputError(Diagnostic("error", "model-error", "model file not found",
+                                        None, self.path))
         try:
             data = tomllib.loads(self.text)
         except tomllib.TOMLDecodeError as problem:
-            raise InputError([self._syntax_error(problem)]) from None
+            raise InputError(self._syntax_error(problem)) from None
         model = Model(files=[self.path])
         for section, entries in data.items():
             if section not in _ENTRY_KEYS:
@@ -106,7 +106,7 @@ class ModelReader:
             for name, entry in entries.items():
                 self._read_entry(model, section, name, entry)
         if self.errors:
-            raise InputError(self.errors)
+            raise InputError(*self.errors)
         return model
 
     def _read_entry(self, model: Model, section: str, name: str, entry: object) -> None:
@@ -214,8 +214,9 @@ class ModelReader:
     def _line_of(self, section: str, name: str | None, key: str | None) -> int | None:
         """The line of [section.name] (and of `key` below it), found in the text."""
         lines = self.text.splitlines()
-        header = re.compile(r"^\s*\[\s*" + re.escape(section) + r"(\s*\.\s*(\"?)"
-                            + (re.escape(name) if name else "") + r"\2)?\s*\]")
+        subsection = (r"\s*\.\s*(\"?)" + re.escape(name) + r"\1\s*" if name
+                      else r"(\s*\..*)?")
+        header = re.compile(r"^\s*\[\s*" + re.escape(section) + subsection + r"\]")
         start = next((i for i, line in enumerate(lines) if header.match(line)), None)
         if start is None:
             return None
