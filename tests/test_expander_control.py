@@ -63,6 +63,8 @@ CASES = [Case(name, code) for name, code in [
     ("etypecase-match", "(etypecase 1.5 (integer 'i) (float 'f))"),
     ("etypecase-failure", "(etypecase 'sym (integer 'i) (string 's))"),
     ("ctypecase-failure", "(let ((x #\\c)) (ctypecase x (integer 'i) (string 's)))"),
+    ("typecase-nil-type", "(typecase 5 (nil 'never) (t 'always))"),
+    ("case-clause-order", "(case 1 (1 (princ 'first)) ((1) (princ 'second)))"),
     ("prog1-value", "(prog1 1 2 3)"),
     ("prog1-order", "(let ((x 1)) (list (prog1 x (setq x 2)) x))"),
     ("prog1-primary", "(multiple-value-list (prog1 (values 1 2) 3))"),

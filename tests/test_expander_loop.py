@@ -150,6 +150,9 @@ CASES = [Case(name, code) for name, code in [
     ("hash-keys-using", "(let ((h (make-hash-table))) (setf (gethash 1 h) 10 (gethash 2 h) 20) "
                         "(sort (loop for k being the hash-keys of h using (hash-value v) "
                         "collect (+ k v)) #'<))"),
+    ("hash-values-using", "(let ((h (make-hash-table))) (setf (gethash 1 h) 10 (gethash 2 h) 20)"
+                          " (sort (loop for v being the hash-values of h using (hash-key k) "
+                          "collect (list k v)) #'< :key #'car))"),
     ("hash-empty", "(loop for k being the hash-keys of (make-hash-table) collect k)"),
     ("keywords-as-keywords", "(loop :for x :in '(1 2) :collect x)"),
     ("as-clause", "(loop as x in '(1 2) collect x)"),

@@ -33,7 +33,15 @@ from dataclasses import dataclass
 from cram_sfi.lisp.data import NIL, Cons, SingleFloat, Symbol, T, cl_symbol
 
 from .forms import IMPL, call, form, is_constant, let, progn
-from .syntax import MacroEnvironment, Malformed, arguments, expect, is_variable, macro
+from .syntax import (
+    MacroEnvironment,
+    Malformed,
+    arguments,
+    expect,
+    is_variable,
+    macro,
+    symbol_named,
+)
 
 VariableBindings = list[tuple[Symbol, object]]
 
@@ -104,7 +112,7 @@ class _LoopParser:
         return self.position >= len(self.tokens)
 
     def peek_is(self, *names: str) -> bool:
-        return not self.at_end() and _named(self.tokens[self.position], *names)
+        return not self.at_end() and symbol_named(self.tokens[self.position], *names)
 
     def take(self, *names: str) -> bool:
         """Consume the next token if it is one of the loop keywords `names`."""
@@ -127,7 +135,7 @@ class _LoopParser:
     def form_or_it(self, keyword: str) -> object:
         """A clause's form; IT inside a conditional stands for the value of its test."""
         value = self.form_after(keyword)
-        if self.its and _named(value, "IT"):
+        if self.its and symbol_named(value, "IT"):
             holder = self.its[-1]
             if not holder:
                 holder.append(self.env.gensym("IT"))
@@ -161,12 +169,12 @@ class _LoopParser:
     def end_if(self, test: object) -> object:
         return call(self.whole, "IF", test, self.finish(), NIL)
 
-    def add_iteration(self, keyword: object, bindings: VariableBindings, first: list[object],
+    def add_iteration(self, keyword: Symbol, bindings: VariableBindings, first: list[object],
                       later: list[object] | None = None) -> None:
         """An iteration driver: its bindings, and its steps and tests for the first and the later
         iterations (`later` None: the same as the first)."""
-        expect(not self.body, keyword if isinstance(keyword, Cons) else self.whole,
-               f"{_describe(keyword)} after a main clause is not supported: put FOR, AS, WITH "
+        expect(not self.body, self.whole,
+               f"{keyword.name} after a main clause is not supported: put FOR, AS, WITH "
                "and REPEAT clauses before the body clauses")
         self.groups.append(bindings)
         self.first += first
@@ -356,7 +364,7 @@ class _LoopParser:
         [using ({hash-value | hash-key} other-var)]"""
         expect(self.take("THE", "EACH"), self.whole, "expected THE or EACH after BEING")
         kind = self.next_token("HASH-KEYS or HASH-VALUES after BEING THE")
-        expect(_named(kind, "HASH-KEY", "HASH-KEYS", "HASH-VALUE", "HASH-VALUES"), self.whole,
+        expect(symbol_named(kind, "HASH-KEY", "HASH-KEYS", "HASH-VALUE", "HASH-VALUES"), self.whole,
                "expected HASH-KEYS or HASH-VALUES after BEING THE")
         expect(self.take("OF", "IN"), self.whole, "expected OF or IN after BEING THE HASH-...")
         table = self.form_after("OF")
@@ -544,11 +552,6 @@ def _accumulate(parser: _LoopParser, verb: str, target: Symbol, value: object) -
                [assign(call(whole, "IF", target, better, extreme))])
 
 
-def _named(token: object, *names: str) -> bool:
-    """A loop keyword: a symbol of any package with one of these names."""
-    return isinstance(token, Symbol) and token.name in names
-
-
 def _describe(token: object) -> str:
     if isinstance(token, Symbol):
         return token.name
@@ -557,9 +560,9 @@ def _describe(token: object) -> str:
 
 def _default_value(type_spec: object) -> object:
     """WITH's initial value when no form is given: 0 for numeric types, NIL otherwise."""
-    if _named(type_spec, *_NUMERIC_TYPES):
+    if symbol_named(type_spec, *_NUMERIC_TYPES):
         return 0
-    return SingleFloat(0.0) if _named(type_spec, "FLOAT") else NIL
+    return SingleFloat(0.0) if symbol_named(type_spec, "FLOAT") else NIL
 
 
 def _pattern_variables(whole: Cons, pattern: object) -> list[Symbol]:

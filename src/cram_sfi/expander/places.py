@@ -16,6 +16,9 @@ Where CL would mutate a structure returned by an arbitrary function, `(setf (car
 calls `(setf f)` with the rebuilt list. (SETF GETF) on a missing key adds `key value` in front,
 as CL does.
 
+Other accessors go through their SETF functions: `(setf (get s p) v)` is
+`(funcall #'(setf get) v s p)`, as for defclass accessors and user `(defun (setf f) ...)`.
+
 Helpers the machine implements (each returns a fresh structure, old first, new value second):
 `(with-car cons new)`, `(with-cdr cons new)`, `(with-nth list new n)`, `(with-nthcdr list new n)`,
 `(with-getf plist new indicator)`, `(with-elt sequence new index)`,
@@ -169,27 +172,32 @@ def _values_place(place: Cons, env: MacroEnvironment) -> Place:
 
 @dataclass(frozen=True)
 class Functional:
-    """A functional place `(accessor [lead...] base key...)`: `lead` arguments come before the
-    base place (NTH's index), `keys` after it; `helper` rebuilds `(helper old new keys...)`."""
+    """A functional place `(accessor lead... base key...)`, written by storing
+    `(helper base new lead... key...)` into the base place.
+
+    `leads` arguments come before the base place (NTH's index), between `keys[0]` and `keys[1]`
+    (None: any number) after it; the helper takes the first `stored_keys` of them (GETF's
+    default is evaluated but not stored).
+    """
 
     helper: str
-    leads: int
-    minimum_keys: int
-    maximum_keys: int | None
+    leads: int = 0
+    keys: tuple[int, int | None] = (0, 0)
+    stored_keys: int | None = None
 
     def __call__(self, place: Cons, env: MacroEnvironment) -> Place:
-        args = arguments(place, self.leads + 1 + self.minimum_keys,
-                         None if self.maximum_keys is None
-                         else self.leads + 1 + self.maximum_keys)
+        fewest, most = self.keys
+        args = arguments(place, self.leads + 1 + fewest,
+                         None if most is None else self.leads + 1 + most)
         lead_bindings, leads = _temporaries(env, args[:self.leads])
         base = analyse_place(args[self.leads], env)
         key_bindings, keys = _temporaries(env, args[self.leads + 1:])
         read = form(place, place.car, *leads, base.read, *keys)
-        stored_keys = keys[:1] if self.helper == "WITH-GETF" else keys
+        stored = keys[:self.stored_keys]
 
         def update(value: object) -> object:
-            return base.update(form(place, IMPL[self.helper], base.read, value, *leads,
-                                    *stored_keys))
+            rebuilt = form(place, IMPL[self.helper], base.read, value, *leads, *stored)
+            return base.update(rebuilt)
 
         return Place(lead_bindings + base.bindings + key_bindings, read, update, False)
 
@@ -233,16 +241,16 @@ ACCESSORS: dict[Symbol, Callable[[Cons, MacroEnvironment], Place]] = {
     cl_symbol("SYMBOL-VALUE"): _symbol_value_place,
     cl_symbol("THE"): _the_place,
     cl_symbol("VALUES"): _values_place,
-    cl_symbol("CAR"): Functional("WITH-CAR", 0, 0, 0),
-    cl_symbol("CDR"): Functional("WITH-CDR", 0, 0, 0),
-    cl_symbol("NTH"): Functional("WITH-NTH", 1, 0, 0),
-    cl_symbol("NTHCDR"): Functional("WITH-NTHCDR", 1, 0, 0),
-    cl_symbol("GETF"): Functional("WITH-GETF", 0, 1, 2),
-    cl_symbol("ELT"): Functional("WITH-ELT", 0, 1, 1),
-    cl_symbol("AREF"): Functional("WITH-AREF", 0, 0, None),
-    cl_symbol("SVREF"): Functional("WITH-AREF", 0, 1, 1),
-    cl_symbol("CHAR"): Functional("WITH-AREF", 0, 1, 1),
-    cl_symbol("SCHAR"): Functional("WITH-AREF", 0, 1, 1),
+    cl_symbol("CAR"): Functional("WITH-CAR"),
+    cl_symbol("CDR"): Functional("WITH-CDR"),
+    cl_symbol("NTH"): Functional("WITH-NTH", leads=1),
+    cl_symbol("NTHCDR"): Functional("WITH-NTHCDR", leads=1),
+    cl_symbol("GETF"): Functional("WITH-GETF", keys=(1, 2), stored_keys=1),
+    cl_symbol("ELT"): Functional("WITH-ELT", keys=(1, 1)),
+    cl_symbol("AREF"): Functional("WITH-AREF", keys=(0, None)),
+    cl_symbol("SVREF"): Functional("WITH-AREF", keys=(1, 1)),
+    cl_symbol("CHAR"): Functional("WITH-AREF", keys=(1, 1)),
+    cl_symbol("SCHAR"): Functional("WITH-AREF", keys=(1, 1)),
     cl_symbol("FIRST"): _rewritten(lambda place: call(place, "CAR", _one_argument(place))),
     cl_symbol("REST"): _rewritten(lambda place: call(place, "CDR", _one_argument(place))),
     **{cl_symbol(name): _rewritten(_nth_alias(index + 1)) for index, name in enumerate(_ORDINALS)},
