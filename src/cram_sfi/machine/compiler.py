@@ -140,6 +140,9 @@ class Compiler:
         # Loading a system's files (as compile-file + load would) rather than `eval`: then
         # (eval-when (:load-toplevel) ...) runs too.
         self.file_compilation = False
+        # Compiling the analysed sources (not the prelude): calls there are call sites and
+        # functions there are reported in witnesses.
+        self.user_code = False
         self.special_forms = {_sym(name): getattr(self, method)
                               for name, method in _SPECIAL_FORMS.items()}
         self.special_forms.update({impl_symbol(name): getattr(self, method)
@@ -251,7 +254,8 @@ class Compiler:
             expansion = self.expand_global_macro(form, scope)
             if expansion is not None:
                 return self.compile(expansion, scope)
-            return n.Call(head, self.compile_args(form, scope), form)
+            call = n.UserCall if self.user_code else n.Call
+            return call(head, self.compile_args(form, scope), form)
         if isinstance(head, Cons) and head.car is LAMBDA:
             function = self.compile_function_form(head, scope)
             return n.LambdaCall(function, self.compile_args(form, scope), form)
@@ -356,7 +360,7 @@ class Compiler:
         body_scope = self._free_specials(rib, declared)
         info = LambdaInfo(name, tuple(steps), min_args=min_args, max_args=max_args,
                           has_keys=has_keys, allow_other_keys=allow_other_keys, form=form,
-                          keywords=frozenset(keywords))
+                          keywords=frozenset(keywords), user=self.user_code)
         if block_name is not None:
             info.body = self.compile_block(block_name, body, body_scope, form)
         else:

@@ -108,8 +108,13 @@ class Image:
 
     # -- compiling ------------------------------------------------------------------------------
 
-    def compiler_options(self, *, file_compilation: bool) -> None:
-        self.get_compiler().file_compilation = file_compilation
+    def compiler_options(self, *, file_compilation: bool | None = None,
+                         user_code: bool | None = None) -> None:
+        compiler = self.get_compiler()
+        if file_compilation is not None:
+            compiler.file_compilation = file_compilation
+        if user_code is not None:
+            compiler.user_code = user_code
 
     def get_compiler(self):
         from cram_sfi.machine.compiler import Compiler

@@ -46,9 +46,16 @@ class LambdaInfo:
     form: object = None
     keywords: frozenset = field(default_factory=frozenset)
     fast: bool = False              # only required, lexical, unboxed parameters
+    user: bool = False              # written in the analysed sources (not the prelude)
 
     def display_name(self) -> str:
         return self.name.name if isinstance(self.name, Symbol) else "LAMBDA"
+
+    def span(self):
+        """The source position of the function: its form, or the first positioned form of
+        its body (macro-made lambdas, such as failure handlers, carry the user's body)."""
+        pos = getattr(self.form, "pos", None)
+        return pos if pos is not None else _first_span(self.body)
 
     def finish(self) -> None:
         """Compute the fast-path flag once the body (and so every setq) is compiled."""
@@ -169,3 +176,20 @@ def _allow_other_keys_symbol() -> Symbol:
 
 
 _ALLOW_OTHER_KEYS = _allow_other_keys_symbol()
+
+
+def _first_span(node: object, depth: int = 0):
+    """The span of the first node under `node` whose form was read from source."""
+    if node is None or depth > 6:
+        return None
+    pos = getattr(getattr(node, "form", None), "pos", None)
+    if pos is not None:
+        return pos
+    for attribute in ("body", "then", "protected", "first"):
+        child = getattr(node, attribute, None)
+        if isinstance(child, tuple):
+            child = child[0] if child else None
+        found = _first_span(child, depth + 1)
+        if found is not None:
+            return found
+    return None

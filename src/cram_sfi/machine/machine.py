@@ -21,7 +21,7 @@ from cram_sfi.machine.nodes import (
     UnwindProtectFrame,
     UnwindResume,
 )
-from cram_sfi.machine.state import State
+from cram_sfi.machine.state import State, TraceEvent
 from cram_sfi.machine.values import Closure, ConditionObject, IncompletePath, NativeFunction
 from cram_sfi.solver.terms import Sym, fresh_symbol
 
@@ -88,11 +88,12 @@ class Machine:
         self.trace = state.trace
         self.output = state.output
         self.unknown_functions = state.unknown_functions
+        self.site = state.site
 
     def snapshot(self, **changes: object) -> State:
         state = State(self.node, self.value, self.mv, self.env, self.kont, self.dyn,
                       self.handlers, self.heap, self.next_location, self.next_symbol,
-                      self.path, self.trace, self.output, self.unknown_functions)
+                      self.path, self.trace, self.output, self.unknown_functions, self.site)
         return state.with_changes(**changes) if changes else state
 
     # -- the step loop --------------------------------------------------------------------------
@@ -339,6 +340,8 @@ class Machine:
     def unwind(self, target: Frame, action) -> None:
         frame = self.kont
         while frame is not target:
+            if type(frame) is SignalResume:
+                self.note_handler_exit(frame, action.description)
             if type(frame) is UnwindProtectFrame:
                 self.kont = UnwindResume(target, action, frame.next)
                 self.env = frame.env
@@ -364,7 +367,31 @@ class Machine:
 
     def signal(self, condition: ConditionObject, is_error: bool) -> None:
         """Run the applicable handlers, innermost first (R2, R3); see search_handlers."""
+        self.note_signal(condition)
         self.search_handlers(condition, self.handlers, 0, is_error, self.handlers)
+
+    # -- the witness: what happened to failures -------------------------------------------------
+
+    def note_signal(self, condition: object) -> None:
+        """The first signal of a condition on this path is its origin: the current site."""
+        chain = self.trace
+        while chain is not None:
+            event, chain = chain
+            if event.subject is condition:
+                return
+        self.record(TraceEvent("signal", f"{_condition_label(condition)} is signalled",
+                               _site_span(self.site), condition))
+
+    def note_handler(self, condition: object, type_spec: object, handler: object) -> None:
+        span = user_function_span(handler)
+        if span is not None:
+            self.record(TraceEvent("handler", f"a handler for {_type_label(type_spec)} takes "
+                                   f"{_condition_label(condition)}", span, condition))
+
+    def note_handler_exit(self, frame: SignalResume, how: str) -> None:
+        span = user_function_span(frame.handler())
+        if span is not None:
+            self.record(TraceEvent(how, f"the handler {how}", span, frame.condition))
 
     def search_handlers(self, condition, cluster, index: int, is_error: bool, saved) -> None:
         typep = self.image.typep
@@ -374,6 +401,7 @@ class Machine:
                 type_spec, handler = bindings[index]
                 index += 1
                 if typep(self, condition, type_spec):
+                    self.note_handler(condition, type_spec, handler)
                     self.kont = SignalResume(condition, cluster, index, is_error, saved,
                                              self.kont)
                     self.handlers = cluster.parent  # R4: only outer clusters while it runs
@@ -396,6 +424,41 @@ class Machine:
         """Push a frame that restores `dyn` when the current form returns normally."""
         if dyn is not self.dyn:
             self.kont = RestoreDynamic(dyn, self.kont)
+
+
+def user_function_span(function: object):
+    """Where a function written in the analysed sources is, or None (prelude, native)."""
+    if type(function) is not Closure or not function.info.user:
+        return None
+    return function.info.span()
+
+
+def _site_span(site: object):
+    form = getattr(site, "form", None)
+    return getattr(form, "pos", None)
+
+
+def _condition_label(condition: object) -> str:
+    if isinstance(condition, ConditionObject):
+        return display_name(condition.cls.name)
+    return "a condition"
+
+
+def _type_label(type_spec: object) -> str:
+    from cram_sfi.lisp.printer import prin1_to_string
+
+    return display_name(type_spec) if isinstance(type_spec, Symbol) \
+        else prin1_to_string(type_spec)
+
+
+def display_name(symbol: Symbol) -> str:
+    """PACKAGE:NAME with the package's shortest name (nicknames are what plans write)."""
+    package = symbol.package
+    if package is None or symbol.is_keyword:
+        return symbol.qualified_name()
+    names = [package.name, *package.nicknames]
+    shortest = min(names, key=lambda name: (len(name), name))
+    return f"{shortest}:{symbol.name}"
 
 
 def _arity_error(name: object, count: int) -> LispError:

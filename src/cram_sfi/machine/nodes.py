@@ -265,6 +265,17 @@ class Call(Node):
         m.call_global(self.name, args, self)
 
 
+class UserCall(Call):
+    """A call written in the analysed sources: it becomes the path's current call site,
+    which is where a failure signalled below it is reported (the origin of a finding)."""
+
+    __slots__ = ()
+
+    def call(self, m, args: tuple) -> None:
+        m.site = self
+        m.call_global(self.name, args, self)
+
+
 class LocalCall(Node):
     """(name arg...) for a function bound by flet/labels, found in the environment."""
 
@@ -630,6 +641,7 @@ class ReturnTo:
     """Finish a non-local exit at a block or catch: deliver the values after the frame."""
 
     __slots__ = ("target", "value", "mv")
+    description = "returns"
 
     def __init__(self, target: ExitPoint, value: object, mv):
         self.target = target
@@ -727,6 +739,7 @@ class Go(Node):
 
 class GoTo:
     __slots__ = ("frame", "index")
+    description = "retries"  # in failure handling, a go back into a tagbody is a retry
 
     def __init__(self, frame: TagbodyFrame, index: int):
         self.frame = frame
@@ -990,7 +1003,12 @@ class SignalResume(Frame):
 
     def resume(self, m) -> None:
         m.kont = self.next
+        m.note_handler_exit(self, "declines")
         m.search_handlers(self.condition, self.cluster, self.index, self.is_error, self.saved)
+
+    def handler(self) -> object:
+        """The handler function that this frame waits for."""
+        return self.cluster.bindings[self.index - 1][1]
 
 
 # ---------------------------------------------------------------------------------------------

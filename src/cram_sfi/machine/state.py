@@ -17,9 +17,10 @@ from cram_sfi.solver import PathCondition
 class TraceEvent:
     """One step of a witness: an injected outcome, a handler decision, a failure."""
 
-    kind: str            # "inject" "plan" "failure" "handler" ...
+    kind: str            # "inject" "plan" "signal" "handler" "declines" "retries" ...
     text: str
     span: object = None  # data.Span of the source form, when known
+    subject: object = None  # the condition a signal or handler event is about
 
 
 @dataclass(frozen=True, slots=True)
@@ -38,6 +39,7 @@ class State:
     trace: object           # linked (event, older) chain, newest first, or None
     output: object          # linked (text, older) chain of what the program wrote, or None
     unknown_functions: frozenset
+    site: object = None     # the analysed code's call being executed (a UserCall node)
 
     def with_changes(self, **changes: object) -> State:
         return replace(self, **changes)

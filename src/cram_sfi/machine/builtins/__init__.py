@@ -7,17 +7,19 @@ from cram_sfi.machine.builtins import (
     hash_tables,
     lists,
     numbers,
+    places,
     predicates,
     sequences,
     strings,
     symbols,
 )
 
-# Written by another module owner; registered when present.
+# Registered when present (the format engine is being written alongside).
 OPTIONAL_MODULES = ("format", "printing")
 
 for _module in OPTIONAL_MODULES:
     if importlib.util.find_spec(f"{__name__}.{_module}") is not None:
         importlib.import_module(f"{__name__}.{_module}")
 
-__all__ = ["hash_tables", "lists", "numbers", "predicates", "sequences", "strings", "symbols"]
+__all__ = ["hash_tables", "lists", "numbers", "places", "predicates", "sequences", "strings",
+           "symbols"]

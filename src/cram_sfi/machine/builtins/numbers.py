@@ -25,8 +25,9 @@ from cram_sfi.machine.builtins.registry import LispError, Values, builtin, type_
 REAL_TYPES = (int, Fraction, float)
 RATIONAL_TYPES = (int, Fraction)
 SINGLE_MANTISSA_BITS = 24
+DOUBLE_MANTISSA_BITS = 53
 SINGLE_LOWEST_EXPONENT = -149   # exponent of the least subnormal single-float
-SINGLE_EXPONENT_LIMIT = 128     # every finite single is below 2**128
+FIXNUM_LIMIT = 1 << 62          # SBCL x86-64: fixnums are 63-bit signed
 LOG2_E = 1.4426950408889634
 
 
@@ -90,9 +91,11 @@ def canonical(value: Fraction) -> int | Fraction:
 
 
 def to_double(value: object) -> float:
-    """A real as a double-float (rationals correctly rounded)."""
+    """A real as a double-float, converted as SBCL converts it."""
     if type(value) is float:
         return value
+    if type(value) is Fraction:
+        return _float_from_ratio(value, DOUBLE_MANTISSA_BITS)
     try:
         return float(value)
     except OverflowError:
@@ -100,40 +103,60 @@ def to_double(value: object) -> float:
 
 
 def to_single(value: object) -> SingleFloat:
-    """A real as a single-float (rationals correctly rounded, as SBCL does)."""
+    """A real as a single-float, converted as SBCL converts it: a fixnum is rounded to nearest
+    even, a bignum goes through a double-float first (so it may be rounded twice), and a ratio
+    goes through SBCL's FLOAT-RATIO (see `_float_from_ratio`)."""
     if type(value) is SingleFloat:
         return value
     if isinstance(value, float):
         return checked_single(value)
-    if type(value) is int and -(1 << 53) <= value <= 1 << 53:
-        return SingleFloat(float(value))
-    return _single_from_rational(value)
+    if type(value) is Fraction:
+        return checked_single(_float_from_ratio(value, SINGLE_MANTISSA_BITS))
+    if -FIXNUM_LIMIT <= value < FIXNUM_LIMIT:
+        return SingleFloat(_nearest_single_integer(value))
+    return checked_single(to_double(value))
 
 
-def _single_from_rational(value: int | Fraction) -> SingleFloat:
-    """Round a rational to the nearest single-float, ties to even, without double rounding."""
-    numerator, denominator = abs(value.numerator), value.denominator
-    if numerator == 0:
-        return SingleFloat(0.0)
-    shift = numerator.bit_length() - denominator.bit_length() - SINGLE_MANTISSA_BITS
-    if _scaled_quotient(numerator, denominator, shift)[0] >= 1 << SINGLE_MANTISSA_BITS:
-        shift += 1
-    shift = max(shift, SINGLE_LOWEST_EXPONENT)
-    quotient, remainder, divisor = _scaled_quotient(numerator, denominator, shift)
-    if 2 * remainder > divisor or (2 * remainder == divisor and quotient & 1):
+def _nearest_single_integer(value: int) -> int:
+    """The integer nearest to `value` that has at most 24 significant bits, ties to even."""
+    shift = abs(value).bit_length() - SINGLE_MANTISSA_BITS
+    if shift <= 0:
+        return value
+    magnitude = abs(value)
+    quotient, remainder = magnitude >> shift, magnitude & ((1 << shift) - 1)
+    half = 1 << (shift - 1)
+    if remainder > half or (remainder == half and quotient & 1):
         quotient += 1
-    if quotient.bit_length() + shift > SINGLE_EXPONENT_LIMIT:
-        raise overflow()
-    magnitude = math.ldexp(quotient, shift)
-    return SingleFloat(magnitude if value > 0 else -magnitude)
+    return (quotient << shift) * (1 if value > 0 else -1)
 
 
-def _scaled_quotient(numerator: int, denominator: int, shift: int) -> tuple[int, int, int]:
-    """Quotient and remainder of numerator / (denominator * 2**shift), and that divisor."""
-    if shift >= 0:
-        divisor = denominator << shift
-        return *divmod(numerator, divisor), divisor
-    return *divmod(numerator << -shift, denominator), denominator
+def _float_from_ratio(value: Fraction, digits: int) -> float:
+    """SBCL's FLOAT-RATIO: `digits` bits and a guard bit from num/den. When the numerator is
+    much longer than the denominator its low bits are shifted away before the division, so a
+    result just above a midpoint can be rounded down: SBCL 2.2.9 does this, and so do we."""
+    numerator, denominator = abs(value.numerator), value.denominator
+    twos = (denominator & -denominator).bit_length() - 1
+    denominator >>= twos
+    delta = denominator.bit_length() - numerator.bit_length()
+    shift = delta + digits + 1
+    scaled = numerator << shift if shift >= 0 else numerator >> -shift
+    scale = -twos - delta
+    while True:
+        bits, remainder = divmod(scaled, denominator)
+        if bits.bit_length() - digits == 1:
+            break
+        scaled >>= 1
+        scale += 1
+    if bits & 1 and (remainder or bits & 2):
+        bits += 1
+    bits >>= 1
+    if bits.bit_length() > digits:
+        bits, scale = bits >> 1, scale + 1
+    try:
+        magnitude = math.ldexp(bits, scale - digits)
+    except OverflowError:
+        raise overflow() from None
+    return magnitude if value > 0 else -magnitude
 
 
 def checked_double(value: float) -> float:
@@ -563,7 +586,8 @@ def _integer_decode(number: float) -> tuple[int, int]:
     if number == 0:
         return 0, 0
     single = type(number) is SingleFloat
-    precision, lowest = (SINGLE_MANTISSA_BITS, SINGLE_LOWEST_EXPONENT) if single else (53, -1074)
+    precision, lowest = (SINGLE_MANTISSA_BITS, SINGLE_LOWEST_EXPONENT) if single \
+        else (DOUBLE_MANTISSA_BITS, -1074)
     exponent = max(math.frexp(number)[1] - precision, lowest)
     return int(math.ldexp(number, -exponent)), exponent
 

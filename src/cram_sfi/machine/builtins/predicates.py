@@ -25,7 +25,7 @@ from cram_sfi.lisp.data import (
     iter_list,
 )
 from cram_sfi.machine.builtins.hash_tables import HashTable
-from cram_sfi.machine.builtins.numbers import REAL_TYPES, require_number
+from cram_sfi.machine.builtins.numbers import FIXNUM_LIMIT, REAL_TYPES, require_number
 from cram_sfi.machine.builtins.registry import LispError, builtin
 from cram_sfi.machine.builtins.strings import (
     char_equal_fold,
@@ -33,9 +33,6 @@ from cram_sfi.machine.builtins.strings import (
     require_char,
     string_designator,
 )
-
-FIXNUM_LIMIT = 1 << 62   # SBCL x86-64: fixnums are 63-bit signed
-
 
 # --- equality -----------------------------------------------------------------------------------
 
