@@ -34,8 +34,17 @@ def test_single_float_sum_stays_single():
     assert type(lisp_add(SingleFloat(1.5), 2)) is SingleFloat
 
 
-def test_rational_to_single_rounds_once_to_nearest_even():
+def test_fixnum_to_single_rounds_once_to_nearest_even():
     # 2**60 + 2**36 + 1 lies just above a midpoint of singles: rounding through a double
     # would land on the midpoint and go down to 2**60.
     assert to_single(2 ** 60 + 2 ** 36 + 1) == 2 ** 60 + 2 ** 37
-    assert to_single(Fraction(2 ** 60 + 2 ** 36 + 1, 2 ** 80)) == (2 ** 60 + 2 ** 37) / 2 ** 80
+
+
+def test_bignum_to_single_rounds_through_a_double_like_sbcl():
+    assert to_single(2 ** 100 + 2 ** 76 + 1) == 2 ** 100
+
+
+def test_ratio_to_single_loses_shifted_out_bits_like_sbcl():
+    # SBCL 2.2.9 converts 227257161/2 (= 113628580.5) to 113628576.0, not the nearest
+    # single 113628584.0.
+    assert to_single(Fraction(227257161, 2)) == 113628576.0
