@@ -340,19 +340,30 @@ def _known_to_sbcl(code: int) -> bool:
 
 
 def _symbol_text(symbol: Symbol, options: _Options) -> str:
+    pieces = _symbol_pieces(symbol, options)
+    return pieces[0][0] if len(pieces) == 1 else "".join(text for text, _ in pieces)
+
+
+def _symbol_pieces(symbol: Symbol, options: _Options) -> list[tuple[str, bool]]:
+    """A symbol's printed text in the pieces SBCL writes (see `_atom_pieces`)."""
     name = symbol.name
     if not options.escape:
-        return name
+        return [(name, False)]
     package = symbol.package
     if package is KEYWORD:
-        return ":" + _token(name)
+        return [(":", True), _token_piece(name)]
     if package is None:
-        return "#:" + _token(name)
+        return [("#:", False), _token_piece(name)]
     current = options.package
     if package is current or current.find_symbol(name) is symbol:
-        return _token(name)
+        return [_token_piece(name)]
     marker = ":" if package.external.get(name) is symbol else "::"
-    return _token(package.name) + marker + _token(name)
+    return [_token_piece(package.name), (marker, False), _token_piece(name)]
+
+
+def _token_piece(name: str) -> tuple[str, bool]:
+    token = _token(name)
+    return token, len(token) != len(name)  # SBCL writes an escaped name char by char
 
 
 @lru_cache(maxsize=1 << 16)
@@ -512,6 +523,59 @@ _ATOM_PRINTERS: dict[type, Callable[[object, _Options], str]] = {
 }
 
 
+def _atom_pieces(obj: object, text: str, options: _Options) -> list[tuple[str, bool]]:
+    """The printed text of an atom cut as SBCL writes it: (piece, written char by char).
+
+    The difference shows when SBCL's pretty printer flushes a full buffer: it does so on
+    writing a character, or after writing a string, and text flushed before a line break
+    keeps its trailing spaces.
+    """
+    kind = type(obj)
+    if kind is Symbol:
+        return _symbol_pieces(obj, options)
+    if kind is int:
+        return _integer_pieces(obj, options.base)
+    if kind is Fraction:
+        return (_integer_pieces(obj.numerator, options.base) + [("/", True)]
+                + _integer_pieces(obj.denominator, options.base))
+    if kind is float or kind is SingleFloat:
+        return _float_pieces(text)
+    if kind is str and options.escape:
+        if len(text) != len(obj) + 2:  # escapes inside: quoted char by char
+            return [(text, True)]
+        return [('"', True), (obj, False), ('"', True)]
+    if kind is Char:
+        if not options.escape:
+            return [(text, True)]
+        return [("#\\", False), (text[2:], len(text) == 3)]
+    return [(text, False)]
+
+
+def _integer_pieces(n: int, base: int) -> list[tuple[str, bool]]:
+    if n < 0:
+        return [("-", True)] + _integer_pieces(-n, base)
+    # a word-sized integer goes out as one string (digit by digit below base 10)
+    return [(integer_digits(n, base), n >> 64 != 0 or base < 10)]
+
+
+def _float_pieces(text: str) -> list[tuple[str, bool]]:
+    if text[0] == "#":  # an infinity or a NaN
+        return [(text, False)]
+    pieces = [("-", True)] if text[0] == "-" else []
+    body = text[len(pieces):]
+    if body in ("0.0", "0.0d0"):
+        return pieces + [("0.0", False)] + ([("d", True), ("0", False)] if body[3:] else [])
+    marker = max(body.find("e"), body.find("d"))
+    if marker < 0:
+        return pieces + [(body, True)]
+    exponent = body[marker + 1:]
+    pieces.append((body[:marker + 1], True))
+    if exponent[0] == "-":
+        pieces.append(("-", True))
+        exponent = exponent[1:]
+    return pieces + [(exponent, False)]
+
+
 # --- the pretty printer: requests, block printers and the driver ---------------------------
 
 # Conditional newline kinds, and the other operations the layout engine queues.
@@ -614,7 +678,7 @@ def _fill_body(out: _Sink, items: _Cursor) -> Iterator[object]:
         yield items.pop()
         if items.exhausted():
             return
-        out.write(" ")
+        out.space()
         out.newline(FILL)
 
 
@@ -626,14 +690,14 @@ def _linear_body(out: _Sink, items: _Cursor) -> Iterator[object]:
         yield items.pop()
         if items.exhausted():
             return
-        out.write(" ")
+        out.space()
         out.newline(LINEAR)
 
 
 def _rest_separated(out: _Sink, items: _Cursor, kind: str) -> Iterator[object]:
     """`~@{ ~_~W~}` and the like: each remaining element after a space and a newline."""
     while not items.exhausted():
-        out.write(" ")
+        out.space()
         out.newline(kind)
         yield items.pop()
 
@@ -644,7 +708,7 @@ def _rest_joined(out: _Sink, items: _Cursor, kind: str) -> Iterator[object]:
         yield items.pop()
         if items.exhausted():
             return
-        out.write(" ")
+        out.space()
         out.newline(kind)
 
 
@@ -669,7 +733,7 @@ def _call_head(out: _Sink, items: _Cursor) -> Iterator[object]:
     yield items.pop()
     if items.exhausted():
         return
-    out.write(" ")
+    out.space()
     out.newline(FILL)
     out.indent(_INDENT_CURRENT, 0)
 
@@ -682,7 +746,7 @@ def _block_body(out: _Sink, items: _Cursor) -> Iterator[object]:
     if items.exhausted():
         return
     out.indent(_INDENT_BLOCK, 3)
-    out.write(" ")
+    out.space()
     out.newline(FILL)
     yield items.pop()
     out.indent(_INDENT_BLOCK, 1)
@@ -698,12 +762,12 @@ def _two_header_body(first_kind: str, out: _Sink, items: _Cursor) -> Iterator[ob
     if items.exhausted():
         return
     out.indent(_INDENT_BLOCK, 3)
-    out.write(" ")
+    out.space()
     out.newline(first_kind)
     yield items.pop()
     if items.exhausted():
         return
-    out.write(" ")
+    out.space()
     out.newline(LINEAR)
     yield items.pop()
     if items.exhausted():
@@ -720,7 +784,7 @@ def _lambda_body(out: _Sink, items: _Cursor) -> Iterator[object]:
     if items.exhausted():
         return
     out.indent(_INDENT_BLOCK, 3)
-    out.write(" ")
+    out.space()
     out.newline(FILL)
     yield _sub(_lambda_list_body, items.pop())
     out.indent(_INDENT_BLOCK, 1)
@@ -738,7 +802,7 @@ def _lambda_list_body(out: _Sink, items: _Cursor) -> Iterator[object]:
     first = True
     while not items.exhausted():
         if not first:
-            out.write(" ")
+            out.space()
         first = False
         parameter = items.pop()
         if type(parameter) is _DottedTail:
@@ -772,7 +836,7 @@ def _let_body(out: _Sink, items: _Cursor) -> Iterator[object]:
     yield items.pop()
     if items.exhausted():
         return
-    out.write(" ")
+    out.space()
     out.newline(MISER)
     yield _sub(_bindings_body, items.pop())
     out.indent(_INDENT_BLOCK, 1)
@@ -787,7 +851,7 @@ def _bindings_body(out: _Sink, items: _Cursor) -> Iterator[object]:
         yield _sub(_binding_body, items.pop())
         if items.exhausted():
             return
-        out.write(" ")
+        out.space()
         out.newline(LINEAR)
 
 
@@ -805,7 +869,7 @@ def _flet_body(out: _Sink, items: _Cursor) -> Iterator[object]:
     yield items.pop()
     if items.exhausted():
         return
-    out.write(" ")
+    out.space()
     out.newline(MISER)
     yield _sub(_local_functions_body, items.pop())
     out.indent(_INDENT_BLOCK, 1)
@@ -818,7 +882,7 @@ def _local_functions_body(out: _Sink, items: _Cursor) -> Iterator[object]:
         yield _sub(_local_function_body, items.pop())
         if items.exhausted():
             return
-        out.write(" ")
+        out.space()
         out.newline(LINEAR)
 
 
@@ -830,7 +894,7 @@ def _local_function_body(out: _Sink, items: _Cursor) -> Iterator[object]:
     if items.exhausted():
         return
     out.indent(_INDENT_BLOCK, 3)
-    out.write(" ")
+    out.space()
     out.newline(FILL)
     yield _sub(_lambda_list_body, items.pop())
     out.indent(_INDENT_BLOCK, 1)
@@ -844,7 +908,7 @@ def _function_name_body(out: _Sink, items: _Cursor) -> Iterator[object]:
         return
     yield items.pop()
     while not items.exhausted():
-        out.write(" ")
+        out.space()
         yield items.pop()
 
 
@@ -855,7 +919,7 @@ def _setq_body(out: _Sink, items: _Cursor) -> Iterator[object]:
     yield items.pop()
     if items.exhausted():
         return
-    out.write(" ")
+    out.space()
     pairs = items.original.cdr
     if type(pairs) is not Cons:
         out.write(". ")
@@ -869,13 +933,13 @@ def _setq_pairs_body(out: _Sink, items: _Cursor) -> Iterator[object]:
         yield items.pop()
         if items.exhausted():
             return
-        out.write(" ")
+        out.space()
         out.newline(FILL)
         out.indent(_INDENT_BLOCK, 0)
         yield items.pop()
         if items.exhausted():
             return
-        out.write(" ")
+        out.space()
         out.newline(MANDATORY)
 
 
@@ -889,7 +953,7 @@ def _tagbody_body(out: _Sink, items: _Cursor) -> Iterator[object]:
 def _tagbody_rest(out: _Sink, items: _Cursor) -> Iterator[object]:
     """pprint-tagbody-guts: tags at the block's indentation, forms one column further."""
     while not items.exhausted():
-        out.write(" ")
+        out.space()
         form = items.pop()
         if type(form) is _DottedTail:
             yield form
@@ -900,7 +964,8 @@ def _tagbody_rest(out: _Sink, items: _Cursor) -> Iterator[object]:
 
 
 def _is_compound_form(form: object) -> bool:
-    return type(form) is Cons and not _is_sugar_form(form)
+    """Not an atom to SBCL: a cons, backquote forms included (only its commas are atoms)."""
+    return type(form) is Cons and not (_is_sugar_form(form) and form.car is not QUASIQUOTE)
 
 
 def _case_body(clause_body: Body, out: _Sink, items: _Cursor) -> Iterator[object]:
@@ -911,13 +976,13 @@ def _case_body(clause_body: Body, out: _Sink, items: _Cursor) -> Iterator[object
     yield items.pop()
     if items.exhausted():
         return
-    out.write(" ")
+    out.space()
     out.indent(_INDENT_BLOCK, 3)
     out.newline(FILL)
     yield items.pop()
     out.indent(_INDENT_BLOCK, 1)
     while not items.exhausted():
-        out.write(" ")
+        out.space()
         out.newline(LINEAR)
         yield _sub(clause_body, items.pop())
 
@@ -949,7 +1014,7 @@ def _defmethod_with_qualifier_body(out: _Sink, items: _Cursor) -> Iterator[objec
     yield from _definition_name(out, items)
     if items.exhausted():
         return
-    out.write(" ")
+    out.space()
     yield items.pop()
     if items.exhausted():
         return
@@ -962,14 +1027,14 @@ def _definition_name(out: _Sink, items: _Cursor) -> Iterator[object]:
     yield items.pop()
     if items.exhausted():
         return
-    out.write(" ")
+    out.space()
     out.newline(MISER)
     out.indent(_INDENT_CURRENT, 0)
     yield items.pop()
 
 
 def _definition_rest(out: _Sink, items: _Cursor) -> Iterator[object]:
-    out.write(" ")
+    out.space()
     out.newline(FILL)
     yield _sub(_lambda_list_body, items.pop())
     out.indent(_INDENT_BLOCK, 1)
@@ -981,7 +1046,7 @@ def _defpackage_body(out: _Sink, items: _Cursor) -> Iterator[object]:
     yield items.pop()
     if items.exhausted():
         return
-    out.write(" ")
+    out.space()
     out.indent(_INDENT_BLOCK, 3)
     out.newline(FILL)
     yield items.pop()
@@ -999,7 +1064,7 @@ def _package_option_body(out: _Sink, items: _Cursor) -> Iterator[object]:
     yield items.pop()
     if items.exhausted():
         return
-    out.write(" ")
+    out.space()
     out.indent(_INDENT_CURRENT, 0)
     out.newline(MISER)
     yield from _rest_joined(out, items, LINEAR)
@@ -1013,12 +1078,12 @@ def _destructuring_bind_body(out: _Sink, items: _Cursor) -> Iterator[object]:
     if items.exhausted():
         return
     out.indent(_INDENT_BLOCK, 3)
-    out.write(" ")
+    out.space()
     out.newline(LINEAR)
     yield _sub(_lambda_list_body, items.pop())
     if items.exhausted():
         return
-    out.write(" ")
+    out.space()
     out.newline(LINEAR)
     yield items.pop()
     if items.exhausted():
@@ -1034,12 +1099,12 @@ def _do_body(out: _Sink, items: _Cursor) -> Iterator[object]:
     yield items.pop()
     if items.exhausted():
         return
-    out.write(" ")
+    out.space()
     out.indent(_INDENT_CURRENT, 0)
     yield _sub(_do_variables_body, items.pop())
     if items.exhausted():
         return
-    out.write(" ")
+    out.space()
     out.newline(LINEAR)
     yield _sub(_linear_body, items.pop())
     yield from _tagbody_rest(out, items)
@@ -1060,7 +1125,7 @@ def _do_variable_body(out: _Sink, items: _Cursor) -> Iterator[object]:
     yield items.pop()
     if items.exhausted():
         return
-    out.write(" ")
+    out.space()
     out.newline(MISER)
     out.indent(_INDENT_CURRENT, 0)
     yield items.pop()
@@ -1075,7 +1140,7 @@ def _dolist_body(out: _Sink, items: _Cursor) -> Iterator[object]:
     if items.exhausted():
         return
     out.indent(_INDENT_BLOCK, 3)
-    out.write(" ")
+    out.space()
     out.newline(FILL)
     yield _sub(_dolist_header_body, items.pop())
     yield from _tagbody_rest(out, items)
@@ -1088,7 +1153,7 @@ def _dolist_header_body(out: _Sink, items: _Cursor) -> Iterator[object]:
     yield items.pop()
     if items.exhausted():
         return
-    out.write(" ")
+    out.space()
     out.newline(FILL)
     out.indent(_INDENT_CURRENT, 0)
     yield items.pop()
@@ -1101,7 +1166,7 @@ def _prog_body(out: _Sink, items: _Cursor) -> Iterator[object]:
     yield items.pop()
     if items.exhausted():
         return
-    out.write(" ")
+    out.space()
     out.newline(MISER)
     yield _sub(_fill_body, items.pop())
     yield from _tagbody_rest(out, items)
@@ -1118,12 +1183,12 @@ def _extended_loop_body(out: _Sink, items: _Cursor) -> Iterator[object]:
     yield items.pop()
     if items.exhausted():
         return
-    out.write(" ")
+    out.space()
     out.indent(_INDENT_CURRENT, 0)
     yield items.pop()
     if items.exhausted():
         return
-    out.write(" ")
+    out.space()
     while True:
         thing = items.pop()
         if type(thing) is Symbol and thing.name in _LOOP_CLAUSE_NAMES:
@@ -1131,7 +1196,7 @@ def _extended_loop_body(out: _Sink, items: _Cursor) -> Iterator[object]:
         yield thing
         if items.exhausted():
             return
-        out.write(" ")
+        out.space()
 
 
 def _if_body(out: _Sink, items: _Cursor) -> Iterator[object]:
@@ -1141,12 +1206,12 @@ def _if_body(out: _Sink, items: _Cursor) -> Iterator[object]:
     yield items.pop()
     if items.exhausted():
         return
-    out.write(" ")
+    out.space()
     out.indent(_INDENT_CURRENT, 0)
     yield items.pop()
     if items.exhausted():
         return
-    out.write(" ")
+    out.space()
     out.newline(MANDATORY)
     yield from _rest_joined(out, items, MANDATORY)
 
@@ -1157,7 +1222,7 @@ def _macro_call_body(indentation: int, out: _Sink, items: _Cursor) -> Iterator[o
     yield items.pop()
     if items.exhausted():
         return
-    out.write(" ")
+    out.space()
     for index in range(indentation):
         if index:
             out.indent(_INDENT_BLOCK, 3)
@@ -1177,7 +1242,7 @@ def _macro_call_body(indentation: int, out: _Sink, items: _Cursor) -> Iterator[o
 def _vector_body(out: _Sink, items: _Cursor) -> Iterator[object]:
     for index, item in enumerate(items.original.items):
         if index:
-            out.write(" ")
+            out.write(" ")  # FORMAT " ~:_": a string
             out.newline(FILL)
         yield item
 
@@ -1349,7 +1414,7 @@ class _Driver:
                 continue
             text = _atom_text(request, self.options)
             if text is not None:
-                sink.write(text)
+                sink.write_atom(request, text, self.options)
                 return
             request = _request_for(request, self.quote_sugar)
 
@@ -1382,14 +1447,22 @@ class _Sink:
         self.gave_up = False
         self.comma_pending = False  # after ",": a following "." or "@" needs a space
 
-    def write(self, text: str) -> None:
+    def write(self, text: str, chars: bool = False) -> None:
+        """Write `text` as one string, or (`chars`) character by character."""
         if self.comma_pending and text:
             self.comma_pending = False
             if text[0] in ".@":
-                self.put(" ")
-        self.put(text)
+                self.put(" ", True)
+        self.put(text, chars)
 
-    def put(self, text: str) -> None:
+    def space(self) -> None:
+        """The space block printers write between elements (SBCL writes a character)."""
+        self.write(" ", True)
+
+    def write_atom(self, obj: object, text: str, options: _Options) -> None:
+        self.write(text)
+
+    def put(self, text: str, chars: bool) -> None:
         raise NotImplementedError
 
     def newline(self, kind: str) -> None:
@@ -1413,7 +1486,7 @@ class _LineSink(_Sink):
         self.parts: list[str] = []
         self.room = room
 
-    def put(self, text: str) -> None:
+    def put(self, text: str, chars: bool) -> None:
         self.parts.append(text)
         self.room -= len(text)
         if self.room < 0 or "\n" in text:
@@ -1471,6 +1544,7 @@ class _LayoutSink(_Sink):
         super().__init__()
         self.lines: list[str] = []
         self.buffer = ""  # text not yet output, starting at column `buffer_column`
+        self.capacity = 128  # the size SBCL's buffer would have: it is flushed when full
         self.buffer_posn = 0  # stream position of buffer[0]
         self.buffer_column = column
         self.line_number = 0
@@ -1489,12 +1563,45 @@ class _LayoutSink(_Sink):
     def column(self, posn: int) -> int:
         return self.buffer_column + posn - self.buffer_posn
 
-    def put(self, text: str) -> None:
+    def write_atom(self, obj: object, text: str, options: _Options) -> None:
+        for piece, chars in _atom_pieces(obj, text, options):
+            self.write(piece, chars)
+
+    def put(self, text: str, chars: bool) -> None:
         first, *more = text.split("\n")
-        self.buffer += first
+        self.fill(first, chars)
         for line in more:
             self.newline(LITERAL)
-            self.buffer += line
+            self.fill(line, chars)
+
+    def fill(self, text: str, chars: bool) -> None:
+        """Add text to the buffer, making room as SBCL's PRETTY-SOUT (or PRETTY-OUT) does."""
+        if not text:
+            return
+        start = 0
+        while start < len(text):
+            count = min(self.make_room(len(text) - start), len(text) - start)
+            self.buffer += text[start:start + count]
+            start += count
+        if not chars:
+            self.make_room(0)  # PRETTY-SOUT asks for room once more after its last chunk
+
+    def make_room(self, wanted: int) -> int:
+        """SBCL's ENSURE-SPACE-IN-BUFFER: a full buffer longer than a line is flushed."""
+        while len(self.buffer) >= self.capacity:
+            if len(self.buffer) <= LINE_LENGTH:
+                self.capacity = max(self.capacity * 2, self.capacity + wanted * 5 // 4)
+                break
+            if not self.maybe_output(force=False):
+                self.output_partial_line()
+        return self.capacity - len(self.buffer)
+
+    def output_partial_line(self) -> None:
+        count = self.queue[0].posn - self.buffer_posn if self.queue else len(self.buffer)
+        self.lines.append(self.buffer[:count])
+        self.buffer = self.buffer[count:]
+        self.buffer_posn += count
+        self.buffer_column += count
 
     def newline(self, kind: str) -> None:
         op = _Op(kind, self.posn(), len(self.pending_blocks))
@@ -1533,16 +1640,20 @@ class _LayoutSink(_Sink):
                 op.section_end = newline
         del sections[newline.depth:]
 
-    def maybe_output(self, force: bool) -> None:
-        """Decide queued operations in order, until one cannot be decided yet."""
+    def maybe_output(self, force: bool) -> bool:
+        """Decide queued operations in order, until one cannot be decided yet.
+
+        Whether a line was output.
+        """
         queue = self.queue
+        output_any = False
         while queue:
             op = queue[0]
             kind = op.kind
             if kind is _BLOCK_START:
                 fits = self.fits(op.section_end, force)
                 if fits is None:
-                    return
+                    return output_any
                 queue.popleft()
                 if fits:  # the whole block goes on this line: nothing in it needs deciding
                     while queue.popleft() is not op.block_end:
@@ -1558,10 +1669,12 @@ class _LayoutSink(_Sink):
             else:
                 breaks = self.newline_breaks(op, force)
                 if breaks is None:
-                    return
+                    return output_any
                 queue.popleft()
                 if breaks:
                     self.output_line(op)
+                    output_any = True
+        return output_any
 
     def fits(self, section_end: _Op | None, force: bool) -> bool | None:
         """Whether a section ends within the line; None while that is not known yet."""
@@ -1599,6 +1712,9 @@ class _LayoutSink(_Sink):
         block = self.blocks[-1]
         indentation = 0 if literal else block.indentation
         self.buffer = " " * indentation + self.buffer[consumed:]
+        if len(self.buffer) > self.capacity:
+            self.capacity = max(self.capacity * 2,
+                                self.capacity + (len(self.buffer) - self.capacity) * 5 // 4)
         self.buffer_posn += consumed - indentation
         self.buffer_column = 0
         if not literal:
