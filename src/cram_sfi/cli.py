@@ -118,8 +118,85 @@ def run_eval(options: argparse.Namespace) -> int:
     return EXIT_OK
 
 
+# cram-sfi check PATH... (--plan NAME | --action TYPE | --all-plans)... [options]
+def add_check_command(subcommands: argparse._SubParsersAction) -> None:
+    parser = subcommands.add_parser(
+        "check", help="report every failure that can escape the plans, or prove none can",
+        description="Analyse plans under the worst case (every atomic action may fail with any "
+                    "of its failures, every reasoning subroutine may return anything of its "
+                    "type) and report each failure that can leave the plan, with a witness. "
+                    "Exit 0: all proven; 1: a failure escapes; 3: nothing escapes but the "
+                    "analysis is incomplete; 2: bad input.")
+    add_input_arguments(parser)
+    targets = parser.add_argument_group("what to analyse (at least one)")
+    targets.add_argument("--plan", action="append", default=[], metavar="NAME",
+                         help="a plan or function: pkg::name or a bare name only one "
+                              "package defines (repeatable)")
+    targets.add_argument("--action", action="append", default=[], metavar="TYPE",
+                         help="perform an action designator of this type with symbolic "
+                              "properties (repeatable)")
+    targets.add_argument("--all-plans", action="store_true",
+                         help="every def-cram-function of the loaded sources")
+    parser.add_argument("--model", metavar="FILE",
+                        help="the model file (default: cram-sfi.toml beside the sources)")
+    parser.add_argument("--first", action="store_true",
+                        help="stop each plan at its first top-level failure")
+    parser.add_argument("--format", choices=("text", "json", "sarif"), default="text")
+    parser.add_argument("--output", metavar="FILE", help="write the report there, not stdout")
+    parser.add_argument("--time-limit", type=float, metavar="SECONDS",
+                        help="per plan; past it the verdict is incomplete")
+    parser.add_argument("--max-states", type=positive_int, default=1_000_000, metavar="N",
+                        help="states explored per plan before the verdict is incomplete")
+    parser.add_argument("--quiet", action="store_true", help="no progress display")
+    add_exploration_arguments(parser)
+    parser.set_defaults(run=run_check)
+
+
+def run_check(options: argparse.Namespace) -> int:
+    from cram_sfi.explorer.check import CheckOptions, check
+
+    if not (options.plan or options.action or options.all_plans):
+        print("cram-sfi check: error: say what to analyse: --plan NAME, --action TYPE or "
+              "--all-plans", file=sys.stderr)
+        return EXIT_INPUT_ERROR
+    check_options = CheckOptions(
+        paths=options.paths, features=features_of(options), plans=options.plan,
+        actions=options.action, all_plans=options.all_plans, model=options.model,
+        first=options.first, time_limit=options.time_limit, max_states=options.max_states,
+        max_steps=options.max_steps, search=options.search,
+        assume_unknown=options.assume_unknown,
+        progress=not options.quiet and sys.stderr.isatty())
+    document, warnings = check(check_options)
+    print_diagnostics(warnings)
+    write_report(document, options)
+    from cram_sfi.report.canonical import exit_code
+
+    return exit_code(document)
+
+
+def write_report(document: dict, options: argparse.Namespace) -> None:
+    from cram_sfi.report.canonical import render_json
+    from cram_sfi.report.text import render_text
+
+    if options.format == "json":
+        text = render_json(document)
+    elif options.format == "sarif":
+        from cram_sfi.report.sarif import render_sarif
+
+        text = render_sarif(document)
+    else:
+        to_terminal = options.output is None and sys.stdout.isatty()
+        text = render_text(document, colour=to_terminal and "NO_COLOR" not in os.environ)
+    if options.output:
+        with open(options.output, "w", encoding="utf-8") as output:
+            output.write(text)
+    else:
+        sys.stdout.write(text)
+
+
 COMMANDS: list[Callable[[argparse._SubParsersAction], None]] = [add_inventory_command,
-                                                                  add_eval_command]
+                                                                  add_eval_command,
+                                                                  add_check_command]
 
 
 def build_parser() -> argparse.ArgumentParser:

@@ -43,6 +43,8 @@ class Exploration:
     paths: int = 0
     solver_queries: int = 0
     solver_z3_calls: int = 0
+    cache_hits: int = 0
+    paths_represented: int = 0   # paths an exploration without the state cache would take
 
     @property
     def complete(self) -> bool:
@@ -55,20 +57,24 @@ class Explorer:
         self.solver = solver
         self.limits = limits
 
-    def explore(self, initial: State) -> Exploration:
+    def explore(self, initial: State, stop_at_first_escape: bool = False) -> Exploration:
         exploration = Exploration()
         worklist: deque[State] = deque([initial])
         started = time.monotonic()
         queries, z3_calls = self.solver.stats.queries, self.solver.stats.z3_calls
         try:
-            self._search(worklist, exploration, started)
+            self._search(worklist, exploration, started, stop_at_first_escape)
         finally:
             exploration.solver_queries = self.solver.stats.queries - queries
             exploration.solver_z3_calls = self.solver.stats.z3_calls - z3_calls
         return exploration
 
-    def _search(self, worklist: deque, exploration: Exploration, started: float) -> None:
+    def _search(self, worklist: deque, exploration: Exploration, started: float,
+                stop_at_first_escape: bool) -> None:
         while worklist:
+            if stop_at_first_escape and exploration.results \
+                    and exploration.results[-1].kind == "escaped":
+                return
             if self._out_of_budget(exploration, started):
                 break
             state = worklist.pop() if self.limits.search == "dfs" else worklist.popleft()
@@ -102,6 +108,7 @@ class Explorer:
             pass
         else:
             exploration.paths += 1
+            exploration.paths_represented += 1
             exploration.results.append(result)
             if result.kind == "incomplete":
                 exploration.incomplete_reasons.append(result.reason)
@@ -140,6 +147,7 @@ class Session:
         self.limits = limits
         self.state = empty_state()
         self.warnings: list = []
+        self.plan_names: list = []
         for directory in PRELUDE_DIRECTORIES:
             for path in sorted(directory.glob("*.lisp")):
                 self.load_text(path.read_text(), str(path))
@@ -168,6 +176,7 @@ class Session:
 
         loaded = load_paths(paths, features or DEFAULT_FEATURES, self.registry)
         self.warnings = [d for d in loaded.diagnostics if d.severity != "error"]
+        self.plan_names = [d.name for d in loaded.definitions if d.kind == "plan"]
         if loaded.has_errors:
             raise InputError(*[d for d in loaded.diagnostics if d.severity == "error"])
         self.image.compiler_options(file_compilation=True)
@@ -176,6 +185,10 @@ class Session:
                 self.load_forms([(top.form, top.package) for top in source.forms])
         finally:
             self.image.compiler_options(file_compilation=False)
+
+    def cram_functions(self) -> list:
+        """The def-cram-functions of the loaded sources, in the order they were defined."""
+        return list(dict.fromkeys(self.plan_names))
 
     def load_forms(self, forms: list[tuple[object, object]]) -> None:
         """Run top-level forms one by one, on one concrete path each."""

@@ -13,9 +13,9 @@ from __future__ import annotations
 
 from cram_sfi.lisp.data import (
     NIL,
-    T,
     Cons,
     Symbol,
+    T,
     cl_symbol,
     impl_symbol,
     iter_list,
@@ -249,11 +249,12 @@ class Compiler:
             if local is not None:
                 kind, value = local
                 if kind == "macro":
-                    return self.compile(self.run_expander(value, form, scope), scope)
+                    return self.compile(_positioned(self.run_expander(value, form, scope),
+                                                    form), scope)
                 return n.LocalCall(value, self.compile_args(form, scope), form)
             expansion = self.expand_global_macro(form, scope)
             if expansion is not None:
-                return self.compile(expansion, scope)
+                return self.compile(_positioned(expansion, form), scope)
             call = n.UserCall if self.user_code else n.Call
             return call(head, self.compile_args(form, scope), form)
         if isinstance(head, Cons) and head.car is LAMBDA:
@@ -331,6 +332,7 @@ class Compiler:
     def compile_lambda(self, name: object, lambda_list: object, body: list,
                        scope: Scope | None, form: object, block_name: Symbol | None = None
                        ) -> LambdaInfo:
+        types = declared_types(body)
         body, declared = parse_body(body, allow_docstring=True)
         rib = Scope(scope, rib=True)
         steps: list[Step] = []
@@ -360,7 +362,8 @@ class Compiler:
         body_scope = self._free_specials(rib, declared)
         info = LambdaInfo(name, tuple(steps), min_args=min_args, max_args=max_args,
                           has_keys=has_keys, allow_other_keys=allow_other_keys, form=form,
-                          keywords=frozenset(keywords), user=self.user_code)
+                          keywords=frozenset(keywords), user=self.user_code,
+                          declared_types=types)
         if block_name is not None:
             info.body = self.compile_block(block_name, body, body_scope, form)
         else:
@@ -818,6 +821,14 @@ class _PlainBinding:
 _PLAIN = _PlainBinding()
 
 
+def _positioned(expansion: object, form: Cons) -> object:
+    """A macro's expansion stands where the macro form stood: it takes its position, unless
+    it has one of its own (so witnesses and errors point into the source)."""
+    if isinstance(expansion, Cons) and expansion.pos is None:
+        expansion.pos = form.pos
+    return expansion
+
+
 def _thunk_info(body: n.Node, form: object) -> LambdaInfo:
     info = LambdaInfo(None, (), body=body, form=form)
     info.finish()
@@ -874,6 +885,30 @@ def parse_body(forms: list, allow_docstring: bool = False) -> tuple[list, set[Sy
             break
         index += 1
     return forms[index:], declared
+
+
+_TYPE_SHORTHANDS = frozenset({"INTEGER", "FIXNUM", "REAL", "FLOAT", "NUMBER", "BOOLEAN",
+                              "SINGLE-FLOAT", "DOUBLE-FLOAT", "RATIONAL", "KEYWORD", "SYMBOL",
+                              "LIST", "STRING", "CONS"})
+
+
+def declared_types(forms: list) -> dict[Symbol, object]:
+    """Variable -> type from leading (declare (type T v...)) and (declare (T v...))."""
+    types: dict[Symbol, object] = {}
+    for form in forms:
+        if isinstance(form, str):
+            continue
+        if not (isinstance(form, Cons) and form.car is DECLARE):
+            break
+        for specifier in iter_list(form.cdr):
+            if not isinstance(specifier, Cons) or not isinstance(specifier.car, Symbol):
+                continue
+            parts = list(iter_list(specifier.cdr))
+            if specifier.car is _sym("TYPE") and parts:
+                types.update((v, parts[0]) for v in parts[1:] if isinstance(v, Symbol))
+            elif specifier.car.name in _TYPE_SHORTHANDS:
+                types.update((v, specifier.car) for v in parts if isinstance(v, Symbol))
+    return types
 
 
 _LAMBDA_MODES = {"&OPTIONAL": "optional", "&REST": "rest", "&BODY": "rest", "&KEY": "key",

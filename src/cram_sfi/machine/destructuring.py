@@ -9,7 +9,7 @@ from __future__ import annotations
 
 from collections.abc import Callable
 
-from cram_sfi.lisp.data import NIL, T, Cons, Symbol, cl_symbol, impl_symbol, keyword, lisp_list
+from cram_sfi.lisp.data import NIL, Cons, Symbol, T, cl_symbol, impl_symbol, keyword, lisp_list
 
 IF, CAR, CDR, CADR, QUOTE, LET_STAR, LAMBDA, BLOCK, DECLARE = (
     cl_symbol(name) for name in

@@ -18,9 +18,9 @@ from cram_sfi.lisp.data import (
 from cram_sfi.machine.builtins.registry import BUILTINS, LispError
 from cram_sfi.machine.values import (
     Closure,
-    IncompletePath,
     ConditionClass,
     ConditionObject,
+    IncompletePath,
     NativeFunction,
     SlotSpec,
 )
@@ -51,6 +51,10 @@ class Image:
         define_standard_conditions(self)
         self.compiler = None  # made on first use (get_compiler)
         self.model = None     # the worst-case model (cram_sfi.model), once installed
+        # def-fact-group name -> (predicates, rules), as written (for action groundings)
+        self.fact_groups: dict[Symbol, tuple] = {}
+        # Calls of functions nobody defined, by name, over everything explored.
+        self.unknown_calls: dict[object, int] = {}
 
     # -- names ----------------------------------------------------------------------------------
 
@@ -97,6 +101,10 @@ class Image:
         if isinstance(function, Closure) and function.info.name is None:
             function.info.name = name
         self.functions[name] = function
+
+    def action_property_keys(self, action_type: str) -> list[Symbol]:
+        """The properties grounding rules read for an action type (none known yet)."""
+        return []
 
     def ground_action(self, m, designator) -> tuple | None:
         """(function, arguments) of the first action grounding of `designator`, or None.

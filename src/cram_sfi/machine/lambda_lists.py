@@ -47,6 +47,7 @@ class LambdaInfo:
     keywords: frozenset = field(default_factory=frozenset)
     fast: bool = False              # only required, lexical, unboxed parameters
     user: bool = False              # written in the analysed sources (not the prelude)
+    declared_types: dict = field(default_factory=dict)  # parameter -> declared type
 
     def display_name(self) -> str:
         return self.name.name if isinstance(self.name, Symbol) else "LAMBDA"

@@ -15,8 +15,8 @@ from cram_sfi.machine.nodes import (
     CatchFrame,
     Frame,
     Node,
-    ReturnTo,
     RestoreDynamic,
+    ReturnTo,
     SignalResume,
     UnwindProtectFrame,
     UnwindResume,
@@ -252,6 +252,8 @@ class Machine:
     def call_unknown(self, name: object, args: tuple) -> None:
         """A function nobody defined: the worst case is any value (listed in the result)."""
         self.unknown_functions = self.unknown_functions | {name}
+        calls = self.image.unknown_calls
+        calls[name] = calls.get(name, 0) + 1
         label = name.name if isinstance(name, Symbol) else "UNKNOWN"
         self.value = self.fresh("object", label)
         self.mv = None
@@ -390,8 +392,24 @@ class Machine:
 
     def note_handler_exit(self, frame: SignalResume, how: str) -> None:
         span = user_function_span(frame.handler())
-        if span is not None:
-            self.record(TraceEvent(how, f"the handler {how}", span, frame.condition))
+        if span is None:
+            return
+        raised = self._raised_in_handler(frame.condition)
+        if raised is not None:
+            how = f"raises {_condition_label(raised)}"
+        self.record(TraceEvent("handler-exit", f"the handler {how}", span, frame.condition))
+
+    def _raised_in_handler(self, condition: object) -> object | None:
+        """The condition first signalled since a handler took `condition`, if any."""
+        raised = None
+        chain = self.trace
+        while chain is not None:
+            event, chain = chain
+            if event.kind == "handler" and event.subject is condition:
+                return raised
+            if event.kind == "signal" and event.subject is not condition:
+                raised = event.subject
+        return None
 
     def search_handlers(self, condition, cluster, index: int, is_error: bool, saved) -> None:
         typep = self.image.typep

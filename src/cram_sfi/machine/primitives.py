@@ -10,9 +10,9 @@ from functools import partial
 
 from cram_sfi.lisp.data import (
     NIL,
-    T,
     Cons,
     Symbol,
+    T,
     cl_symbol,
     is_list,
     iter_list,

@@ -12,7 +12,7 @@ if TYPE_CHECKING:
 
 
 class Closure:
-    """A function made by `lambda`: its compiled lambda and the lexical environment it closed over."""
+    """A function made by `lambda`: its compiled lambda and the environment it closed over."""
 
     __slots__ = ("info", "env")
 

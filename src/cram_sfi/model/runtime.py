@@ -9,9 +9,9 @@ from __future__ import annotations
 
 from functools import partial
 
-from cram_sfi.lisp.data import NIL, T, Cons, Symbol, keyword
+from cram_sfi.lisp.data import NIL, Cons, Symbol, T, keyword
 from cram_sfi.machine.builtins.registry import LispError
-from cram_sfi.machine.machine import Primitive
+from cram_sfi.machine.machine import Primitive, display_name
 from cram_sfi.machine.nodes import Const, Node
 from cram_sfi.machine.state import TraceEvent
 from cram_sfi.machine.values import ConditionObject, NativeFunction
@@ -154,7 +154,14 @@ _DESIGNATOR_FUNCTIONS = {
     "DESIG:EFFECTIVE": (_effective, 1, 1),
     "DESIG:DESIG-EQUAL": (_desig_equal, 2, 2),
     "SFI-IMPL:%SPECIAL-VARIABLE-P": (_special_variable_p, 1, 1),
+    "SFI-IMPL:%DEF-FACT-GROUP": (lambda m, args, node: _define_fact_group(m, *args), 3, 3),
 }
+
+
+def _define_fact_group(m, name: Symbol, predicates: object, rules: object) -> None:
+    """Keep the rules of a fact group for grounding actions (R20)."""
+    m.image.fact_groups[name] = (predicates, rules)
+    _return(m, name)
 
 
 # -- perform ------------------------------------------------------------------------------------
@@ -234,7 +241,7 @@ def inject(m, worst: WorstCase, argument: object, call: Node | None, label: str)
         condition = _failure_instance(m, failure)
         outcomes.append(m.snapshot(
             node=SignalFailure(condition), mv=None,
-            trace=(TraceEvent("inject", f"{label} fails with {failure.qualified_name()}",
+            trace=(TraceEvent("inject", f"{label} fails with {display_name(failure)}",
                               span), m.trace)))
     m.fork_outcomes(outcomes)
 
@@ -264,7 +271,7 @@ def _success_state(m, worst: WorstCase, argument, value, label: str, span):
         heap = heap.set(argument.identity, Links(**{**_links_fields(m, argument),
                                                      "data": value, "effective": True}))
     path = _bounded(path, worst, value)
-    text = f"{label} succeeds" if value is NIL or worst.result == "nil" else \
+    text = f"{label} succeeds" if not worst.reasoning or value is NIL else \
         f"{label} returns {_describe(value)}"
     return m.snapshot(node=Const(value), mv=None, heap=heap, path=path,
                       trace=(TraceEvent("inject", text, span), m.trace))

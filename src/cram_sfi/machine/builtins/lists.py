@@ -300,24 +300,30 @@ def member_tail(item: object, value: object, test: Test) -> object:
 
 
 def _association(item: object, alist: object, test: Test, use_car: bool) -> object:
-    for pair in list_items(alist):
-        if pair is NIL:
-            continue
-        if not isinstance(pair, Cons):
+    cell = alist
+    while isinstance(cell, Cons):
+        pair = cell.car
+        if isinstance(pair, Cons):
+            if test(item, pair.car if use_car else pair.cdr):
+                return pair
+        elif pair is not NIL:
             raise type_error(pair, "LIST")
-        if test(item, pair.car if use_car else pair.cdr):
-            return pair
+        cell = cell.cdr
+    if cell is not NIL:
+        raise type_error(alist, "LIST")
     return NIL
 
 
 def _keyword_test(keywords: tuple[object, ...], function_name: str) -> Test:
+    if not keywords:
+        return is_eql
     options = sequence_options(keywords, function_name, ())
     return test_function(options.get("TEST", NIL), function_name)
 
 
 @builtin("MEMBER")
 def member(item: object, value: object, *keywords: object) -> object:
-    return member_tail(item, value, _keyword_test(keywords, "MEMBER") if keywords else is_eql)
+    return member_tail(item, value, _keyword_test(keywords, "MEMBER"))
 
 
 @builtin("ASSOC")

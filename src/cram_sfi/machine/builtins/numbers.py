@@ -2,10 +2,11 @@
 
 Integers are `int`, ratios `Fraction`, double-floats `float`, single-floats `SingleFloat`.
 Contagion follows SBCL: rational op rational is exact; a rational meeting a float is converted to
-that float's format (correctly rounded); single meeting double gives double. Float operations are
-computed in double precision and rounded to the result format (exact for + - * / and sqrt, since
-a double holds more than twice a single's digits). Like SBCL by default, overflow, division by
-zero and invalid operations signal conditions instead of producing infinities or NaNs.
+that float's format, the way SBCL 2.2.9 converts it (see `to_single`, `to_double`); single
+meeting double gives double. Float operations are computed in double precision and rounded to the
+result format (the same as computing in single precision for + - * / and sqrt, since a double
+holds more than twice a single's digits). Like SBCL by default, overflow, division by zero and
+invalid operations signal conditions instead of producing infinities or NaNs.
 
 Results that SBCL would make complex (`(sqrt -4)`, `(log -1)`, `(asin 2)`, ...) signal an error
 naming the function as unsupported.
@@ -119,10 +120,10 @@ def to_single(value: object) -> SingleFloat:
 
 def _nearest_single_integer(value: int) -> int:
     """The integer nearest to `value` that has at most 24 significant bits, ties to even."""
-    shift = abs(value).bit_length() - SINGLE_MANTISSA_BITS
+    magnitude = abs(value)
+    shift = magnitude.bit_length() - SINGLE_MANTISSA_BITS
     if shift <= 0:
         return value
-    magnitude = abs(value)
     quotient, remainder = magnitude >> shift, magnitude & ((1 << shift) - 1)
     half = 1 << (shift - 1)
     if remainder > half or (remainder == half and quotient & 1):
@@ -160,7 +161,7 @@ def _float_from_ratio(value: Fraction, digits: int) -> float:
 
 
 def checked_double(value: float) -> float:
-    if math.isinf(value) or math.isnan(value):
+    if not math.isfinite(value):
         raise overflow()
     return value
 
@@ -211,18 +212,24 @@ def _combine(a: object, b: object, operation: Callable[[object, object], object]
 def add2(a: object, b: object) -> object:
     if type(a) is int and type(b) is int:
         return a + b
+    if type(a) is float and type(b) is float:
+        return checked_double(a + b)
     return _combine(a, b, operator.add)
 
 
 def subtract2(a: object, b: object) -> object:
     if type(a) is int and type(b) is int:
         return a - b
+    if type(a) is float and type(b) is float:
+        return checked_double(a - b)
     return _combine(a, b, operator.sub)
 
 
 def multiply2(a: object, b: object) -> object:
     if type(a) is int and type(b) is int:
         return a * b
+    if type(a) is float and type(b) is float:
+        return checked_double(a * b)
     return _combine(a, b, operator.mul)
 
 

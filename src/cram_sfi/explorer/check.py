@@ -1,0 +1,71 @@
+"""`cram-sfi check`: load the sources and the model, analyse each target, build the report."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+from cram_sfi.diagnostics import InputError
+from cram_sfi.explorer import Limits, LoadError, Session
+from cram_sfi.explorer.plans import Target, action_target, all_plans, analyse, resolve_plan
+from cram_sfi.report.canonical import plan_report, report
+from cram_sfi.report.findings import classify
+
+
+@dataclass
+class CheckOptions:
+    paths: list[str]
+    features: frozenset[str] | None = None
+    plans: list[str] = field(default_factory=list)
+    actions: list[str] = field(default_factory=list)
+    all_plans: bool = False
+    model: str | None = None
+    first: bool = False
+    time_limit: float | None = None
+    max_states: int = 1_000_000
+    max_steps: int = 50_000_000
+    search: str = "dfs"
+    assume_unknown: bool = False
+    progress: bool = False
+
+
+def check(options: CheckOptions) -> tuple[dict, list]:
+    """The canonical report of every target, and the loader's warnings."""
+    session = load_session(options)
+    plans = []
+    for target in targets(session, options):
+        analysis = analyse(session, target, first=options.first)
+        analysis.assume_unknown = options.assume_unknown
+        plans.append(plan_report(analysis, classify(analysis, session.solver)))
+    return report(plans), session.warnings
+
+
+def load_session(options: CheckOptions) -> Session:
+    from cram_sfi.model import find_model_file
+
+    limits = Limits(max_steps=options.max_steps, max_states=options.max_states,
+                    time_limit=options.time_limit, search=options.search)
+    session = Session(limits)
+    session.image.compiler_options(user_code=True)
+    try:
+        session.load_paths(options.paths, options.features)
+    except LoadError as error:
+        raise InputError(error.diagnostic()) from None
+    session.use_model(options.model or find_model_file(options.paths))
+    return session
+
+
+def targets(session: Session, options: CheckOptions) -> list[Target]:
+    chosen = [resolve_plan(session, name) for name in options.plans]
+    chosen += [action_target(action) for action in options.actions]
+    if options.all_plans:
+        chosen += all_plans(session, session.cram_functions())
+    unique = list(dict.fromkeys(chosen))
+    if not unique:
+        raise InputError(_no_plans_diagnostic())
+    return unique
+
+
+def _no_plans_diagnostic():
+    from cram_sfi.diagnostics import Diagnostic
+
+    return Diagnostic("error", "no-plans", "the sources define no def-cram-function to analyse")

@@ -1,0 +1,117 @@
+"""From explored paths to findings and verdicts (DESIGN.md decisions 8 and 9).
+
+A finding is a class of top-level failures: (failure type, where it was signalled, the handlers
+it passed through). Its witness is the shortest path found that produces it: the chronological
+trace of that path, with concrete values for the symbolic arguments from a solver model.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+from cram_sfi.lisp.data import Span
+from cram_sfi.machine.machine import display_name
+from cram_sfi.machine.state import TraceEvent, linked_items
+from cram_sfi.machine.values import ConditionObject
+
+ESCAPED_FAILURE = "escaped-failure"
+UNBOUNDED_RETRY = "unbounded-retry"
+
+
+@dataclass(frozen=True)
+class Location:
+    file: str
+    line: int
+    column: int
+
+    @classmethod
+    def of(cls, span: Span | None) -> Location | None:
+        return cls(span.file, span.line, span.column) if span is not None else None
+
+    def as_json(self) -> dict:
+        return {"file": self.file, "line": self.line, "column": self.column}
+
+    def __str__(self) -> str:
+        return f"{self.file}:{self.line}:{self.column}"
+
+
+@dataclass
+class Finding:
+    kind: str                           # escaped-failure | unbounded-retry
+    failure: str                        # PACKAGE:NAME
+    origin: Location | None
+    handlers: tuple[Location, ...]
+    paths: int = 0
+    witness: list[TraceEvent] = field(default_factory=list)
+    arguments: dict[str, str] = field(default_factory=dict)
+
+    def key(self) -> tuple:
+        return (self.kind, self.failure, self.origin, self.handlers)
+
+    def sort_key(self) -> tuple:
+        origin = self.origin or Location("", 0, 0)
+        return (origin.file, origin.line, origin.column, self.failure, self.kind,
+                tuple((h.file, h.line, h.column) for h in self.handlers))
+
+
+@dataclass
+class Verdict:
+    verdict: str                        # escapes | proven | incomplete
+    findings: list[Finding]
+    incomplete_reasons: list[str]
+
+
+def classify(analysis, solver) -> Verdict:
+    """The findings and the verdict of one plan's exploration."""
+    exploration = analysis.exploration
+    findings: dict[tuple, Finding] = {}
+    for result in exploration.results:
+        if result.kind != "escaped":
+            continue
+        events = linked_items(result.state.trace)
+        finding = _finding_for(result.condition, events)
+        known = findings.get(finding.key())
+        if known is None or len(events) < len(known.witness):
+            finding.paths = known.paths if known else 0
+            finding.witness = events
+            finding.arguments = _argument_values(solver, result.state.path, analysis.arguments)
+            findings[finding.key()] = known = finding
+        known.paths += 1
+    reasons = list(dict.fromkeys(exploration.incomplete_reasons))
+    if analysis.unknown_calls and not getattr(analysis, "assume_unknown", False):
+        reasons.append("unknown functions assumed to return any value: "
+                       + ", ".join(analysis.unknown_calls))
+    if analysis.stopped_at_first:
+        reasons.append("stopped at the first finding (--first)")
+    ordered = sorted(findings.values(), key=Finding.sort_key)
+    verdict = "escapes" if ordered else ("incomplete" if reasons else "proven")
+    return Verdict(verdict, ordered, reasons)
+
+
+def _finding_for(condition: object, events: list[TraceEvent]) -> Finding:
+    origin = None
+    handlers: list[Location] = []
+    for event in events:
+        if event.subject is not condition:
+            continue
+        if event.kind == "signal" and origin is None:
+            origin = Location.of(event.span)
+        elif event.kind == "handler":
+            location = Location.of(event.span)
+            if location is not None and (not handlers or handlers[-1] != location):
+                handlers.append(location)
+    name = display_name(condition.cls.name) if isinstance(condition, ConditionObject) \
+        else "UNKNOWN"
+    return Finding(ESCAPED_FAILURE, name, origin, tuple(handlers))
+
+
+def _argument_values(solver, path, names: dict[str, str]) -> dict[str, str]:
+    """Concrete values for the plan's symbolic arguments on the witness path."""
+    if not names:
+        return {}
+    model = solver.model(path) if path.constraints is not None else {}
+    values = {}
+    for variable, parameter in names.items():
+        value = model.get(variable)
+        values[parameter] = str(value) if value is not None else "any value"
+    return values

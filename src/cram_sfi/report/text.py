@@ -1,0 +1,64 @@
+"""The text view of the canonical report: GNU-style diagnostics with indented witnesses, then a
+summary table per plan. Colour only on a terminal (rich decides)."""
+
+from __future__ import annotations
+
+import io
+
+from rich.console import Console
+from rich.table import Table
+from rich.text import Text
+
+
+def render_text(document: dict, colour: bool = False, width: int = 100) -> str:
+    buffer = io.StringIO()
+    console = Console(file=buffer, force_terminal=colour, color_system="standard" if colour
+                      else None, width=width, highlight=False, soft_wrap=True)
+    for plan in document["plans"]:
+        for finding in plan["findings"]:
+            _print_finding(console, plan, finding)
+    console.print(_summary(document))
+    for plan in document["plans"]:
+        for reason in plan["incomplete_reasons"]:
+            console.print(Text(f"note: {plan['plan']}: incomplete: {reason}", style="yellow"))
+        for unknown in plan["unknown_functions"]:
+            console.print(f"note: {plan['plan']}: unknown function {unknown['name']} "
+                          f"({unknown['calls']} calls) was assumed to return any value")
+    return buffer.getvalue()
+
+
+def _where(location: dict | None) -> str:
+    if location is None:
+        return "<unknown>"
+    return f"{location['file']}:{location['line']}:{location['column']}"
+
+
+def _print_finding(console: Console, plan: dict, finding: dict) -> None:
+    headline = Text(f"{_where(finding['origin'])}: ")
+    headline.append("error", style="bold red")
+    headline.append(f": {finding['failure']} escapes {plan['plan']} [{finding['kind']}]")
+    console.print(headline)
+    if finding["handlers"]:
+        through = ", ".join(_where(h) for h in finding["handlers"])
+        console.print(f"  passed through the handlers at {through}")
+    if finding["arguments"]:
+        values = ", ".join(f"{name} = {value}" for name, value in finding["arguments"].items())
+        console.print(f"  arguments: {values}")
+    paths = finding["paths"]
+    console.print(f"  witness (shortest of {paths} path{'s' if paths != 1 else ''}):")
+    for step in finding["witness"]:
+        console.print(f"    {_where(step['location'])}: {step['text']}")
+
+
+def _summary(document: dict) -> Table:
+    table = Table(title="cram-sfi check", title_justify="left", show_edge=False)
+    for column in ("plan", "verdict", "findings", "paths", "states", "seconds"):
+        table.add_column(column, justify="left" if column in ("plan", "verdict") else "right")
+    styles = {"escapes": "red", "proven": "green", "incomplete": "yellow"}
+    for plan in document["plans"]:
+        stats = plan["stats"]
+        table.add_row(plan["plan"], Text(plan["verdict"], style=styles[plan["verdict"]]),
+                      str(len(plan["findings"])), str(stats["paths"]), str(stats["states"]),
+                      f"{stats['seconds']:.2f}")
+    return table
+
