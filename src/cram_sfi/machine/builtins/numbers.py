@@ -168,7 +168,7 @@ def checked_double(value: float) -> float:
 
 def checked_single(value: float) -> SingleFloat:
     single = SingleFloat(value)
-    if math.isinf(single) or math.isnan(single):
+    if not math.isfinite(single):
         raise overflow()
     return single
 
