@@ -16,7 +16,7 @@ def test_unqualified_builtin_names_are_common_lisp_symbols():
 
 
 def test_optional_modules_of_other_owners_are_named():
-    assert builtins_package.OPTIONAL_MODULES == ("format", "printing")
+    assert builtins_package.OPTIONAL_MODULES == ("format", "printing", "places")
 
 
 def test_only_context_builtins_are_impure():

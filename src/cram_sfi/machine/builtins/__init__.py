@@ -15,7 +15,7 @@ from cram_sfi.machine.builtins import (
 )
 
 # Registered when present (the format engine is being written alongside).
-OPTIONAL_MODULES = ("format", "printing")
+OPTIONAL_MODULES = ("format", "printing", "places")
 
 for _module in OPTIONAL_MODULES:
     if importlib.util.find_spec(f"{__name__}.{_module}") is not None:
