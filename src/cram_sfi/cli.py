@@ -148,6 +148,8 @@ def add_check_command(subcommands: argparse._SubParsersAction) -> None:
     parser.add_argument("--max-states", type=positive_int, default=1_000_000, metavar="N",
                         help="states explored per plan before the verdict is incomplete")
     parser.add_argument("--quiet", action="store_true", help="no progress display")
+    parser.add_argument("--no-cache", action="store_true",
+                        help="explore every path, without the state cache (much slower)")
     add_exploration_arguments(parser)
     parser.set_defaults(run=run_check)
 
@@ -164,7 +166,7 @@ def run_check(options: argparse.Namespace) -> int:
         actions=options.action, all_plans=options.all_plans, model=options.model,
         first=options.first, time_limit=options.time_limit, max_states=options.max_states,
         max_steps=options.max_steps, search=options.search,
-        assume_unknown=options.assume_unknown,
+        assume_unknown=options.assume_unknown, cache=not options.no_cache,
         progress=not options.quiet and sys.stderr.isatty())
     document, warnings = check(check_options)
     print_diagnostics(warnings)

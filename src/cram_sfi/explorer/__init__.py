@@ -1,30 +1,22 @@
-"""The search over states: a worklist of forked states, run until every path has ended.
-
-Paths end with a value, an escaped condition, or incompletely (an unsupported construct, a
-limit). `evaluate_source` and `Session` are the entry points the CLI and tests use.
+"""Exploring executions: sessions (an image with prelude, sources and model loaded) and the
+entry points the CLI and tests use (`evaluate_source`, `Session`); the search itself is in
+search.py, the state cache in cache.py.
 """
 
 from __future__ import annotations
 
-import time
-from collections import deque
 from dataclasses import dataclass, field
 from pathlib import Path
 
 from cram_sfi.lisp.data import Cons, PackageRegistry, Symbol, cl_symbol
 from cram_sfi.machine.image import Image
-from cram_sfi.machine.machine import Machine, RunResult
+from cram_sfi.explorer.search import Exploration, Explorer, Limits
+from cram_sfi.machine.machine import RunResult
 from cram_sfi.machine.nodes import TopLevelForms
-from cram_sfi.machine.state import State, empty_state
+from cram_sfi.machine.state import empty_state
 from cram_sfi.solver import Solver
 
-
-@dataclass(frozen=True)
-class Limits:
-    max_steps: int = 50_000_000       # machine steps over all paths
-    max_states: int = 1_000_000       # states taken from the worklist
-    time_limit: float | None = None   # seconds
-    search: str = "dfs"               # "dfs" | "bfs"
+__all__ = ["Exploration", "Explorer", "Limits", "Session", "evaluate_source"]
 
 
 @dataclass(frozen=True)
@@ -33,85 +25,6 @@ class Outcome:
     printed: str
     result: RunResult | None = field(default=None, compare=False, hash=False)
 
-
-@dataclass
-class Exploration:
-    results: list[RunResult] = field(default_factory=list)
-    incomplete_reasons: list[str] = field(default_factory=list)
-    states: int = 0
-    steps: int = 0
-    paths: int = 0
-    solver_queries: int = 0
-    solver_z3_calls: int = 0
-    cache_hits: int = 0
-    paths_represented: int = 0   # paths an exploration without the state cache would take
-
-    @property
-    def complete(self) -> bool:
-        return not self.incomplete_reasons
-
-
-class Explorer:
-    def __init__(self, image: Image, solver: Solver, limits: Limits = Limits()):
-        self.image = image
-        self.solver = solver
-        self.limits = limits
-
-    def explore(self, initial: State, stop_at_first_escape: bool = False) -> Exploration:
-        exploration = Exploration()
-        worklist: deque[State] = deque([initial])
-        started = time.monotonic()
-        queries, z3_calls = self.solver.stats.queries, self.solver.stats.z3_calls
-        try:
-            self._search(worklist, exploration, started, stop_at_first_escape)
-        finally:
-            exploration.solver_queries = self.solver.stats.queries - queries
-            exploration.solver_z3_calls = self.solver.stats.z3_calls - z3_calls
-        return exploration
-
-    def _search(self, worklist: deque, exploration: Exploration, started: float,
-                stop_at_first_escape: bool) -> None:
-        while worklist:
-            if stop_at_first_escape and exploration.results \
-                    and exploration.results[-1].kind == "escaped":
-                return
-            if self._out_of_budget(exploration, started):
-                break
-            state = worklist.pop() if self.limits.search == "dfs" else worklist.popleft()
-            exploration.states += 1
-            machine = Machine(self.image, self.solver, state)
-            result = machine.run(max(1, self.limits.max_steps - exploration.steps))
-            exploration.steps += machine.steps
-            self._record(result, exploration, worklist)
-
-    def _out_of_budget(self, exploration: Exploration, started: float) -> bool:
-        limits = self.limits
-        reason = None
-        if exploration.steps >= limits.max_steps:
-            reason = f"step limit reached ({limits.max_steps} steps)"
-        elif exploration.states >= limits.max_states:
-            reason = f"state limit reached ({limits.max_states} states)"
-        elif limits.time_limit is not None and time.monotonic() - started > limits.time_limit:
-            reason = f"time limit reached ({limits.time_limit:g} s)"
-        if reason is not None:
-            exploration.incomplete_reasons.append(reason)
-        return reason is not None
-
-    def _record(self, result: RunResult, exploration: Exploration, worklist: deque) -> None:
-        if result.kind == "fork":
-            successors = result.successors
-            worklist.extend(reversed(successors) if self.limits.search == "dfs" else successors)
-        elif result.kind == "budget":
-            exploration.incomplete_reasons.append(
-                f"step limit reached ({self.limits.max_steps} steps)")
-        elif result.kind == "infeasible":
-            pass
-        else:
-            exploration.paths += 1
-            exploration.paths_represented += 1
-            exploration.results.append(result)
-            if result.kind == "incomplete":
-                exploration.incomplete_reasons.append(result.reason)
 
 
 # ---------------------------------------------------------------------------------------------

@@ -26,6 +26,7 @@ class CheckOptions:
     search: str = "dfs"
     assume_unknown: bool = False
     progress: bool = False
+    cache: bool = True
 
 
 def check(options: CheckOptions) -> tuple[dict, list]:
@@ -43,7 +44,7 @@ def load_session(options: CheckOptions) -> Session:
     from cram_sfi.model import find_model_file
 
     limits = Limits(max_steps=options.max_steps, max_states=options.max_states,
-                    time_limit=options.time_limit, search=options.search)
+                    time_limit=options.time_limit, search=options.search, cache=options.cache)
     session = Session(limits)
     session.image.compiler_options(user_code=True)
     try:

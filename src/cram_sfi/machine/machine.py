@@ -22,7 +22,13 @@ from cram_sfi.machine.nodes import (
     UnwindResume,
 )
 from cram_sfi.machine.state import State, TraceEvent
-from cram_sfi.machine.values import Closure, ConditionObject, IncompletePath, NativeFunction
+from cram_sfi.machine.values import (
+    Closure,
+    ConditionObject,
+    IncompletePath,
+    Location,
+    NativeFunction,
+)
 from cram_sfi.solver.terms import Sym, fresh_symbol
 
 # ---------------------------------------------------------------------------------------------
@@ -69,6 +75,7 @@ class Machine:
         self.image = image
         self.solver = solver
         self.steps = 0
+        self.checkpoints = False  # stop at checkpoints, so the explorer can look them up
         self.load(state)
 
     # -- registers ------------------------------------------------------------------------------
@@ -89,11 +96,13 @@ class Machine:
         self.output = state.output
         self.unknown_functions = state.unknown_functions
         self.site = state.site
+        self.histories = state.histories
 
     def snapshot(self, **changes: object) -> State:
         state = State(self.node, self.value, self.mv, self.env, self.kont, self.dyn,
                       self.handlers, self.heap, self.next_location, self.next_symbol,
-                      self.path, self.trace, self.output, self.unknown_functions, self.site)
+                      self.path, self.trace, self.output, self.unknown_functions, self.site,
+                      self.histories)
         return state.with_changes(**changes) if changes else state
 
     # -- the step loop --------------------------------------------------------------------------
@@ -132,6 +141,11 @@ class Machine:
 
     def stop_escaped(self, condition: object) -> None:
         raise _Stop(RunResult("escaped", self.snapshot(), condition=condition))
+
+    def checkpoint(self) -> None:
+        """A point where states often meet again (after a handler exits, a task returns)."""
+        if self.checkpoints:
+            raise _Stop(RunResult("checkpoint", self.snapshot()))
 
     def stop_infeasible(self) -> None:
         """This path contradicts an assumption: it is no execution at all."""
@@ -212,10 +226,11 @@ class Machine:
 
     # -- the heap (also the BuiltinContext of context builtins) ---------------------------------
 
-    def allocate(self, value: object) -> int:
+    def allocate(self, value: object) -> Location:
         self.next_location += 1
-        self.heap = self.heap.set(self.next_location, value)
-        return self.next_location
+        location = Location(self.next_location)
+        self.heap = self.heap.set(location, value)
+        return location
 
     def heap_get(self, location: int) -> object:
         return self.heap[location]
@@ -341,9 +356,10 @@ class Machine:
 
     def unwind(self, target: Frame, action) -> None:
         frame = self.kont
+        left_handler = False
         while frame is not target:
             if type(frame) is SignalResume:
-                self.note_handler_exit(frame, action.description)
+                left_handler = self.note_handler_exit(frame, action.description) or left_handler
             if type(frame) is UnwindProtectFrame:
                 self.kont = UnwindResume(target, action, frame.next)
                 self.env = frame.env
@@ -354,6 +370,8 @@ class Machine:
             frame = frame.next
         self.kont = frame
         action.finish(self)
+        if left_handler:
+            self.checkpoint()
 
     def throw(self, tag: object, value: object, mv: tuple | None) -> None:
         frame = self.kont
@@ -376,28 +394,33 @@ class Machine:
 
     def note_signal(self, condition: object) -> None:
         """The first signal of a condition on this path is its origin: the current site."""
-        chain = self.trace
-        while chain is not None:
-            event, chain = chain
-            if event.subject is condition:
-                return
-        self.record(TraceEvent("signal", f"{_condition_label(condition)} is signalled",
-                               _site_span(self.site), condition))
+        if condition in self.histories:
+            return
+        span = _site_span(self.site)
+        self.histories = self.histories.set(condition, (span, ()))
+        self.record(TraceEvent("signal", f"{_condition_label(condition)} is signalled", span,
+                               condition))
 
     def note_handler(self, condition: object, type_spec: object, handler: object) -> None:
         span = user_function_span(handler)
-        if span is not None:
-            self.record(TraceEvent("handler", f"a handler for {_type_label(type_spec)} takes "
-                                   f"{_condition_label(condition)}", span, condition))
-
-    def note_handler_exit(self, frame: SignalResume, how: str) -> None:
-        span = user_function_span(frame.handler())
         if span is None:
             return
+        origin, handlers = self.histories.get(condition, (None, ()))
+        if not handlers or handlers[-1] != span:
+            self.histories = self.histories.set(condition, (origin, (*handlers, span)))
+        self.record(TraceEvent("handler", f"a handler for {_type_label(type_spec)} takes "
+                               f"{_condition_label(condition)}", span, condition))
+
+    def note_handler_exit(self, frame: SignalResume, how: str) -> bool:
+        """Record how a handler of the analysed code ended; False for other handlers."""
+        span = user_function_span(frame.handler())
+        if span is None:
+            return False
         raised = self._raised_in_handler(frame.condition)
         if raised is not None:
             how = f"raises {_condition_label(raised)}"
         self.record(TraceEvent("handler-exit", f"the handler {how}", span, frame.condition))
+        return True
 
     def _raised_in_handler(self, condition: object) -> object | None:
         """The condition first signalled since a handler took `condition`, if any."""

@@ -534,6 +534,19 @@ class RestoreDynamic(Frame):
         m.dyn = self.dyn
 
 
+class Checkpoint(Frame):
+    """Passes the value on, then offers the state to the cache (a task's return)."""
+
+    __slots__ = ()
+
+    def __init__(self, next_frame):
+        self.next = next_frame
+
+    def resume(self, m) -> None:
+        m.kont = self.next
+        m.checkpoint()
+
+
 class RestoreHandlers(Frame):
     """Disestablish a handler cluster when handler-bind returns normally."""
 

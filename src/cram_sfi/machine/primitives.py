@@ -519,7 +519,9 @@ def assume(m, args, node) -> None:
 
 @primitive("SFI:CHECKPOINT", 0, 0)
 def checkpoint(m, args, node) -> None:
+    """A user checkpoint: offer the state to the cache here."""
     _return(m, NIL)
+    m.checkpoint()
 
 
 def unknown_function_primitive(name: object):
@@ -547,9 +549,9 @@ SETF_PRIMITIVES = _setf_primitives()
 @primitive("SFI-IMPL:%IN-NEW-TASK", 2, 2)
 def in_new_task(m, args, node) -> None:
     """Call the thunk with no handlers active: a task sees only its own (R14)."""
-    from cram_sfi.machine.nodes import RestoreHandlers
+    from cram_sfi.machine.nodes import Checkpoint, RestoreHandlers
 
-    m.kont = RestoreHandlers(m.handlers, m.kont)
+    m.kont = RestoreHandlers(m.handlers, Checkpoint(m.kont))
     m.handlers = None
     m.apply(args[1], ())
 

@@ -40,6 +40,8 @@ class State:
     output: object          # linked (text, older) chain of what the program wrote, or None
     unknown_functions: frozenset
     site: object = None     # the analysed code's call being executed (a UserCall node)
+    # condition -> (origin span, spans of the handlers that took it): what a finding is
+    histories: immutables.Map = immutables.Map()
 
     def with_changes(self, **changes: object) -> State:
         return replace(self, **changes)

@@ -11,6 +11,13 @@ if TYPE_CHECKING:
     from cram_sfi.machine.compiler import LambdaInfo
 
 
+class Location(int):
+    """A heap key made by allocation (a boxed variable, a hash table, a designator's links).
+    Its own type, so that fingerprints can tell a location from an integer value."""
+
+    __slots__ = ()
+
+
 class Closure:
     """A function made by `lambda`: its compiled lambda and the environment it closed over."""
 

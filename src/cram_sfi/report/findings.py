@@ -65,18 +65,22 @@ def classify(analysis, solver) -> Verdict:
     """The findings and the verdict of one plan's exploration."""
     exploration = analysis.exploration
     findings: dict[tuple, Finding] = {}
-    for result in exploration.results:
-        if result.kind != "escaped":
+    multiplicities = exploration.multiplicities or [1] * len(exploration.results)
+    for result, paths in zip(exploration.results, multiplicities, strict=True):
+        if result.kind == "escaped":
+            finding = _finding_for(result.condition, result.state.histories)
+        elif result.kind == "cycle":
+            finding = _cycle_finding(result.state)
+        else:
             continue
         events = linked_items(result.state.trace)
-        finding = _finding_for(result.condition, events)
         known = findings.get(finding.key())
         if known is None or len(events) < len(known.witness):
             finding.paths = known.paths if known else 0
             finding.witness = events
             finding.arguments = _argument_values(solver, result.state.path, analysis.arguments)
             findings[finding.key()] = known = finding
-        known.paths += 1
+        known.paths += max(paths, 1)
     reasons = list(dict.fromkeys(exploration.incomplete_reasons))
     if analysis.unknown_calls and not getattr(analysis, "assume_unknown", False):
         reasons.append("unknown functions assumed to return any value: "
@@ -88,21 +92,24 @@ def classify(analysis, solver) -> Verdict:
     return Verdict(verdict, ordered, reasons)
 
 
-def _finding_for(condition: object, events: list[TraceEvent]) -> Finding:
-    origin = None
-    handlers: list[Location] = []
-    for event in events:
-        if event.subject is not condition:
-            continue
-        if event.kind == "signal" and origin is None:
-            origin = Location.of(event.span)
-        elif event.kind == "handler":
-            location = Location.of(event.span)
-            if location is not None and (not handlers or handlers[-1] != location):
-                handlers.append(location)
+def _finding_for(condition: object, histories) -> Finding:
+    origin, handlers = histories.get(condition, (None, ()))
     name = display_name(condition.cls.name) if isinstance(condition, ConditionObject) \
         else "UNKNOWN"
-    return Finding(ESCAPED_FAILURE, name, origin, tuple(handlers))
+    return Finding(ESCAPED_FAILURE, name, Location.of(origin),
+                   tuple(Location.of(span) for span in handlers))
+
+
+def _cycle_finding(state) -> Finding:
+    """A state that repeats one on its own path: the last handler exit closed the loop."""
+    chain = state.trace
+    while chain is not None:
+        event, chain = chain
+        if event.kind == "handler-exit":
+            name = display_name(event.subject.cls.name) \
+                if isinstance(event.subject, ConditionObject) else "UNKNOWN"
+            return Finding(UNBOUNDED_RETRY, name, Location.of(event.span), ())
+    return Finding(UNBOUNDED_RETRY, "UNKNOWN", None, ())
 
 
 def _argument_values(solver, path, names: dict[str, str]) -> dict[str, str]:

@@ -1,0 +1,207 @@
+"""The search: a worklist of states, each run until its path ends, forks or checkpoints.
+
+With the state cache on (the default) every state taken from the worklist is a checkpoint:
+its fingerprint (cache.py) is looked up first, and a state seen before is not explored again,
+since everything after it was already produced. The search keeps the graph of explored states
+(tree edges to successors, and an alias edge from a cache hit to the state it repeats), so it
+can say exactly how many paths an exploration without the cache would take, and how many of
+them end in each result. A hit on a state's own ancestor is a cycle: under the worst case the
+plan can repeat forever (an unbounded retry), reported instead of looped.
+"""
+
+from __future__ import annotations
+
+import time
+from collections import deque
+from dataclasses import dataclass, field
+
+from cram_sfi.machine.machine import Machine, RunResult
+from cram_sfi.machine.state import State
+
+
+@dataclass(frozen=True)
+class Limits:
+    max_steps: int = 50_000_000       # machine steps over all paths
+    max_states: int = 1_000_000       # states taken from the worklist
+    time_limit: float | None = None   # seconds
+    search: str = "dfs"               # "dfs" | "bfs"
+    cache: bool = True                # the state cache (off: the paper's right-hand columns)
+
+
+@dataclass
+class Exploration:
+    results: list[RunResult] = field(default_factory=list)
+    # For each result, how many paths of the uncached exploration end in it.
+    multiplicities: list[int] = field(default_factory=list)
+    incomplete_reasons: list[str] = field(default_factory=list)
+    states: int = 0
+    steps: int = 0
+    paths: int = 0
+    solver_queries: int = 0
+    solver_z3_calls: int = 0
+    cache_hits: int = 0
+    paths_represented: int = 0   # paths an exploration without the state cache would take
+
+    @property
+    def complete(self) -> bool:
+        return not self.incomplete_reasons
+
+
+@dataclass(slots=True)
+class _GraphNode:
+    parent: int | None
+    children: list[int] = field(default_factory=list)
+    alias: int | None = None        # a cache hit: this node stands for that node's future
+    result: int | None = None       # index into Exploration.results (a path ended here)
+
+
+class Explorer:
+    def __init__(self, image, solver, limits: Limits = Limits(), on_progress=None):
+        self.image = image
+        self.solver = solver
+        self.limits = limits
+        self.on_progress = on_progress
+
+    def explore(self, initial: State, stop_at_first_escape: bool = False) -> Exploration:
+        exploration = Exploration()
+        queries, z3_calls = self.solver.stats.queries, self.solver.stats.z3_calls
+        search = _Search(self, exploration, stop_at_first_escape)
+        try:
+            search.run(initial)
+        finally:
+            exploration.solver_queries = self.solver.stats.queries - queries
+            exploration.solver_z3_calls = self.solver.stats.z3_calls - z3_calls
+            search.count_paths()
+        return exploration
+
+
+class _Search:
+    def __init__(self, explorer: Explorer, exploration: Exploration, stop_at_first: bool):
+        self.explorer = explorer
+        self.limits = explorer.limits
+        self.exploration = exploration
+        self.stop_at_first = stop_at_first
+        self.graph: list[_GraphNode] = []
+        self.seen: dict[tuple, int] = {}
+        self.started = time.monotonic()
+
+    def run(self, initial: State) -> None:
+        from cram_sfi.explorer.cache import fingerprint
+
+        worklist: deque[tuple[State, int]] = deque([(initial, self.add_node(None))])
+        depth_first = self.limits.search == "dfs"
+        exploration = self.exploration
+        while worklist:
+            if self.stop_at_first and any(r.kind == "escaped" for r in exploration.results[-1:]):
+                return
+            if self.out_of_budget():
+                return
+            state, node = worklist.pop() if depth_first else worklist.popleft()
+            if self.limits.cache and self.known(fingerprint(state), node, state):
+                continue
+            exploration.states += 1
+            if self.explorer.on_progress is not None and exploration.states % 500 == 0:
+                self.explorer.on_progress(exploration)
+            machine = Machine(self.explorer.image, self.explorer.solver, state)
+            machine.checkpoints = self.limits.cache
+            result = machine.run(max(1, self.limits.max_steps - exploration.steps))
+            exploration.steps += machine.steps
+            successors = self.record(result, node)
+            worklist.extend(reversed(successors) if depth_first else successors)
+
+    def add_node(self, parent: int | None) -> int:
+        self.graph.append(_GraphNode(parent))
+        if parent is not None:
+            self.graph[parent].children.append(len(self.graph) - 1)
+        return len(self.graph) - 1
+
+    def known(self, key: tuple, node: int, state: State) -> bool:
+        """A state seen before: alias this node to it (or report the cycle)."""
+        earlier = self.seen.get(key)
+        if earlier is None:
+            self.seen[key] = node
+            return False
+        self.exploration.cache_hits += 1
+        if self.is_ancestor(earlier, node):
+            self.add_result(RunResult("cycle", state), node)
+        else:
+            self.graph[node].alias = earlier
+        return True
+
+    def is_ancestor(self, ancestor: int, node: int) -> bool:
+        current = self.graph[node].parent
+        while current is not None:
+            if current == ancestor:
+                return True
+            current = self.graph[current].parent
+        return False
+
+    def record(self, result: RunResult, node: int) -> list[tuple[State, int]]:
+        kind = result.kind
+        if kind == "fork":
+            return [(successor, self.add_node(node)) for successor in result.successors]
+        if kind == "checkpoint":
+            return [(result.state, self.add_node(node))]
+        if kind == "budget":
+            self.exploration.incomplete_reasons.append(
+                f"step limit reached ({self.limits.max_steps} steps)")
+        elif kind != "infeasible":
+            self.add_result(result, node)
+            if kind == "incomplete":
+                self.exploration.incomplete_reasons.append(result.reason)
+        return []
+
+    def add_result(self, result: RunResult, node: int) -> None:
+        self.graph[node].result = len(self.exploration.results)
+        self.exploration.results.append(result)
+        self.exploration.paths += 1
+
+    def out_of_budget(self) -> bool:
+        limits, exploration = self.limits, self.exploration
+        reason = None
+        if exploration.steps >= limits.max_steps:
+            reason = f"step limit reached ({limits.max_steps} steps)"
+        elif exploration.states >= limits.max_states:
+            reason = f"state limit reached ({limits.max_states} states)"
+        elif limits.time_limit is not None and \
+                time.monotonic() - self.started > limits.time_limit:
+            reason = f"time limit reached ({limits.time_limit:g} s)"
+        if reason is not None:
+            exploration.incomplete_reasons.append(reason)
+        return reason is not None
+
+    # -- counting the paths the cache stands for ------------------------------------------------
+
+    def count_paths(self) -> None:
+        """How many root-to-end paths of the unfolded tree reach each result."""
+        reaching = self.paths_reaching()
+        multiplicities = [0] * len(self.exploration.results)
+        for index, node in enumerate(self.graph):
+            if node.result is not None:
+                multiplicities[node.result] = reaching[index]
+        self.exploration.multiplicities = multiplicities
+        self.exploration.paths_represented = sum(multiplicities)
+
+    def paths_reaching(self) -> list[int]:
+        """Forward counts over the graph, in a topological order (Kahn's algorithm)."""
+        graph = self.graph
+        incoming = [0] * len(graph)
+        for node in graph:
+            for target in self.edges(node):
+                incoming[target] += 1
+        reaching = [0] * len(graph)
+        if graph:
+            reaching[0] = 1
+        ready = [index for index, count in enumerate(incoming) if count == 0]
+        while ready:
+            index = ready.pop()
+            for target in self.edges(graph[index]):
+                reaching[target] += reaching[index]
+                incoming[target] -= 1
+                if incoming[target] == 0:
+                    ready.append(target)
+        return reaching
+
+    @staticmethod
+    def edges(node: _GraphNode) -> list[int]:
+        return node.children + ([node.alias] if node.alias is not None else [])
