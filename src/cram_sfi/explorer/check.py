@@ -9,6 +9,7 @@ from cram_sfi.explorer import Limits, LoadError, Session
 from cram_sfi.explorer.plans import Target, action_target, all_plans, analyse, resolve_plan
 from cram_sfi.report.canonical import plan_report, report
 from cram_sfi.report.findings import classify
+from cram_sfi.report.progress import Progress
 
 
 @dataclass
@@ -32,11 +33,17 @@ class CheckOptions:
 def check(options: CheckOptions) -> tuple[dict, list]:
     """The canonical report of every target, and the loader's warnings."""
     session = load_session(options)
+    chosen = targets(session, options)
+    progress = Progress(enabled=options.progress)
     plans = []
-    for target in targets(session, options):
-        analysis = analyse(session, target, first=options.first)
-        analysis.assume_unknown = options.assume_unknown
-        plans.append(plan_report(analysis, classify(analysis, session.solver)))
+    try:
+        for number, target in enumerate(chosen, start=1):
+            progress.begin_plan(target.label, number, len(chosen))
+            analysis = analyse(session, target, first=options.first)
+            analysis.assume_unknown = options.assume_unknown
+            plans.append(plan_report(analysis, classify(analysis, session.solver)))
+    finally:
+        progress.close()
     return report(plans), session.warnings
 
 

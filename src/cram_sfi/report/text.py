@@ -23,7 +23,8 @@ def render_text(document: dict, colour: bool = False, width: int = 100) -> str:
             console.print(Text(f"note: {plan['plan']}: incomplete: {reason}", style="yellow"))
         for unknown in plan["unknown_functions"]:
             console.print(f"note: {plan['plan']}: unknown function {unknown['name']} "
-                          f"({unknown['calls']} calls) was assumed to return any value")
+                          f"({_plural(unknown['calls'], 'call')}) was assumed to return "
+                          f"any value")
     return buffer.getvalue()
 
 
@@ -33,10 +34,20 @@ def _where(location: dict | None) -> str:
     return f"{location['file']}:{location['line']}:{location['column']}"
 
 
+def _headline(plan: dict, finding: dict) -> str:
+    if finding["kind"] == "unbounded-retry":
+        return f"{finding['failure']} can be retried forever in {plan['plan']}"
+    return f"{finding['failure']} escapes {plan['plan']}"
+
+
+def _plural(count: int, noun: str) -> str:
+    return f"{count} {noun}{'s' if count != 1 else ''}"
+
+
 def _print_finding(console: Console, plan: dict, finding: dict) -> None:
     headline = Text(f"{_where(finding['origin'])}: ")
     headline.append("error", style="bold red")
-    headline.append(f": {finding['failure']} escapes {plan['plan']} [{finding['kind']}]")
+    headline.append(f": {_headline(plan, finding)} [{finding['kind']}]")
     console.print(headline)
     if finding["handlers"]:
         through = ", ".join(_where(h) for h in finding["handlers"])
@@ -44,21 +55,20 @@ def _print_finding(console: Console, plan: dict, finding: dict) -> None:
     if finding["arguments"]:
         values = ", ".join(f"{name} = {value}" for name, value in finding["arguments"].items())
         console.print(f"  arguments: {values}")
-    paths = finding["paths"]
-    console.print(f"  witness (shortest of {paths} path{'s' if paths != 1 else ''}):")
+    console.print(f"  witness (shortest of {_plural(finding['paths'], 'path')}):")
     for step in finding["witness"]:
         console.print(f"    {_where(step['location'])}: {step['text']}")
 
 
 def _summary(document: dict) -> Table:
     table = Table(title="cram-sfi check", title_justify="left", show_edge=False)
-    for column in ("plan", "verdict", "findings", "paths", "states", "seconds"):
+    for column in ("plan", "verdict", "findings", "paths", "states", "time"):
         table.add_column(column, justify="left" if column in ("plan", "verdict") else "right")
     styles = {"escapes": "red", "proven": "green", "incomplete": "yellow"}
     for plan in document["plans"]:
         stats = plan["stats"]
         table.add_row(plan["plan"], Text(plan["verdict"], style=styles[plan["verdict"]]),
                       str(len(plan["findings"])), str(stats["paths"]), str(stats["states"]),
-                      f"{stats['seconds']:.2f}")
+                      f"{stats['seconds']:.2f} s")
     return table
 

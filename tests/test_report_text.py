@@ -1,0 +1,50 @@
+"""The text view of the canonical report."""
+
+from cram_sfi.report.text import render_text
+
+
+def a_document(**finding_changes) -> dict:
+    origin = {"file": "plans.lisp", "line": 3, "column": 2}
+    finding = {"kind": "escaped-failure", "failure": "COMMON-FAIL:X", "paths": 2,
+               "origin": origin, "handlers": [], "arguments": {},
+               "witness": [{"step": "signal", "text": "COMMON-FAIL:X is signalled",
+                            "location": origin}], **finding_changes}
+    plan = {"plan": "P:PLAN", "kind": "plan", "verdict": "escapes", "incomplete_reasons": [],
+            "findings": [finding], "unknown_functions": [{"name": "P:HELPER", "calls": 1}],
+            "stats": {"paths": 2, "states": 5, "seconds": 0.25}}
+    return {"schema": "cram-sfi/1", "tool": {"name": "cram-sfi", "version": "0"},
+            "plans": [plan]}
+
+
+def test_escape_headline_names_failure_plan_and_kind():
+    assert render_text(a_document()).splitlines()[0] == \
+        "plans.lisp:3:2: error: COMMON-FAIL:X escapes P:PLAN [escaped-failure]"
+
+
+def test_unbounded_retry_headline_says_it_can_repeat_forever():
+    text = render_text(a_document(kind="unbounded-retry"))
+    assert text.splitlines()[0] == \
+        "plans.lisp:3:2: error: COMMON-FAIL:X can be retried forever in P:PLAN [unbounded-retry]"
+
+
+def test_unknown_origin_is_marked():
+    assert render_text(a_document(origin=None)).startswith("<unknown>: error:")
+
+
+def test_arguments_are_listed_with_their_values():
+    text = render_text(a_document(arguments={"?OBJECT": "any value", "RETRIES": "0"}))
+    assert "  arguments: ?OBJECT = any value, RETRIES = 0" in text.splitlines()
+
+
+def test_summary_shows_the_time_in_seconds():
+    assert "0.25 s" in render_text(a_document())
+
+
+def test_unknown_function_note_counts_its_calls():
+    assert "note: P:PLAN: unknown function P:HELPER (1 call) was assumed to return any value" \
+        in render_text(a_document()).splitlines()
+
+
+def test_colour_only_when_asked():
+    assert "\x1b[" not in render_text(a_document())
+    assert "\x1b[" in render_text(a_document(), colour=True)
