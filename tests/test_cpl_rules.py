@@ -253,18 +253,21 @@ def test_r12_do_retry_retries_while_the_counter_lasts_then_the_failure_escapes()
 
 def test_r12_an_exhausted_do_retry_returns_nil_and_execution_continues():
     assert value("""(cpl:with-retry-counters ((n 0))
-                      (list (cpl:do-retry n :retried) :continued))""") == "(NIL :CONTINUED)"
+                      (list (cpl:do-retry n :retried) :continued))""") \
+        == "(NIL :CONTINUED)"
 
 
 def test_r12_get_counter_and_reset_counter():
     assert value("""(cpl:with-retry-counters ((n 2))
                       (cpl:do-retry n) (cpl:do-retry n)
-                      (list (cpl:get-counter n) (progn (cpl:reset-counter n) (cpl:get-counter n))))""") \
+                      (list (cpl:get-counter n)
+                            (progn (cpl:reset-counter n) (cpl:get-counter n))))""") \
         == "(0 2)"
 
 
 def test_r12_initial_values_can_be_expressions():
-    assert value("""(let ((retries 3)) (cpl:with-retry-counters ((r retries)) (cpl:get-counter r)))""") \
+    assert value("""(let ((retries 3))
+                      (cpl:with-retry-counters ((r retries)) (cpl:get-counter r)))""") \
         == "3"
 
 
@@ -383,8 +386,10 @@ def test_r17_try_in_order_returns_the_first_success():
 
 
 def test_r17_try_in_order_signals_a_composite_failure_when_all_fail():
-    assert value("""(handler-case (cpl:try-in-order (cpl:fail 'low-failure) (cpl:fail 'high-failure))
-                      (cpl:composite-failure (c) (mapcar #'type-of (cpl:composite-failures c))))""") \
+    assert value("""(handler-case (cpl:try-in-order (cpl:fail 'low-failure)
+                                                  (cpl:fail 'high-failure))
+                      (cpl:composite-failure (c)
+                        (mapcar #'type-of (cpl:composite-failures c))))""") \
         == "(LOW-FAILURE HIGH-FAILURE)"
 
 

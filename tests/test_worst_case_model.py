@@ -114,7 +114,8 @@ def test_r19_a_designator_resolves_to_the_same_value_each_time():
 
 
 def test_r19_designator_error_is_not_a_plan_failure():
-    assert value("(handler-case (cpl:with-failure-handling ((cpl:plan-failure (e) (return :caught)))"
+    assert value("(handler-case (cpl:with-failure-handling "
+                 "                ((cpl:plan-failure (e) (return :caught)))"
                  "  (error 'desig:designator-error))"
                  " (desig:designator-error () :escaped-the-plan-failure-clause))") \
         == ":ESCAPED-THE-PLAN-FAILURE-CLAUSE"
@@ -259,8 +260,8 @@ def model_errors(model_text: str, tmp_path) -> list[str]:
 
 
 def test_an_unknown_failure_type_is_an_error_with_the_closest_names(tmp_path):
-    (error,) = model_errors('[motions.going]\nfailures = ["common-fail:navigation-goal-not-reachd"]\n',
-                            tmp_path)
+    (error,) = model_errors('[motions.going]\n'
+                            'failures = ["common-fail:navigation-goal-not-reachd"]\n', tmp_path)
     assert error.startswith(f"{tmp_path / 'cram-sfi.toml'}:2: error: unknown failure type")
     assert "cram-common-failures:navigation-goal-not-reached" in error
 

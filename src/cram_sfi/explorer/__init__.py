@@ -8,9 +8,9 @@ from __future__ import annotations
 from dataclasses import dataclass, field
 from pathlib import Path
 
+from cram_sfi.explorer.search import DEFAULT_LIMITS, Exploration, Explorer, Limits
 from cram_sfi.lisp.data import Cons, PackageRegistry, Symbol, cl_symbol
 from cram_sfi.machine.image import Image
-from cram_sfi.explorer.search import Exploration, Explorer, Limits
 from cram_sfi.machine.machine import RunResult
 from cram_sfi.machine.nodes import TopLevelForms
 from cram_sfi.machine.state import empty_state
@@ -53,7 +53,7 @@ class LoadError(Exception):
 class Session:
     """An image with the prelude and sources loaded, and the state after loading them."""
 
-    def __init__(self, limits: Limits = Limits()):
+    def __init__(self, limits: Limits = DEFAULT_LIMITS):
         self.registry = PackageRegistry()
         self.image = Image(self.registry)
         self.solver = Solver()
@@ -190,7 +190,7 @@ class EvalResult:
     exploration: Exploration
 
 
-def evaluate_source(source: str, filename: str = "<eval>", limits: Limits = Limits(),
+def evaluate_source(source: str, filename: str = "<eval>", limits: Limits = DEFAULT_LIMITS,
                     assume_unknown: bool = False) -> EvalResult:
     """Every possible outcome of evaluating the forms of `source` in order (the last one's)."""
     session = Session(limits)
@@ -221,5 +221,8 @@ def _function_label(name: object) -> str:
     if isinstance(name, Symbol):
         return name.qualified_name()
     if isinstance(name, tuple):
-        return f"(SETF {name[1].qualified_name()})"
+        kind, symbol = name
+        if kind == "CLASS":
+            return f"class {symbol.qualified_name()}"
+        return f"({kind} {symbol.qualified_name()})"
     return str(name)

@@ -39,7 +39,8 @@ def check(options: CheckOptions) -> tuple[dict, list]:
     try:
         for number, target in enumerate(chosen, start=1):
             progress.begin_plan(target.label, number, len(chosen))
-            analysis = analyse(session, target, first=options.first)
+            analysis = analyse(session, target, first=options.first,
+                               on_progress=progress.on_progress)
             analysis.assume_unknown = options.assume_unknown
             plans.append(plan_report(analysis, classify(analysis, session.solver)))
     finally:

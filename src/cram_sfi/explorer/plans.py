@@ -138,7 +138,7 @@ def _action_property_keys(image, action_type: str) -> list[Symbol]:
 
 # -- running ------------------------------------------------------------------------------------
 
-def analyse(session, target: Target, first: bool = False) -> PlanAnalysis:
+def analyse(session, target: Target, first: bool = False, on_progress=None) -> PlanAnalysis:
     from cram_sfi.explorer import Explorer
 
     names: dict[str, str] = {}
@@ -148,7 +148,7 @@ def analyse(session, target: Target, first: bool = False) -> PlanAnalysis:
         node = PerformSymbolicAction(target.action_type, names)
     unknown_before = dict(session.image.unknown_calls)
     started = time.monotonic()
-    explorer = Explorer(session.image, session.solver, session.limits)
+    explorer = Explorer(session.image, session.solver, session.limits, on_progress)
     exploration = explorer.explore(session.state.with_changes(node=node, env=()),
                                    stop_at_first_escape=first)
     seconds = time.monotonic() - started
@@ -163,6 +163,9 @@ def display_name_of(name: object) -> str:
     if isinstance(name, Symbol):
         return display_name(name)
     if isinstance(name, tuple):
-        return f"(SETF {display_name(name[1])})"
+        kind, symbol = name
+        if kind == "CLASS":
+            return f"class {display_name(symbol)}"
+        return f"({kind} {display_name(symbol)})"
     return str(name)
 

@@ -28,6 +28,9 @@ class Limits:
     cache: bool = True                # the state cache (off: the paper's right-hand columns)
 
 
+DEFAULT_LIMITS = Limits()
+
+
 @dataclass
 class Exploration:
     results: list[RunResult] = field(default_factory=list)
@@ -56,10 +59,10 @@ class _GraphNode:
 
 
 class Explorer:
-    def __init__(self, image, solver, limits: Limits = Limits(), on_progress=None):
+    def __init__(self, image, solver, limits: Limits | None = None, on_progress=None):
         self.image = image
         self.solver = solver
-        self.limits = limits
+        self.limits = limits or DEFAULT_LIMITS
         self.on_progress = on_progress
 
     def explore(self, initial: State, stop_at_first_escape: bool = False) -> Exploration:

@@ -191,8 +191,9 @@ def _free_format(exponent: int, digits: str, single: bool) -> str:
     return mantissa + ("e" if single else "d") + str(exponent - 1)
 
 
-# (log 2d0 10) as SBCL computes it; only used to estimate the decimal exponent.
-_LOG10_2 = math.log(2.0) / math.log(10.0)
+# (log 2d0 10) as SBCL computes it: (log 10) of the integer 10 is a single-float. Only used
+# to estimate the decimal exponent.
+LOG10_2 = math.log(2.0) / float(SingleFloat(math.log(10.0)))
 
 
 def float_digits(x: float, single: bool, position: int | None = None,
@@ -212,7 +213,7 @@ def float_digits(x: float, single: bool, position: int | None = None,
     if position is not None:
         return _fixed_digits(r, s, m_plus, m_minus, position, relative)
     even = significand % 2 == 0
-    estimate = math.ceil((exponent + significand.bit_length() - 1) * _LOG10_2 - 1e-10)
+    estimate = math.ceil((exponent + significand.bit_length() - 1) * LOG10_2 - 1e-10)
     if estimate >= 0:
         s *= 10 ** estimate
     else:
@@ -264,11 +265,11 @@ def _fixed_digits(r, s, m_plus, m_minus, position: int, relative: bool) -> tuple
         while s * scale < r + m_plus:
             k += 1
             scale *= 10
-        if r + s * _power_of_ten(k - position) / 2 < s * scale:
+        if r + Fraction(s * _power_of_ten(k - position), 2) < s * scale:
             position = k - position
         else:
             position = k - position - 1
-    half_unit = s * _power_of_ten(position) / 2
+    half_unit = Fraction(s * _power_of_ten(position), 2)
     m_minus, m_plus = max(m_minus, half_unit), max(m_plus, half_unit)
     k = 0
     while r + m_plus >= s:  # SBCL leaves both ends inclusive once a position is given

@@ -779,6 +779,24 @@ class Compiler:
 
         return compile_define_condition(self, form, scope)
 
+    def form_defclass(self, form: Cons, scope) -> n.Node:
+        """(defclass name (parent...) (slot...) option...)"""
+        from cram_sfi.machine.conditions import compile_define_condition
+
+        return compile_define_condition(self, form, scope, "%DEFCLASS")
+
+    def form_defgeneric(self, form: Cons, scope) -> n.Node:
+        """(defgeneric name lambda-list option...)"""
+        from cram_sfi.machine.methods import expand_defgeneric
+
+        return self.compile(expand_defgeneric(form), scope)
+
+    def form_defmethod(self, form: Cons, scope) -> n.Node:
+        """(defmethod name qualifier... specialized-lambda-list body...)"""
+        from cram_sfi.machine.methods import expand_defmethod
+
+        return self.compile(expand_defmethod(form, self.gensym), scope)
+
     def form_in_package(self, form: Cons, scope) -> n.Node:
         """(in-package name)"""
         (name,) = _exactly(form, 1, "(in-package name)")
@@ -933,8 +951,8 @@ _SPECIAL_FORMS = {
     "DECLAIM": "form_declaim", "DEFINE-CONDITION": "form_define_condition",
     "IN-PACKAGE": "form_in_package", "DEFPACKAGE": "form_defpackage",
     "DEFSTRUCT": "form_unsupported", "DEFTYPE": "form_unsupported",
-    "DEFCLASS": "form_unsupported", "DEFGENERIC": "form_unsupported",
-    "DEFMETHOD": "form_unsupported", "DEFINE-METHOD-COMBINATION": "form_unsupported",
+    "DEFCLASS": "form_defclass", "DEFGENERIC": "form_defgeneric",
+    "DEFMETHOD": "form_defmethod", "DEFINE-METHOD-COMBINATION": "form_unsupported",
     "DEFINE-SETF-EXPANDER": "form_unsupported", "DEFSETF": "form_unsupported",
 }
 

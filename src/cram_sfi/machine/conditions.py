@@ -13,16 +13,18 @@ FORMAT_CONTROL = keyword("FORMAT-CONTROL")
 FORMAT_ARGUMENTS = keyword("FORMAT-ARGUMENTS")
 
 
-def compile_define_condition(compiler, form: Cons, scope) -> n.Node:
-    """(define-condition name (parent...) (slot...) option...) -> a %DEFINE-CONDITION call.
+def compile_define_condition(compiler, form: Cons, scope,
+                             primitive: str = "%DEFINE-CONDITION") -> n.Node:
+    """(define-condition name (parent...) (slot...) option...) -> a %DEFINE-CONDITION call
+    (defclass too, with %DEFCLASS).
 
     The slot initforms are compiled into thunks, passed as arguments after the form itself."""
     from cram_sfi.machine.compiler import CompileError, _proper, _thunk_info
 
     parts = _proper(form.cdr, form)
     if len(parts) < 2 or not isinstance(parts[0], Symbol):
-        raise CompileError("DEFINE-CONDITION: expected (define-condition name (parents...) "
-                           "(slots...) options...)")
+        raise CompileError(f"{form.car.name}: expected ({form.car.name.lower()} name "
+                           "(parents...) (slots...) options...)")
     thunks = []
     for slot in _proper(parts[2], form) if len(parts) > 2 else []:
         options = _proper(slot.cdr, form) if isinstance(slot, Cons) else []
@@ -33,7 +35,7 @@ def compile_define_condition(compiler, form: Cons, scope) -> n.Node:
         if isinstance(option, Cons) and option.car is keyword("REPORT") \
                 and not isinstance(option.cdr.car, str):
             thunks.append(compiler.compile(_function_form(option.cdr.car), scope))
-    return n.Call(impl_symbol("%DEFINE-CONDITION"), (n.Const(form), *thunks), form)
+    return n.Call(impl_symbol(primitive), (n.Const(form), *thunks), form)
 
 
 def _function_form(value: object) -> object:

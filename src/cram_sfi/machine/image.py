@@ -51,6 +51,8 @@ class Image:
         define_standard_conditions(self)
         self.compiler = None  # made on first use (get_compiler)
         self.model = None     # the worst-case model (cram_sfi.model), once installed
+        self.classes: dict[Symbol, object] = {}     # defclass name -> clos.StandardClass
+        self.generics: dict[object, object] = {}    # function name -> clos.GenericFunction
         # def-fact-group name -> (predicates, rules), as written (for action groundings)
         self.fact_groups: dict[Symbol, tuple] = {}
         # Calls of functions nobody defined, by name, over everything explored.
@@ -103,13 +105,10 @@ class Image:
         self.functions[name] = function
 
     def action_property_keys(self, action_type: str) -> list[Symbol]:
-        """The properties grounding rules read for an action type (none known yet)."""
-        return []
+        """The properties the grounding rules of an action type read (model/groundings.py)."""
+        from cram_sfi.model.groundings import property_keys
 
-    def ground_action(self, m, designator) -> tuple | None:
-        """(function, arguments) of the first action grounding of `designator`, or None.
-        Grounding rules (def-fact-group) are not executed yet."""
-        return None
+        return property_keys(self.fact_groups, action_type)
 
     def constant_value(self, symbol: Symbol) -> object:
         return self.constants.get(symbol)
@@ -193,6 +192,15 @@ class Image:
         m.stop_escaped(condition)
 
     # -- types ----------------------------------------------------------------------------------
+
+    def extra_typep(self, value: object, spec: object) -> bool | None:
+        """typep for CLOS classes; None when `spec` names none."""
+        cls = self.classes.get(spec)
+        if cls is None:
+            return None
+        from cram_sfi.machine.clos import Instance
+
+        return isinstance(value, Instance) and cls in value.cls.precedence
 
     def typep(self, m, value: object, spec: object) -> bool:
         from cram_sfi.machine.types import typep

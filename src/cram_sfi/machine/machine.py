@@ -269,7 +269,8 @@ class Machine:
         self.unknown_functions = self.unknown_functions | {name}
         calls = self.image.unknown_calls
         calls[name] = calls.get(name, 0) + 1
-        label = name.name if isinstance(name, Symbol) else "UNKNOWN"
+        symbol = name[1] if isinstance(name, tuple) else name
+        label = symbol.name if isinstance(symbol, Symbol) else "UNKNOWN"
         self.value = self.fresh("object", label)
         self.mv = None
 

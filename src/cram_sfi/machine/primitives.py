@@ -19,7 +19,7 @@ from cram_sfi.lisp.data import (
     lisp_list,
 )
 from cram_sfi.machine.builtins.registry import LispError
-from cram_sfi.machine.values import Closure, NativeFunction
+from cram_sfi.machine.values import Closure, ConditionObject, NativeFunction
 from cram_sfi.solver.terms import Sym
 
 PRIMITIVES: dict[str, object] = {}
@@ -152,10 +152,11 @@ def check_type(m, args, node) -> None:
 
 @primitive("TYPE-OF", 1, 1)
 def type_of(m, args, node) -> None:
+    from cram_sfi.machine.clos import Instance
     from cram_sfi.machine.values import ConditionObject
 
     value = args[0]
-    if isinstance(value, ConditionObject):
+    if isinstance(value, ConditionObject | Instance):
         _return(m, value.cls.name)
     else:
         _return(m, _type_of_builtin(value))
@@ -565,3 +566,111 @@ def choose(m, args, node) -> None:
     if not items:
         m.stop_infeasible()
     m.fork_outcomes([m.snapshot(node=Const(item), mv=None) for item in items])
+
+
+# -- CLOS (see clos.py) -------------------------------------------------------------------------
+
+@primitive("SFI-IMPL:%DEFCLASS", 1)
+def define_class(m, args, node) -> None:
+    from cram_sfi.machine.clos import define_class as define
+
+    _return(m, define(m.image, args[0], tuple(args[1:])))
+
+
+@primitive("SFI-IMPL:%DEFGENERIC", 1, 1)
+def define_generic(m, args, node) -> None:
+    from cram_sfi.machine.clos import generic_function
+    from cram_sfi.machine.compiler import function_key
+
+    generic_function(m.image, function_key(args[0]))
+    _return(m, args[0])
+
+
+@primitive("SFI-IMPL:%DEFMETHOD", 4, 4)
+def define_method(m, args, node) -> None:
+    from cram_sfi.machine.clos import add_method
+    from cram_sfi.machine.compiler import function_key
+
+    name, qualifiers, specializers, function = args
+    add_method(m.image, function_key(name), list(iter_list(qualifiers)),
+               list(iter_list(specializers)), function)
+    _return(m, name)
+
+
+@primitive("MAKE-INSTANCE", 1)
+def make_instance(m, args, node) -> None:
+    """A class nobody defined (from a library not loaded) gives any value, like an unknown
+    function."""
+    from cram_sfi.machine.clos import find_class
+    from cram_sfi.machine.clos import make_instance as make
+
+    name = args[0]
+    if isinstance(name, Symbol) and name not in m.image.classes \
+            and name not in m.image.condition_classes:
+        m.call_unknown(("CLASS", name), args)
+        return
+    cls = find_class(m.image, name)
+    make(m, cls, list(args[1:]), _initialize)
+
+
+def _initialize(m, instance) -> None:
+    initialize = m.image.functions[cl_symbol("INITIALIZE-INSTANCE")]
+    m.call_function(initialize, (instance,), partial(_deliver_instance, instance))
+
+
+def _deliver_instance(instance, m, value) -> None:
+    _return(m, instance)
+
+
+@primitive("SLOT-VALUE", 2, 2)
+def slot_value(m, args, node) -> None:
+    from cram_sfi.machine.clos import slot_value as read
+
+    _return(m, read(m, args[0], _symbol(args[1])))
+
+
+@primitive("SFI-IMPL:SET-SLOT-VALUE", 3, 3)
+def set_slot_value(m, args, node) -> None:
+    from cram_sfi.machine.clos import set_slot_value as write
+
+    write(m, args[0], _symbol(args[1]), args[2])
+    _return(m, args[2])
+
+
+@primitive("SLOT-BOUNDP", 2, 2)
+def slot_boundp(m, args, node) -> None:
+    from cram_sfi.machine.clos import Instance
+
+    instance, slot = args
+    bound = isinstance(instance, Instance) and _symbol(slot) in m.heap[instance.location]
+    _return(m, T if bound else NIL)
+
+
+@primitive("CLASS-OF", 1, 1)
+def class_of(m, args, node) -> None:
+    from cram_sfi.machine.clos import Instance, class_precedence_names
+
+    value = args[0]
+    if isinstance(value, Instance | ConditionObject):
+        _return(m, value.cls)
+        return
+    name = class_precedence_names(m.image, value)[0]
+    _return(m, m.image.classes.get(name) or name)
+
+
+@primitive("CLASS-NAME", 1, 1)
+def class_name(m, args, node) -> None:
+    value = args[0]
+    _return(m, value if isinstance(value, Symbol) else value.name)
+
+
+@primitive("FIND-CLASS", 1, 3)
+def find_class_(m, args, node) -> None:
+    from cram_sfi.machine.clos import find_class
+
+    name = args[0]
+    if len(args) > 1 and args[1] is NIL and name not in m.image.classes \
+            and name not in m.image.condition_classes:
+        _return(m, NIL)
+        return
+    _return(m, find_class(m.image, name))

@@ -35,7 +35,7 @@ def typep(image, m, value: object, spec: object) -> bool:
 
     answer = builtin_typep(value, spec)
     if answer is None:
-        answer = image.extra_typep(value, spec) if hasattr(image, "extra_typep") else None
+        answer = image.extra_typep(value, spec)
     if answer is None:
         name = spec.qualified_name() if isinstance(spec, Symbol) else repr(spec)
         raise LispError("SIMPLE-ERROR", f"unknown type specifier {name}")
@@ -52,13 +52,13 @@ def _compound_typep(image, m, value: object, spec: Cons) -> bool:
     if head is NOT:
         return not typep(image, m, value, parts[0])
     if head is MEMBER:
-        from cram_sfi.machine.builtins.predicates import eql
+        from cram_sfi.machine.builtins.predicates import is_eql
 
-        return any(eql(value, part) is not NIL for part in parts)
+        return any(is_eql(value, part) for part in parts)
     if head is EQL:
-        from cram_sfi.machine.builtins.predicates import eql
+        from cram_sfi.machine.builtins.predicates import is_eql
 
-        return eql(value, parts[0]) is not NIL
+        return is_eql(value, parts[0])
     from cram_sfi.machine.builtins.predicates import builtin_typep
 
     answer = builtin_typep(value, spec)

@@ -187,12 +187,26 @@ def _perform_body(designator: object, call: Node | None, m, args, node) -> None:
     if designator.kind is ACTION and type_name in model.plans:
         _call_plan(m, model.plans[type_name], designator, call)
         return
-    grounding = m.image.ground_action(m, designator) if designator.kind is ACTION else None
-    if grounding is not None:
-        function, arguments = grounding
-        m.call_global(function, arguments, call)
+    if designator.kind is not ACTION:
+        _reference_failure(m, designator, call)
         return
-    _reference_failure(m, designator, call)
+    grounder = m.image.functions[m.image.symbol_for("SFI-IMPL:ACTION-GROUNDING")]
+    m.call_function(grounder, (designator,), partial(_perform_grounding, designator, call))
+
+
+def _perform_grounding(designator: Designator, call: Node | None, m, grounding: object) -> None:
+    """R20: call the first grounding (function argument...) of the action designator."""
+    from cram_sfi.lisp.data import iter_list
+
+    if grounding is NIL:
+        _reference_failure(m, designator, call)
+        return
+    if not (isinstance(grounding, Cons) and isinstance(grounding.car, Symbol)):
+        raise LispError("SIMPLE-ERROR", "EXE:PERFORM: an action grounding must be a list "
+                        "(function argument...)", DATUM=grounding)
+    m.record(TraceEvent("plan", f"perform action {_lower(designator.type_name())} -> "
+                                f"{grounding.car.qualified_name()}", _span(call)))
+    m.call_global(grounding.car, tuple(iter_list(grounding.cdr)), call)
 
 
 def _lower(name: str | None) -> str:

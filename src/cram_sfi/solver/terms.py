@@ -6,7 +6,6 @@ from dataclasses import dataclass, field
 
 import z3
 
-
 OBJECT_SORT = z3.DeclareSort("LispObject")
 TRUTHY = z3.Function("truthy", OBJECT_SORT, z3.BoolSort())
 

@@ -12,11 +12,13 @@ from __future__ import annotations
 
 import math
 import unicodedata
+from collections.abc import Callable
 from dataclasses import dataclass, field
 from fractions import Fraction
 
-from cram_sfi.lisp.data import NIL, Char, Cons, Package, SingleFloat, list_items
+from cram_sfi.lisp.data import NIL, Char, Cons, Package, SingleFloat, T, list_items
 from cram_sfi.lisp.printer import (
+    LOG10_2,
     char_downcase,
     char_name,
     char_upcase,
@@ -47,8 +49,7 @@ def lisp_format(ctx: BuiltinContext, destination: object, control: object, *args
         raise type_error(control, "STRING")
     if destination is NIL:
         return format_to_string(control, list(args), ctx.current_package())
-    if destination is not True and not (destination.__class__.__name__ == "Symbol"
-                                        and destination.name == "T"):
+    if destination is not T:
         raise type_error(destination, "STREAM")
     ctx.write_output(format_to_string(control, list(args), ctx.current_package(),
                                       column=output_column(ctx)))
@@ -84,7 +85,14 @@ class _Group:
     close: _Directive | None = None
 
 
-_ARG, _REMAINING = "v", "#"  # parameter values taken from the arguments
+class _ParameterSource:
+    """A parameter given as V (the next argument) or # (the number of arguments left)."""
+
+    def __init__(self, name: str):
+        self.name = name
+
+
+_ARG, _REMAINING = _ParameterSource("V"), _ParameterSource("#")
 _OPENERS = {"[": "]", "{": "}", "(": ")", "<": ">"}
 # Skipped after ~newline: SBCL's whitespace[1] (no-break space is not among them).
 _FORMAT_WHITESPACE = frozenset(" \t\n\r\f\b")
@@ -95,9 +103,7 @@ class _Parser:
         self.control = control
 
     def parse(self) -> list[object]:
-        tokens = self.tokenize()
-        nodes, closer = self.group(tokens, 0, None)
-        return nodes
+        return self.group(self.tokenize(), 0, None)[0]
 
     def tokenize(self) -> list[object]:
         control = self.control
@@ -145,23 +151,20 @@ class _Parser:
 
         while True:
             ch = char_at(posn)
-            if ch.isdigit() and ch < "\x80" or ch in "+-":
+            if ch.isdigit() and ch < "\x80" or ch in "+-vV#":
                 self.check_ordering(colon or atsign, posn)
-                value, end = self.integer_param(posn)
-                params.append((posn, value))
-                posn = end
-                if char_at(posn) != ",":
-                    if char_at(posn) in ":@":
-                        continue
-                    break
-            elif ch in "vV#":
-                self.check_ordering(colon or atsign, posn)
-                params.append((posn, _ARG if ch in "vV" else _REMAINING))
-                posn += 1
-                if char_at(posn) != ",":
-                    if char_at(posn) in ":@":
-                        continue
-                    break
+                if ch in "vV#":
+                    params.append((posn, _ARG if ch in "vV" else _REMAINING))
+                    posn += 1
+                else:
+                    value, end = self.integer_param(posn)
+                    params.append((posn, value))
+                    posn = end
+                ch = char_at(posn)
+                if ch in ":@":
+                    continue
+                if ch != ",":
+                    break  # the directive character follows the parameter
             elif ch == "'":
                 self.check_ordering(colon or atsign, posn)
                 params.append((posn + 1, char_at(posn + 1)))
@@ -185,7 +188,12 @@ class _Parser:
                     params.append((posn - 1, None))  # a trailing comma: one more empty one
                 break
             posn += 1
-        return _Directive(ch.upper(), colon, atsign, params, start, posn + 1)
+        end = posn + 1
+        if ch == "/":  # ~/package:function/
+            end = control.find("/", end) + 1
+            if not end:
+                raise self.error("No matching closing slash", posn)
+        return _Directive(ch.upper(), colon, atsign, params, start, end)
 
     def check_ordering(self, modifiers_seen: bool, posn: int) -> None:
         if modifiers_seen:
@@ -365,7 +373,8 @@ class _Interpreter:
             else:
                 interpret = _DIRECTIVES.get(node.char)
                 if interpret is None:
-                    raise self.error(f"Unknown format directive (character: {char_name(ord(node.char))})",
+                    name = char_name(ord(node.char))
+                    raise self.error(f"Unknown format directive (character: {name})",
                                      node.end - 1)
                 interpret(self, node, args)
 
@@ -783,7 +792,11 @@ def _flonum_to_string(x: float, single: bool, width=None, fdigits=None, scale=No
     else:
         shown = digits
         if fdigits is not None:
-            shown = digits[:min(len(digits), max(fmin_or_0, fdigits + exponent))]
+            end = min(len(digits), max(fmin_or_0, fdigits + exponent))
+            if end < 0:  # SBCL writes the digits up to this end, and fails
+                raise LispError("TYPE-ERROR", f"The bounding indices 0 and {end} are bad for "
+                                f"a sequence of length {len(digits)}")
+            shown = digits[:end]
         text = "." + "0" * -exponent + shown
         if fdigits is not None:
             text += "0" * (fdigits + exponent - len(digits))
@@ -857,7 +870,7 @@ def _scale_exponent(x: float, single: bool) -> tuple[float, int]:
     if x == 0:
         return 0.0, 1
     exponent = math.frexp(x)[1]
-    ex = round(exponent * (math.log(2.0) / math.log(10.0)))
+    ex = round(exponent * LOG10_2)
     if ex < 0:
         if x < 2.2250738585072014e-308:  # subnormal: scale in two steps to avoid overflow
             x = x * 1.0e16 * _power_of_ten(-ex - 16)
@@ -933,7 +946,7 @@ def _format_dollars(interp: _Interpreter, directive: _Directive, args: _Args) ->
 # --- layout: ~% ~& ~| ~~ ~T ~* ~? ----------------------------------------------------------------
 
 
-def _repeat(text: str) -> callable:
+def _repeat(text: str) -> Callable[[_Interpreter, _Directive, _Args], None]:
     def interpret(interp: _Interpreter, directive: _Directive, args: _Args) -> None:
         interp.check_modifier(directive, colon=directive.colon, atsign=directive.atsign)
         (count,) = interp.params(directive, args, 1)
@@ -1016,7 +1029,7 @@ def _format_up_and_out(interp: _Interpreter, directive: _Directive, args: _Args)
     # ~^ exits when no arguments remain (~:^ when no sublists remain); with parameters,
     # when one is 0, two are equal, or three are in order
     interp.check_modifier(directive, atsign=directive.atsign)
-    if directive.colon and not interp.outside_args:
+    if directive.colon and not (interp.outside_args and interp.outside_args[-1]):
         raise interp.error("Attempt to use ~:^ outside a ~:{...~} construct",
                            directive.end - 1)
     first, second, third = interp.params(directive, args, None, None, None)
@@ -1027,8 +1040,7 @@ def _format_up_and_out(interp: _Interpreter, directive: _Directive, args: _Args)
     elif first is not None:
         leave = first == 0
     elif directive.colon:
-        outside = interp.outside_args[-1]
-        leave = outside is None or not outside.remaining()
+        leave = not interp.outside_args[-1].remaining()
     else:
         leave = not args.remaining()
     if leave:
@@ -1095,44 +1107,50 @@ def _format_iteration(interp: _Interpreter, group: _Group, args: _Args) -> None:
     # takes the control string from the arguments
     directive = group.directive
     (max_count,) = interp.params(directive, args, None)
-    body = group.clauses[0]
+    body: list[object] | str = group.clauses[0]
     if not body:
-        control = interp.next_arg(directive, args)
-        if not isinstance(control, str):
-            raise type_error(control, "STRING")
-        body = _Parser(control).parse()
+        body = interp.next_arg(directive, args)
+        if not isinstance(body, str):
+            raise type_error(body, "STRING")
     source = args if directive.atsign else _Args(_proper_list(interp.next_arg(directive,
                                                                               args)))
-    at_least_once = group.close.colon
+    ends_iteration = _UpUpAndOut if directive.colon else _UpAndOut
     interp.outside_args.append(source if directive.colon else None)
     try:
-        _iterate(interp, body, source, directive, max_count, at_least_once)
+        _iterate(interp, body, source, directive, max_count, group.close.colon)
+    except ends_iteration:
+        pass
     finally:
         interp.outside_args.pop()
 
 
-def _iterate(interp: _Interpreter, body: list[object], source: _Args, directive: _Directive,
-             max_count: int | None, at_least_once: bool) -> None:
-    try:
-        while True:
-            if not at_least_once and not source.remaining():
+def _iterate(interp: _Interpreter, body: list[object] | str, source: _Args,
+             directive: _Directive, max_count: int | None, at_least_once: bool) -> None:
+    """The loop of ~{: `body` is directives, or a control string (run as by ~?)."""
+    while True:
+        if not at_least_once and not source.remaining():
+            return
+        if max_count is not None:
+            max_count -= 1
+            if max_count < 0:
                 return
-            if max_count is not None:
-                max_count -= 1
-                if max_count < 0:
-                    return
-            if directive.colon:
-                sublist = _Args(_proper_list(interp.next_arg(directive, source)))
-                try:
-                    interp.run(body, sublist)
-                except _UpAndOut:
-                    pass
-            else:
-                interp.run(body, source)
-            if at_least_once and not source.remaining():
-                return
-    except (_UpUpAndOut if directive.colon else _UpAndOut):
-        return
+        if directive.colon:
+            sublist = _Args(_proper_list(interp.next_arg(directive, source)))
+            try:
+                _run_body(interp, body, sublist)
+            except _UpAndOut:
+                pass
+        else:
+            _run_body(interp, body, source)
+        if at_least_once and not source.remaining():
+            return
+
+
+def _run_body(interp: _Interpreter, body: list[object] | str, args: _Args) -> None:
+    if isinstance(body, str):
+        interp.run_control(body, args)
+    else:
+        interp.run(body, args)
 
 
 def _format_case(interp: _Interpreter, group: _Group, args: _Args) -> None:

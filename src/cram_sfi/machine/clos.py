@@ -1,0 +1,355 @@
+"""CLOS as plan code uses it: defclass, make-instance, slots, generic functions with the
+standard method combination (around, before, primary with call-next-method, after).
+
+Classes and generic functions are definitions (made while loading, shared by all states);
+an instance's slots live in the heap, so each forked state sees its own.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from fractions import Fraction
+from functools import partial
+
+import immutables
+
+from cram_sfi.lisp.data import (
+    NIL,
+    Char,
+    Cons,
+    LispVector,
+    SingleFloat,
+    Symbol,
+    T,
+    cl_symbol,
+    iter_list,
+    keyword,
+    lisp_list,
+)
+from cram_sfi.machine.builtins.registry import LispError
+from cram_sfi.machine.values import (
+    Closure,
+    ConditionObject,
+    IncompletePath,
+    Location,
+    NativeFunction,
+    SlotSpec,
+)
+from cram_sfi.solver.terms import Sym
+
+
+@dataclass(eq=False)
+class StandardClass:
+    name: Symbol
+    parents: tuple = ()
+    slots: tuple[SlotSpec, ...] = ()
+    precedence: tuple = ()
+    default_initargs: tuple = ()
+
+    def all_slots(self) -> list[SlotSpec]:
+        seen: dict[Symbol, SlotSpec] = {}
+        for cls in self.precedence:
+            for slot in getattr(cls, "slots", ()):
+                seen.setdefault(slot.name, slot)
+        return list(seen.values())
+
+    def lisp_print(self, escape: bool) -> str:
+        from cram_sfi.lisp.printer import prin1_to_string
+
+        return f"#<STANDARD-CLASS {prin1_to_string(self.name)}>"
+
+
+@dataclass(frozen=True, eq=False, slots=True)
+class Instance:
+    """A CLOS object: its class and the heap location of its slots (an immutables.Map)."""
+
+    cls: StandardClass
+    location: Location
+
+    def lisp_print(self, escape: bool) -> str:
+        from cram_sfi.lisp.printer import prin1_to_string
+
+        return f"#<{prin1_to_string(self.cls.name)} {{{self.location}}}>"
+
+
+@dataclass(frozen=True)
+class Method:
+    qualifier: str                  # "primary" "before" "after" "around"
+    specializers: tuple             # per required argument: a class name symbol or ("eql", x)
+    function: object                # (lambda (args next) ...)
+
+
+@dataclass(eq=False)
+class GenericFunction:
+    name: object
+    methods: list[Method] = field(default_factory=list)
+
+    def add(self, method: Method) -> None:
+        self.methods = [m for m in self.methods
+                        if (m.qualifier, m.specializers) != (method.qualifier,
+                                                             method.specializers)]
+        self.methods.append(method)
+
+
+STANDARD_OBJECT = cl_symbol("STANDARD-OBJECT")
+
+
+# -- classes ------------------------------------------------------------------------------------
+
+def define_class(image, form: Cons, thunks: tuple) -> Symbol:
+    """Run-time part of (defclass name (parent...) (slot...) option...)."""
+    from cram_sfi.machine.conditions import _option, _options, _pairs
+
+    parts = list(iter_list(form.cdr))
+    name, parent_names = parts[0], list(iter_list(parts[1]))
+    remaining = list(thunks)
+    slots = []
+    for slot in iter_list(parts[2]) if len(parts) > 2 else []:
+        slot_name = slot.car if isinstance(slot, Cons) else slot
+        options = list(iter_list(slot.cdr)) if isinstance(slot, Cons) else []
+        initform = remaining.pop(0) if _option(options, "INITFORM") is not None else None
+        readers = tuple(_options(options, "READER") + _options(options, "ACCESSOR"))
+        slots.append(SlotSpec(slot_name, tuple(_options(options, "INITARG")), initform, readers))
+        for writer in _options(options, "WRITER"):
+            _add_writer(image, _writer_key(writer), slot_name, name)
+        for accessor in _options(options, "ACCESSOR"):
+            _add_writer(image, ("SETF", accessor), slot_name, name)
+    default_initargs = ()
+    for option in parts[3:]:
+        if isinstance(option, Cons) and option.car is keyword("DEFAULT-INITARGS"):
+            default_initargs = tuple(_pairs(list(iter_list(option.cdr))))
+    parents = tuple(find_class(image, p) for p in parent_names)
+    cls = StandardClass(name, parents or (_standard_object(image),), tuple(slots),
+                        default_initargs=default_initargs)
+    cls.precedence = _precedence(cls)
+    image.classes[name] = cls
+    for spec in slots:
+        for reader in spec.readers:
+            generic_function(image, reader).add(
+                Method("primary", (name,), _native(reader, partial(_read_slot, spec.name))))
+    return name
+
+
+def _standard_object(image) -> StandardClass:
+    cls = image.classes.get(STANDARD_OBJECT)
+    if cls is None:
+        cls = StandardClass(STANDARD_OBJECT)
+        cls.precedence = (cls,)
+        image.classes[STANDARD_OBJECT] = cls
+    return cls
+
+
+def _precedence(cls: StandardClass) -> tuple:
+    from cram_sfi.machine.image import class_precedence_list
+
+    return class_precedence_list(cls)
+
+
+def find_class(image, name: object):
+    if isinstance(name, StandardClass):
+        return name
+    cls = image.classes.get(name) or image.condition_classes.get(name)
+    if cls is None:
+        raise LispError("SIMPLE-ERROR", f"there is no class named {_label(name)}")
+    return cls
+
+
+def _label(name: object) -> str:
+    return name.qualified_name() if isinstance(name, Symbol) else repr(name)
+
+
+def _writer_key(writer: object) -> object:
+    """:writer names a function: a symbol, or (setf name)."""
+    from cram_sfi.machine.compiler import function_key
+
+    return function_key(writer)
+
+
+def _add_writer(image, writer_name: object, slot: Symbol, class_name: Symbol) -> None:
+    generic_function(image, writer_name).add(
+        Method("primary", (T, class_name), _native(writer_name, partial(_write_slot, slot))))
+
+
+def _native(name: object, function) -> NativeFunction:
+    from cram_sfi.machine.machine import Primitive
+
+    label = name if isinstance(name, Symbol) else name[1]
+    return NativeFunction(label, Primitive(label.name, function, 2, 2))
+
+
+def _read_slot(slot: Symbol, m, args, node) -> None:
+    arguments, _next = args
+    m.value = slot_value(m, next(iter_list(arguments)), slot)
+    m.mv = None
+
+
+def _write_slot(slot: Symbol, m, args, node) -> None:
+    arguments, _next = args
+    new, instance = list(iter_list(arguments))[:2]
+    set_slot_value(m, instance, slot, new)
+    m.value = new
+    m.mv = None
+
+
+# -- instances ------------------------------------------------------------------------------
+
+def make_instance(m, cls: StandardClass, initargs: list, then) -> None:
+    from cram_sfi.machine.conditions import _default_initargs
+
+    if len(initargs) % 2:
+        raise LispError("PROGRAM-ERROR", "odd number of initargs to MAKE-INSTANCE")
+    given = dict(zip(initargs[0::2], initargs[1::2], strict=True))
+    for key, value in _default_initargs(cls):
+        given.setdefault(key, value)
+    slots: dict[Symbol, object] = {}
+    pending = []
+    for spec in cls.all_slots():
+        supplied = next((given[k] for k in spec.initargs if k in given), _MISSING)
+        if supplied is not _MISSING:
+            slots[spec.name] = supplied
+        elif spec.initform is not None:
+            pending.append(spec)
+    _fill(m, cls, slots, tuple(pending), then)
+
+
+_MISSING = object()
+
+
+def _fill(m, cls, slots: dict, pending: tuple, then) -> None:
+    if not pending:
+        then(m, Instance(cls, m.allocate(immutables.Map(slots))))
+        return
+    m.call_function(pending[0].initform, (), partial(_filled, cls, slots, pending, then))
+
+
+def _filled(cls, slots, pending, then, m, value) -> None:
+    _fill(m, cls, {**slots, pending[0].name: value}, pending[1:], then)
+
+
+def slot_value(m, instance: object, slot: Symbol) -> object:
+    if isinstance(instance, ConditionObject):
+        for key, value in instance.slots.items():
+            if key is slot or (isinstance(key, Symbol) and key.name == slot.name):
+                return value
+    elif isinstance(instance, Instance):
+        slots = m.heap[instance.location]
+        if slot in slots:
+            return slots[slot]
+        if any(spec.name is slot for spec in instance.cls.all_slots()):
+            raise LispError("UNBOUND-SLOT", f"the slot {slot.name} is unbound", NAME=slot,
+                            INSTANCE=instance)
+    elif type(instance) is Sym:
+        raise IncompletePath(f"SLOT-VALUE {slot.name} of a symbolic value")
+    raise LispError("SIMPLE-ERROR", f"the object has no slot named {slot.name}")
+
+
+def set_slot_value(m, instance: object, slot: Symbol, value: object) -> None:
+    if not isinstance(instance, Instance):
+        if type(instance) is Sym:
+            raise IncompletePath(f"setting slot {slot.name} of a symbolic value")
+        raise LispError("SIMPLE-ERROR", f"cannot set the slot {slot.name} of this object")
+    m.heap = m.heap.set(instance.location, m.heap[instance.location].set(slot, value))
+
+
+# -- generic functions -------------------------------------------------------------------------
+
+def generic_function(image, name: object) -> GenericFunction:
+    """The generic function `name`, made (and installed as the function) on first use."""
+    existing = image.generics.get(name)
+    if existing is not None:
+        return existing
+    from cram_sfi.machine.machine import Primitive
+
+    generic = GenericFunction(name)
+    image.generics[name] = generic
+    label = name if isinstance(name, Symbol) else name[1]
+    image.functions[name] = NativeFunction(label, Primitive(label.name,
+                                                            partial(_dispatch, generic), 0, None))
+    return generic
+
+
+def _dispatch(generic: GenericFunction, m, args, node) -> None:
+    applicable = [(method, _specificity(m.image, method, args)) for method in generic.methods]
+    applicable = [(method, rank) for method, rank in applicable if rank is not None]
+    applicable.sort(key=lambda pair: pair[1])
+    by_kind = {kind: [method.function for method, _ in applicable if method.qualifier == kind]
+               for kind in ("around", "before", "primary", "after")}
+    if not by_kind["primary"] and not by_kind["around"]:
+        raise LispError("ERROR", f"no applicable method for {_label(generic.name)} "
+                        f"on these arguments")
+    by_kind["after"].reverse()
+    runner = m.image.functions[m.image.symbol_for("SFI-IMPL:RUN-STANDARD-COMBINATION")]
+    m.apply(runner, tuple(lisp_list(by_kind[kind]) for kind in
+                          ("around", "before", "primary", "after")) + (lisp_list(args),), node)
+
+
+def _specificity(image, method: Method, args: tuple) -> tuple | None:
+    """Ranks per argument (lower: more specific), or None when the method does not apply."""
+    if len(args) < len(method.specializers):
+        return None
+    ranks = []
+    for specializer, arg in zip(method.specializers, args, strict=False):
+        if isinstance(specializer, tuple):
+            from cram_sfi.machine.builtins.predicates import is_eql
+
+            if type(arg) is Sym:
+                raise IncompletePath("method dispatch on a symbolic value (an EQL specializer)")
+            if not is_eql(arg, specializer[1]):
+                return None
+            ranks.append(-1)
+            continue
+        if specializer is T:
+            ranks.append(1_000)
+            continue
+        if type(arg) is Sym:
+            raise IncompletePath(f"method dispatch on a symbolic value "
+                                 f"(a method specialised on {_label(specializer)})")
+        names = class_precedence_names(image, arg)
+        if specializer not in names:
+            return None
+        ranks.append(names.index(specializer))
+    return tuple(ranks)
+
+
+def class_precedence_names(image, value: object) -> list[Symbol]:
+    if isinstance(value, Instance | ConditionObject):
+        return [cls.name for cls in value.cls.precedence] + [T]
+    return [cl_symbol(name) for name in _builtin_precedence(value)] + [T]
+
+
+def _builtin_precedence(value: object) -> list[str]:
+    if isinstance(value, Symbol):
+        return ["NULL", "SYMBOL", "LIST", "SEQUENCE"] if value is NIL else ["SYMBOL"]
+    if isinstance(value, bool):
+        return []
+    if isinstance(value, int):
+        return ["INTEGER", "RATIONAL", "REAL", "NUMBER"]
+    if isinstance(value, Fraction):
+        return ["RATIO", "RATIONAL", "REAL", "NUMBER"]
+    if isinstance(value, float):
+        kind = "SINGLE-FLOAT" if isinstance(value, SingleFloat) else "DOUBLE-FLOAT"
+        return [kind, "FLOAT", "REAL", "NUMBER"]
+    if isinstance(value, str):
+        return ["STRING", "VECTOR", "ARRAY", "SEQUENCE"]
+    if isinstance(value, Cons):
+        return ["CONS", "LIST", "SEQUENCE"]
+    if isinstance(value, Char):
+        return ["CHARACTER"]
+    if isinstance(value, LispVector):
+        return ["SIMPLE-VECTOR", "VECTOR", "ARRAY", "SEQUENCE"]
+    if isinstance(value, Closure | NativeFunction):
+        return ["FUNCTION"]
+    if type(value).__name__ == "HashTable":
+        return ["HASH-TABLE"]
+    return []
+
+
+def add_method(image, name: object, qualifiers: list, specializers: list,
+               function: object) -> None:
+    qualifier = {"BEFORE": "before", "AFTER": "after", "AROUND": "around"}.get(
+        qualifiers[0].name if qualifiers else "", "primary")
+    if len(qualifiers) > 1 or (qualifiers and qualifier == "primary"):
+        raise LispError("SIMPLE-ERROR", f"unsupported method qualifiers {qualifiers!r} "
+                        "(only the standard method combination is supported)")
+    specs = tuple(("eql", s.cdr.car) if isinstance(s, Cons) else s for s in specializers)
+    generic_function(image, name).add(Method(qualifier, specs, function))
