@@ -38,11 +38,13 @@ from cram_sfi.lisp.data import (
     PackageRegistry,
     SingleFloat,
     Symbol,
+    T,
     cl_symbol,
     lisp_list,
     list_items,
 )
 from cram_sfi.lisp.printer import prin1_to_string, princ_to_string, write_to_string
+from cram_sfi.machine.builtins.registry import BUILTINS, LispError
 
 DATA = Path(__file__).parent / "data" / "printer"
 PRINTER_CASES = DATA / "printer_cases.json"
@@ -403,7 +405,107 @@ def test_huge_integers_print_all_their_digits():
     assert prin1_to_string(10 ** 10000) == "1" + "0" * 10000
 
 
+# --- the printing builtins ---------------------------------------------------------------------
+
+
+class OutputContext:
+    """The part of the machine the printing builtins use; it knows its output's column."""
+
+    def __init__(self, registry: PackageRegistry = REGISTRY) -> None:
+        self.written = ""
+        self.package = registry.cl_user
+
+    def write_output(self, text: str) -> None:
+        self.written += text
+
+    def output_column(self) -> int:
+        return len(self.written) - self.written.rfind("\n") - 1
+
+    def current_package(self):
+        return self.package
+
+
+def _call(name: str, ctx: OutputContext, *args: object) -> object:
+    return BUILTINS[name].function(ctx, *args)
+
+
+def test_printing_builtins_are_registered_with_a_context():
+    names = ["PRIN1-TO-STRING", "PRINC-TO-STRING", "WRITE-TO-STRING", "PRINT", "PRIN1", "PRINC",
+             "TERPRI", "FRESH-LINE", "WRITE-STRING", "WRITE-LINE"]
+    assert all(BUILTINS[name].context for name in names)
+
+
+def test_print_writes_a_newline_the_object_and_a_space():
+    ctx = OutputContext()
+    assert _call("PRINT", ctx, "a") == "a"
+    assert ctx.written == '\n"a" '
+
+
+def test_prin1_and_princ_write_the_object_and_return_it():
+    ctx = OutputContext()
+    symbol = REGISTRY.cl_user.intern("X")
+    assert _call("PRIN1", ctx, "s") == "s" and _call("PRINC", ctx, "s", T) == "s"
+    assert _call("PRIN1", ctx, symbol, NIL) is symbol
+    assert ctx.written == '"s"sX'
+
+
+def test_prin1_breaks_long_lists_relative_to_the_output_column():
+    ctx = OutputContext()
+    ctx.write_output("x" * 70)
+    _call("PRIN1", ctx, lisp_list(range(10)))
+    indent = "\n" + " " * 71
+    assert ctx.written == "x" * 70 + "(0 1 2 3" + indent + "4 5 6 7" + indent + "8 9)"
+
+
+def test_terpri_writes_a_newline_and_returns_nil():
+    ctx = OutputContext()
+    assert _call("TERPRI", ctx) is NIL
+    assert ctx.written == "\n"
+
+
+def test_fresh_line_writes_a_newline_only_inside_a_line():
+    ctx = OutputContext()
+    assert _call("FRESH-LINE", ctx) is NIL
+    ctx.write_output("text")
+    assert _call("FRESH-LINE", ctx) is T
+    assert ctx.written == "text\n"
+
+
+def test_write_string_and_write_line_honour_start_and_end():
+    ctx = OutputContext()
+    start, end = KEYWORD.intern("START"), KEYWORD.intern("END")
+    assert _call("WRITE-STRING", ctx, "hello", NIL, start, 1, end, 3) == "hello"
+    _call("WRITE-LINE", ctx, "world", T)
+    assert ctx.written == "elworld\n"
+
+
+def test_write_string_with_bad_bounds_is_a_type_error():
+    with pytest.raises(LispError) as caught:
+        _call("WRITE-STRING", OutputContext(), "abc", NIL, KEYWORD.intern("END"), 9)
+    assert caught.value.condition_type == "TYPE-ERROR"
+
+
+def test_a_stream_other_than_t_or_nil_is_a_type_error():
+    with pytest.raises(LispError) as caught:
+        _call("PRINC", OutputContext(), 1, 5)
+    assert caught.value.condition_type == "TYPE-ERROR"
+
+
+def test_to_string_builtins_print_relative_to_the_current_package():
+    ctx = OutputContext()
+    ctx.package = REGISTRY.find("FOO")
+    ext = REGISTRY.find("FOO").external["EXT"]
+    assert _call("PRIN1-TO-STRING", ctx, ext) == "EXT"
+    assert _call("PRIN1-TO-STRING", OutputContext(), ext) == "FOO:EXT"
+    assert _call("PRINC-TO-STRING", OutputContext(), ext) == "EXT"
+    assert _call("WRITE-TO-STRING", OutputContext(), "s", KEYWORD.intern("PRETTY"), NIL) == '"s"'
+
+
 # --- properties, checked against SBCL in one batch per example -------------------------------
+
+# An example is a whole batch of objects, so examples are big and slow by design.
+BATCH_HEALTH_CHECKS = [HealthCheck.too_slow, HealthCheck.large_base_example,
+                        HealthCheck.data_too_large]
 
 _NAME_CHARS = st.sampled_from("ABCXYZabc019+-.*/:|\\ ()#'\"_^=<>é")
 _symbols = st.builds(lambda name, package: REGISTRY.find(package).intern(name),
@@ -438,7 +540,7 @@ def _sbcl_prints_and_reads_back(objects: list[object]) -> list[tuple[str, str]]:
 
 
 @needs_sbcl
-@settings(max_examples=4, deadline=None, suppress_health_check=[HealthCheck.too_slow])
+@settings(max_examples=4, deadline=None, suppress_health_check=BATCH_HEALTH_CHECKS)
 @given(st.lists(_trees, min_size=40, max_size=40))
 def test_prin1_of_random_trees_is_sbcls_and_reads_back_equal(trees):
     results = _sbcl_prints_and_reads_back(trees)
@@ -458,7 +560,7 @@ def _sbcl_float_prints(floats: list[tuple[bool, int]]) -> list[str]:
     return run_sbcl("\n".join(forms))
 
 
-def _float_from_bits(single: bool, bits: int) -> float:
+def float_from_bits(single: bool, bits: int) -> float:
     if single:
         return SingleFloat(struct.unpack("<f", struct.pack("<i", bits))[0])
     return struct.unpack("<d", struct.pack("<q", bits))[0]
@@ -468,7 +570,7 @@ def _signed(bits: int, width: int) -> int:
     return bits - (1 << width) if bits >> (width - 1) else bits
 
 
-def _float_bits(single: bool) -> st.SearchStrategy[tuple[bool, int]]:
+def float_bits(single: bool) -> st.SearchStrategy[tuple[bool, int]]:
     """Bit patterns of finite floats, subnormals among them, either sign."""
     width, fraction_bits = (32, 23) if single else (64, 52)
     exponent_limit = (1 << (width - fraction_bits - 1)) - 1
@@ -480,11 +582,11 @@ def _float_bits(single: bool) -> st.SearchStrategy[tuple[bool, int]]:
 
 
 @needs_sbcl
-@settings(max_examples=4, deadline=None, suppress_health_check=[HealthCheck.too_slow])
-@given(st.lists(st.one_of(_float_bits(True), _float_bits(False)), min_size=300, max_size=300))
+@settings(max_examples=4, deadline=None, suppress_health_check=BATCH_HEALTH_CHECKS)
+@given(st.lists(st.one_of(float_bits(True), float_bits(False)), min_size=300, max_size=300))
 def test_random_floats_print_as_sbcl_prints_them(floats):
     expected = _sbcl_float_prints(floats)
-    assert [prin1_to_string(_float_from_bits(*f)) for f in floats] == expected
+    assert [prin1_to_string(float_from_bits(*f)) for f in floats] == expected
 
 
 if __name__ == "__main__" and sys.argv[1:] == ["--record"]:
