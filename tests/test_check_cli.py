@@ -151,7 +151,7 @@ def test_text_witness_follows_its_finding_indented(capsys):
 def test_text_lists_the_handlers_a_failure_passed(capsys):
     _code, out, _err = run(capsys, str(DATA / "through_handlers"), "--plan", "serve-cup")
     plans = DATA / "through_handlers" / "plans.lisp"
-    assert f"  passed through the handlers at {plans}:11:9, {plans}:22:11, {plans}:18:9" \
+    assert f"  passed through the handlers at {plans}:9:7, {plans}:20:9, {plans}:16:7" \
         in out.splitlines()
 
 

@@ -3,7 +3,7 @@
 Every expectation was worked out from the plan text and CPL.md before the tool was run:
 failure types from the motions' failure sets (src/cram_sfi/model/default.toml), origins and
 handler locations as (line, column) with columns from 0, path counts by enumerating the
-worst-case outcomes. A handler's location is the first form of its body after declarations.
+worst-case outcomes. A handler's location is its clause in the failure-handling form.
 """
 
 import json
@@ -117,11 +117,11 @@ def test_failure_inside_a_handler_witness_shows_the_handler_raising_it(capsys):
         ("inject", 11, "perform motion gripping fails with "
                        "COMMON-FAIL:GRIPPER-CLOSED-COMPLETELY"),
         ("signal", 11, "COMMON-FAIL:GRIPPER-CLOSED-COMPLETELY is signalled"),
-        ("handler", 9, "a handler for COMMON-FAIL:GRIPPER-LOW-LEVEL-FAILURE takes "
+        ("handler", 7, "a handler for COMMON-FAIL:GRIPPER-LOW-LEVEL-FAILURE takes "
                        "COMMON-FAIL:GRIPPER-CLOSED-COMPLETELY"),
         ("inject", 9, "perform motion opening fails with COMMON-FAIL:GRIPPER-GOAL-NOT-REACHED"),
         ("signal", 9, "COMMON-FAIL:GRIPPER-GOAL-NOT-REACHED is signalled"),
-        ("handler-exit", 9, "the handler raises COMMON-FAIL:GRIPPER-GOAL-NOT-REACHED"),
+        ("handler-exit", 7, "the handler raises COMMON-FAIL:GRIPPER-GOAL-NOT-REACHED"),
     ]
 
 
@@ -145,10 +145,10 @@ def test_failure_signalled_by_a_handler_witness_names_the_failure_it_replaced(ca
         ("inject", 22, "perform motion detecting fails with "
                        "COMMON-FAIL:PERCEPTION-OBJECT-NOT-FOUND"),
         ("signal", 22, "COMMON-FAIL:PERCEPTION-OBJECT-NOT-FOUND is signalled"),
-        ("handler", 19, "a handler for COMMON-FAIL:PERCEPTION-OBJECT-NOT-FOUND takes "
+        ("handler", 18, "a handler for COMMON-FAIL:PERCEPTION-OBJECT-NOT-FOUND takes "
                         "COMMON-FAIL:PERCEPTION-OBJECT-NOT-FOUND"),
         ("signal", 19, "COMMON-FAIL:OBJECT-NOWHERE-TO-BE-FOUND is signalled"),
-        ("handler-exit", 19, "the handler raises COMMON-FAIL:OBJECT-NOWHERE-TO-BE-FOUND"),
+        ("handler-exit", 18, "the handler raises COMMON-FAIL:OBJECT-NOWHERE-TO-BE-FOUND"),
     ]
 
 
@@ -157,7 +157,7 @@ def test_failure_signalled_by_a_handler_witness_names_the_failure_it_replaced(ca
 def test_failure_passing_through_several_handlers_lists_them_in_order(capsys):
     report = plan_report(capsys, "through_handlers", "serve-cup")
     assert classes(report) == [
-        ("COMMON-FAIL:MANIPULATION-GOAL-NOT-REACHED", (12, 4), [(11, 9), (22, 11), (18, 9)], 1),
+        ("COMMON-FAIL:MANIPULATION-GOAL-NOT-REACHED", (12, 4), [(9, 7), (20, 9), (16, 7)], 1),
     ]
 
 
@@ -167,20 +167,20 @@ def test_failure_passing_through_several_handlers_witness_shows_each_decline(cap
     assert steps(report["findings"][0]) == [
         ("inject", 12, f"perform motion moving-arm-joints fails with {failure}"),
         ("signal", 12, f"{failure} is signalled"),
-        ("handler", 11, f"a handler for COMMON-FAIL:MANIPULATION-LOW-LEVEL-FAILURE takes "
+        ("handler", 9, f"a handler for COMMON-FAIL:MANIPULATION-LOW-LEVEL-FAILURE takes "
                         f"{failure}"),
-        ("handler-exit", 11, "the handler declines"),
-        ("handler", 22, f"a handler for {failure} takes {failure}"),
-        ("handler-exit", 22, "the handler declines"),
-        ("handler", 18, f"a handler for COMMON-FAIL:LOW-LEVEL-FAILURE takes {failure}"),
-        ("handler-exit", 18, "the handler declines"),
+        ("handler-exit", 9, "the handler declines"),
+        ("handler", 20, f"a handler for {failure} takes {failure}"),
+        ("handler-exit", 20, "the handler declines"),
+        ("handler", 16, f"a handler for COMMON-FAIL:LOW-LEVEL-FAILURE takes {failure}"),
+        ("handler-exit", 16, "the handler declines"),
     ]
 
 
 def test_called_plan_alone_passes_the_failure_through_its_own_handler(capsys):
     report = plan_report(capsys, "through_handlers", "place-cup")
     assert classes(report) == [
-        ("COMMON-FAIL:MANIPULATION-GOAL-NOT-REACHED", (12, 4), [(11, 9)], 1),
+        ("COMMON-FAIL:MANIPULATION-GOAL-NOT-REACHED", (12, 4), [(9, 7)], 1),
     ]
 
 
@@ -189,7 +189,7 @@ def test_called_plan_alone_passes_the_failure_through_its_own_handler(capsys):
 def test_clause_falling_through_after_its_retry_lets_the_failure_escape(capsys):
     report = plan_report(capsys, "falling_through", "go-to-table")
     assert classes(report) == [
-        ("COMMON-FAIL:NAVIGATION-GOAL-NOT-REACHED", (12, 6), [(10, 11)], 1),
+        ("COMMON-FAIL:NAVIGATION-GOAL-NOT-REACHED", (12, 6), [(8, 9)], 1),
         ("COMMON-FAIL:NAVIGATION-POSE-UNREACHABLE", (12, 6), [], 2),
     ]
 
@@ -199,10 +199,10 @@ def test_falling_through_witness_shows_the_retry_then_the_decline(capsys):
     failure = "COMMON-FAIL:NAVIGATION-GOAL-NOT-REACHED"
     attempt = [("inject", 12, f"perform motion going fails with {failure}"),
                ("signal", 12, f"{failure} is signalled"),
-               ("handler", 10, f"a handler for {failure} takes {failure}")]
+               ("handler", 8, f"a handler for {failure} takes {failure}")]
     assert steps(report["findings"][0]) == [
-        *attempt, ("handler-exit", 10, "the handler retries"),
-        *attempt, ("handler-exit", 10, "the handler declines"),
+        *attempt, ("handler-exit", 8, "the handler retries"),
+        *attempt, ("handler-exit", 8, "the handler declines"),
     ]
 
 
@@ -222,10 +222,6 @@ def test_falling_through_plan_has_five_paths(capsys):
     assert represented_paths(report) == 5
 
 
-@pytest.mark.xfail(strict=True, reason="a handler whose body after its declarations is an "
-                   "atom (here NIL) has no source span, so the machine records neither its "
-                   "handler event nor its decline: the finding loses the handler the failure "
-                   "passed through (CPL.md R3, R11)")
 def test_clause_whose_body_is_only_nil_counts_as_a_handler_passed(capsys):
     report = plan_report(capsys, "falling_through", "shrug")
     assert [len(handlers) for _failure, _origin, handlers, _paths in classes(report)] == [1, 1]

@@ -109,7 +109,7 @@ def test_handlers_are_related_locations_in_order(capsys, in_data):
     [result] = results_of(sarif_log(canonical(capsys, "through_handlers", "--plan",
                                               "serve-cup")))
     assert [(r["id"], r["physicalLocation"]["region"]["startLine"])
-            for r in result["relatedLocations"]] == [(0, 11), (1, 22), (2, 18)]
+            for r in result["relatedLocations"]] == [(0, 9), (1, 20), (2, 16)]
 
 
 def test_witness_is_one_code_flow_in_order(capsys, in_data):

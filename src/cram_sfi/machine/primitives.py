@@ -430,6 +430,16 @@ def define_package(m, args, node) -> None:
     _return(m, apply_defpackage(args[0], m.image.registry, args[0].pos))
 
 
+@primitive("SFI-IMPL:%WITH-POSITION", 2, 2)
+def with_position(m, args, node) -> None:
+    """For macros: give a form made by the macro the source position of another form (a
+    failure-handling clause's handler is reported at the clause)."""
+    form, like = args
+    if isinstance(form, Cons) and isinstance(like, Cons) and like.pos is not None:
+        form.pos = like.pos
+    _return(m, form)
+
+
 # -- destructuring checks (see destructuring.py) ------------------------------------------------
 
 @primitive("SFI-IMPL:%CHECK-DESTRUCTURING", 3, 3)

@@ -138,9 +138,11 @@ that leaves it unwinds the child completely and is then signalled again at the c
                                   `(,variable
                                     (flet ((retry () (go ,retry-tag)))
                                       (declare (ignorable (function retry)))
-                                      (lambda (,parameter)
-                                        (declare (ignorable ,parameter))
-                                        ,@(cddr clause))))))
+                                      ,(sfi-impl::%with-position
+                                        `(lambda (,parameter)
+                                           (declare (ignorable ,parameter))
+                                           ,@(cddr clause))
+                                        clause)))))
               (handler-bind ,(sfi-impl::clause-bindings clauses handler-variables)
                 ,@body)))))))
 
