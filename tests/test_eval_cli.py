@@ -1,0 +1,72 @@
+"""`cram-sfi eval`: every outcome of a form, one per line, or JSON."""
+
+from __future__ import annotations
+
+import json
+
+from cram_sfi.cli import main
+
+
+def run(capsys, *argv: str) -> tuple[int, str, str]:
+    code = main(list(argv))
+    captured = capsys.readouterr()
+    return code, captured.out, captured.err
+
+
+def test_eval_prints_a_value_as_sbcl_prints_it(capsys):
+    code, out, _ = run(capsys, "eval", "--expr", '(list 1 2/3 "a" :k nil t)')
+    assert code == 0
+    assert out == 'value: (1 2/3 "a" :K NIL T)\n'
+
+
+def test_eval_prints_each_distinct_outcome_once(capsys):
+    _, out, _ = run(capsys, "eval", "--expr",
+                    "(if (sfi:sym-bool) (cpl:fail) (if (sfi:sym-bool) 3 3))")
+    assert out.splitlines() == ["condition: CRAM-LANGUAGE:SIMPLE-PLAN-FAILURE", "value: 3"]
+
+
+def test_eval_json_lists_outcomes_and_completeness(capsys):
+    _, out, _ = run(capsys, "eval", "--format", "json", "--expr", "(car 1)")
+    document = json.loads(out)
+    assert document["outcomes"] == [{"kind": "condition", "printed": "COMMON-LISP:TYPE-ERROR"}]
+    assert document["complete"] is True
+
+
+def test_eval_loads_the_given_files_first(capsys, tmp_path):
+    source = tmp_path / "plans.lisp"
+    source.write_text("(defun double (x) (* 2 x))\n")
+    _, out, _ = run(capsys, "eval", str(source), "--expr", "(double 21)")
+    assert out == "value: 42\n"
+
+
+def test_eval_says_when_unknown_functions_made_the_result_incomplete(capsys):
+    _, out, _ = run(capsys, "eval", "--expr", "(robot-ready-p)")
+    assert out.splitlines()[-1] == ("note: incomplete: unknown functions assumed to return any "
+                                    "value: COMMON-LISP-USER:ROBOT-READY-P")
+
+
+def test_eval_with_assume_unknown_is_complete(capsys):
+    _, out, _ = run(capsys, "eval", "--format", "json", "--assume-unknown", "--expr",
+                    "(robot-ready-p)")
+    assert json.loads(out)["complete"] is True
+
+
+def test_eval_of_unreadable_text_is_an_input_error(capsys):
+    code, out, err = run(capsys, "eval", "--expr", "(list 1")
+    assert code == 2 and out == ""
+    assert err.startswith("<expr>:1:0: error: ")
+
+
+def test_eval_of_a_file_that_fails_while_loading_is_an_input_error(capsys, tmp_path):
+    source = tmp_path / "broken.lisp"
+    source.write_text("(defvar *x* (car 1))\n")
+    code, _, err = run(capsys, "eval", str(source), "--expr", "*x*")
+    assert code == 2
+    assert err.startswith(f"{source}:1:0: error: loading signalled COMMON-LISP:TYPE-ERROR")
+
+
+def test_eval_breadth_first_gives_the_same_outcomes(capsys):
+    form = "(list (if (sfi:sym-bool) 1 2) (if (sfi:sym-bool) 3 4))"
+    _, depth_first, _ = run(capsys, "eval", "--expr", form)
+    _, breadth_first, _ = run(capsys, "eval", "--search", "bfs", "--expr", form)
+    assert sorted(depth_first.splitlines()) == sorted(breadth_first.splitlines())
