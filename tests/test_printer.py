@@ -353,8 +353,9 @@ def test_recorded_printer_cases_are_still_what_sbcl_prints():
 
 def test_default_package_is_a_cl_user_using_only_common_lisp():
     registry = PackageRegistry()
-    assert prin1_to_string(registry.cl_user.intern("X")) == "COMMON-LISP-USER::X"
+    assert prin1_to_string(registry.cl_user.intern("X")) == "X"
     assert prin1_to_string(cl_symbol("CAR")) == "CAR"
+    assert prin1_to_string(REGISTRY.find("FOO").intern("INT")) == "FOO::INT"
 
 
 def test_symbol_of_current_package_prints_without_prefix():

@@ -53,7 +53,8 @@ def _make_default_package() -> Package:
     return package
 
 
-# *package* when the caller gives none: a CL-USER that uses only COMMON-LISP.
+# *package* when the caller gives none: a CL-USER that uses only COMMON-LISP. Every
+# registry's COMMON-LISP-USER counts as this one: its symbols print without a prefix.
 DEFAULT_PACKAGE = _make_default_package()
 
 
@@ -356,7 +357,8 @@ def _symbol_pieces(symbol: Symbol, options: _Options) -> list[tuple[str, bool]]:
     if package is None:
         return [("#:", False), _token_piece(name)]
     current = options.package
-    if package is current or current.find_symbol(name) is symbol:
+    if (package is current or current.find_symbol(name) is symbol
+            or current is DEFAULT_PACKAGE and package.name == "COMMON-LISP-USER"):
         return [_token_piece(name)]
     marker = ":" if package.external.get(name) is symbol else "::"
     return [_token_piece(package.name), (marker, False), _token_piece(name)]
@@ -657,9 +659,12 @@ class _Cursor:
     def pop(self) -> object:
         """The next element, or a `_DottedTail` when the list goes on as a non-list."""
         rest = self.rest
-        if type(rest) is Cons and not _is_sugar_form(rest):
-            self.rest = rest.cdr
-            return rest.car
+        if type(rest) is Cons:
+            head = rest.car
+            if (head is not UNQUOTE and head is not UNQUOTE_SPLICING and head is not QUASIQUOTE
+                    or not _singleton(rest.cdr)):  # _is_sugar_form, inlined: printing is hot
+                self.rest = rest.cdr
+                return head
         return NIL if rest is NIL else _DottedTail(rest)
 
 
@@ -1402,6 +1407,13 @@ class _Driver:
         sink = self.sink
         while True:
             kind = type(request)
+            printer = _ATOM_PRINTERS.get(kind)
+            if printer is not None:  # the common case first
+                sink.write_atom(request, printer(request, self.options), self.options)
+                return
+            if kind is Cons or kind is LispVector:
+                request = _request_for(request, self.quote_sugar)
+                continue
             if kind is _Sub:
                 if request.over_list and not _is_block_list(request.obj):
                     request = request.obj
@@ -1417,7 +1429,7 @@ class _Driver:
             if text is not None:
                 sink.write_atom(request, text, self.options)
                 return
-            request = _request_for(request, self.quote_sugar)
+            request = _request_for(request, self.quote_sugar)  # a subclass of Cons
 
     def open_block(self, request: _Sub) -> None:
         restore = None
@@ -1429,6 +1441,12 @@ class _Driver:
 
 
 def _pretty_text(obj: object, options: _Options, column: int) -> str:
+    if type(obj) is Cons:
+        parts: list[str] = []
+        if _plain_parts(obj, options, parts, 0):
+            text = "".join(parts)
+            if len(text) <= LINE_LENGTH - column and "\n" not in text:
+                return text
     line = _LineSink(LINE_LENGTH - column)
     _Driver(options, line).run(obj)
     if not line.gave_up:
@@ -1436,6 +1454,35 @@ def _pretty_text(obj: object, options: _Options, column: int) -> str:
     layout = _LayoutSink(column)
     _Driver(options, layout).run(obj)
     return layout.finish()
+
+
+def _plain_parts(cell: Cons, options: _Options, parts: list[str], depth: int) -> bool:
+    """The one-line text of plain data: proper lists of atoms and of such lists, whose heads
+    have no printer of their own (so any block printer would only put spaces between the
+    elements). False, with `parts` unfinished, for anything else.
+
+    A shortcut for the most common case; the driver gives the same text, more slowly.
+    """
+    head = cell.car
+    if type(head) is Symbol and (head in _CONS_PRINTERS or head.package is COMMON_LISP
+                                 and head.name in _CL_BODY_MACROS):
+        return False
+    parts.append("(")
+    while True:
+        item = cell.car
+        printer = _ATOM_PRINTERS.get(type(item))
+        if printer is not None:
+            parts.append(printer(item, options))
+        elif type(item) is not Cons or depth > 50 or not _plain_parts(item, options, parts,
+                                                                       depth + 1):
+            return False
+        cell = cell.cdr
+        if cell is NIL:
+            parts.append(")")
+            return True
+        if type(cell) is not Cons or _is_sugar_form(cell):
+            return False
+        parts.append(" ")
 
 
 # --- sinks ---------------------------------------------------------------------------------
@@ -1491,6 +1538,21 @@ class _LineSink(_Sink):
         self.parts.append(text)
         self.room -= len(text)
         if self.room < 0 or "\n" in text:
+            self.gave_up = True
+
+    def write_atom(self, obj: object, text: str, options: _Options) -> None:
+        if self.comma_pending:
+            self.write(text)
+            return
+        self.parts.append(text)  # `put`, inlined: printing is hot
+        self.room -= len(text)
+        if self.room < 0 or "\n" in text:
+            self.gave_up = True
+
+    def space(self) -> None:
+        self.parts.append(" ")
+        self.room -= 1
+        if self.room < 0:
             self.gave_up = True
 
     def newline(self, kind: str) -> None:

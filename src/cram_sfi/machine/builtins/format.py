@@ -98,6 +98,10 @@ _OPENERS = {"[": "]", "{": "}", "(": ")", "<": ">"}
 _FORMAT_WHITESPACE = frozenset(" \t\n\r\f\b")
 
 
+def _starts_parameter(ch: str) -> bool:
+    return "0" <= ch <= "9" or ch in "+-vV#'"
+
+
 class _Parser:
     def __init__(self, control: str):
         self.control = control
@@ -139,65 +143,61 @@ class _Parser:
         return index
 
     def directive(self, start: int) -> _Directive:
-        control = self.control
-        posn = start + 1
-        params: list[tuple[int, object]] = []
+        """The directive whose tilde is at `start`: parameters, modifiers, character."""
+        posn, params = self.parameters(start)
         colon = atsign = False
-
-        def char_at(position: int) -> str:
-            if position >= len(control):
-                raise self.error("String ended before directive was found", start)
-            return control[position]
-
-        while True:
-            ch = char_at(posn)
-            if ch.isdigit() and ch < "\x80" or ch in "+-vV#":
-                self.check_ordering(colon or atsign, posn)
-                if ch in "vV#":
-                    params.append((posn, _ARG if ch in "vV" else _REMAINING))
-                    posn += 1
-                else:
-                    value, end = self.integer_param(posn)
-                    params.append((posn, value))
-                    posn = end
-                ch = char_at(posn)
-                if ch in ":@":
-                    continue
-                if ch != ",":
-                    break  # the directive character follows the parameter
-            elif ch == "'":
-                self.check_ordering(colon or atsign, posn)
-                params.append((posn + 1, char_at(posn + 1)))
-                posn += 2
-                if char_at(posn) != ",":
-                    continue
-            elif ch == ",":
-                self.check_ordering(colon or atsign, posn)
-                params.append((posn, None))
-            elif ch == ":":
-                if colon:
-                    raise self.error("Too many colons supplied", posn)
-                colon = True
-            elif ch == "@":
-                if atsign:
-                    raise self.error("Too many at-signs supplied", posn)
-                atsign = True
-            else:
-                if posn > start + 1 and control[posn - 1] == "," and (
-                        posn < start + 3 or control[posn - 2] != "'"):
-                    params.append((posn - 1, None))  # a trailing comma: one more empty one
-                break
+        while (ch := self.char_at(posn, start)) in ":@":
+            if ch == ":" and colon or ch == "@" and atsign:
+                raise self.error("Too many colons supplied" if ch == ":"
+                                 else "Too many at-signs supplied", posn)
+            colon, atsign = colon or ch == ":", atsign or ch == "@"
             posn += 1
+        if _starts_parameter(ch) or ch == ",":
+            raise self.error("Parameters found after modifiers", posn)
         end = posn + 1
         if ch == "/":  # ~/package:function/
-            end = control.find("/", end) + 1
+            end = self.control.find("/", end) + 1
             if not end:
                 raise self.error("No matching closing slash", posn)
         return _Directive(ch.upper(), colon, atsign, params, start, end)
 
-    def check_ordering(self, modifiers_seen: bool, posn: int) -> None:
-        if modifiers_seen:
-            raise self.error("Parameters found after modifiers", posn)
+    def parameters(self, start: int) -> tuple[int, list[tuple[int, object]]]:
+        """The comma-separated parameters after the tilde at `start`, and where they end."""
+        control = self.control
+        posn = start + 1
+        params: list[tuple[int, object]] = []
+        while True:
+            ch = self.char_at(posn, start)
+            if ch == ",":
+                params.append((posn, None))
+                posn += 1
+                continue
+            if not _starts_parameter(ch):
+                # after a comma there is one more parameter, empty ("~5,a" has two)
+                if posn > start + 1 and control[posn - 1] == ",":
+                    params.append((posn - 1, None))
+                return posn, params
+            value, end = self.parameter(posn, start)
+            params.append((posn, value))
+            if self.char_at(end, start) != ",":
+                return end, params
+            posn = end + 1
+
+    def parameter(self, posn: int, start: int) -> tuple[object, int]:
+        """A parameter starting at `posn`: a number, 'c, V or #, and where it ends."""
+        ch = self.control[posn]
+        if ch in "vV":
+            return _ARG, posn + 1
+        if ch == "#":
+            return _REMAINING, posn + 1
+        if ch == "'":
+            return self.char_at(posn + 1, start), posn + 2
+        return self.integer_param(posn)
+
+    def char_at(self, posn: int, start: int) -> str:
+        if posn >= len(self.control):
+            raise self.error("String ended before directive was found", start)
+        return self.control[posn]
 
     def integer_param(self, posn: int) -> tuple[int | None, int]:
         control = self.control
@@ -747,17 +747,7 @@ def _fixed(interp: _Interpreter, value: tuple[float, bool], w, d, k, ovf, pad,
     if d == 0:
         tpoint = False
     if w is not None:
-        spaceleft -= len(text)
-        if lpoint:
-            if spaceleft > 0 or tpoint:
-                spaceleft -= 1
-            else:
-                lpoint = False
-        if tpoint:
-            if spaceleft > 0:
-                spaceleft -= 1
-            else:
-                tpoint = False
+        spaceleft, lpoint, tpoint = _optional_zeros(spaceleft, text, lpoint, tpoint)
     if w is not None and spaceleft < 0 and ovf is not None:
         interp.write(_check_char(ovf) * w)
         return True
@@ -765,6 +755,24 @@ def _fixed(interp: _Interpreter, value: tuple[float, bool], w, d, k, ovf, pad,
     sign = "-" if negative else "+" if atsign else ""
     interp.write(padding + sign + ("0" if lpoint else "") + text + ("0" if tpoint else ""))
     return False
+
+
+def _optional_zeros(spaceleft: int, text: str, lpoint: bool,
+                    tpoint: bool) -> tuple[int, bool, bool]:
+    """The room left in a field of `spaceleft` for `text` and for the zero before a leading
+    point (which wins, if the text has to show a digit) and after a trailing point."""
+    spaceleft -= len(text)
+    if lpoint:
+        if spaceleft > 0 or tpoint:
+            spaceleft -= 1
+        else:
+            lpoint = False
+    if tpoint:
+        if spaceleft > 0:
+            spaceleft -= 1
+        else:
+            tpoint = False
+    return spaceleft, lpoint, tpoint
 
 
 def _flonum_to_string(x: float, single: bool, width=None, fdigits=None, scale=None,
@@ -842,17 +850,7 @@ def _exponential(interp: _Interpreter, value: tuple[float, bool], w, d, e, k, ov
     if fdigits == 0:
         tpoint = False
     if w is not None:
-        spaceleft -= len(text)
-        if lpoint:
-            if spaceleft > 0 or tpoint:
-                spaceleft -= 1
-            else:
-                lpoint = False
-        if tpoint:
-            if spaceleft <= 0:
-                tpoint = False
-            else:
-                spaceleft -= 1
+        spaceleft, lpoint, tpoint = _optional_zeros(spaceleft, text, lpoint, tpoint)
     if w is not None and spaceleft < 0 and ovf is not None:
         interp.write(_check_char(ovf) * w)
         return
