@@ -9,9 +9,10 @@ Atoms are printed by one function per type. Conses and vectors are printed by bl
 one per pprint-dispatch entry of SBCL (`pprint-fill`, `pprint-let`, `pprint-defun`, ...): each
 is a generator that writes text, conditional newlines and indentation to a sink and yields the
 sub-objects to print, so an explicit stack drives them and nesting depth is not bounded by
-Python's recursion limit. Output first goes to a one-line sink; only when it does not fit on the
-line, or meets a mandatory newline, is it printed again through the layout engine, a port of
-the XP algorithm (Waters) that SBCL's pretty printer implements.
+Python's recursion limit. Output first goes to a one-line sink (plain data takes a shorter way
+still); only when it does not fit on the line, or meets a mandatory newline, is it printed
+again through the layout engine: a port of SBCL's pretty stream (Waters' XP algorithm), down
+to when its buffer is flushed, which decides whether a space survives at a line break.
 
 Symbols outside COMMON-LISP are taken to be unbound functions (SBCL lays out a call to a bound
 function differently once it needs more than one line).
