@@ -72,19 +72,20 @@ def test_recorded_format_cases_are_still_what_sbcl_returns():
 # --- behaviour that needs no SBCL ------------------------------------------------------------
 
 
-def test_errors_in_the_control_string_are_simple_errors_quoting_it():
+def test_errors_in_the_control_string_are_errors_quoting_it():
+    # SBCL signals a FORMAT-ERROR: an ERROR that is not a SIMPLE-ERROR
     with pytest.raises(LispError) as caught:
         format_to_string("~q", [])
-    assert caught.value.condition_type == "SIMPLE-ERROR"
+    assert caught.value.condition_type == "ERROR"
     assert caught.value.message == (
         "error in FORMAT: Unknown format directive (character: LATIN_CAPITAL_LETTER_Q)\n"
         "  ~q\n   ^")
 
 
-def test_missing_argument_is_a_simple_error():
+def test_missing_argument_is_an_error():
     with pytest.raises(LispError) as caught:
         format_to_string("~a ~a", [1])
-    assert caught.value.condition_type == "SIMPLE-ERROR"
+    assert caught.value.condition_type == "ERROR"
     assert "No more arguments" in caught.value.message
 
 

@@ -141,7 +141,7 @@ def describe_failure(exploration: Exploration) -> str:
 def _report(condition: object) -> str:
     from cram_sfi.lisp.printer import princ_to_string
 
-    return princ_to_string(condition)
+    return princ_to_string(condition, pretty=False)
 
 
 def read_toplevel(text: str, filename: str, registry: PackageRegistry) -> list[tuple]:
@@ -175,7 +175,8 @@ def to_outcome(result: RunResult, registry: PackageRegistry) -> Outcome:
     from cram_sfi.lisp.printer import prin1_to_string
 
     if result.kind == "value":
-        return Outcome("value", prin1_to_string(result.value, registry.cl_user), result)
+        return Outcome("value", prin1_to_string(result.value, registry.cl_user, pretty=False),
+                       result)
     if result.kind == "escaped":
         return Outcome("condition", condition_name(result.condition), result)
     return Outcome("incomplete", result.reason, result)

@@ -59,28 +59,77 @@ def _make_default_package() -> Package:
 DEFAULT_PACKAGE = _make_default_package()
 
 
-def prin1_to_string(obj: object, package: Package | None = None) -> str:
+def prin1_to_string(obj: object, package: Package | None = None, pretty: bool = True) -> str:
     """`obj` printed with escapes, as `prin1-to-string` with *package* = `package`."""
-    return write_to_string(obj, escape=True, package=package)
+    return write_to_string(obj, escape=True, package=package, pretty=pretty)
 
 
-def princ_to_string(obj: object, package: Package | None = None) -> str:
+def princ_to_string(obj: object, package: Package | None = None, pretty: bool = True) -> str:
     """`obj` printed without escapes, as `princ-to-string` with *package* = `package`."""
-    return write_to_string(obj, escape=False, package=package)
+    return write_to_string(obj, escape=False, package=package, pretty=pretty)
 
 
 def write_to_string(obj: object, *, escape: bool, package: Package | None = None,
-                    column: int = 0, base: int = 10) -> str:
+                    column: int = 0, base: int = 10, pretty: bool = True) -> str:
     """`obj` printed as if written to a stream whose cursor is at `column`.
 
     The column decides where the pretty printer breaks lines; `base` is *print-base* (used for
-    integers and ratios; FORMAT's ~X and friends print through it).
+    integers and ratios; FORMAT's ~X and friends print through it). `pretty` is
+    *print-pretty*: without it, lists print on one line and (quote x) is not abbreviated.
     """
     options = _Options(escape, package or DEFAULT_PACKAGE, base)
     text = _atom_text(obj, options)
     if text is not None:
         return text
+    if not pretty:
+        return _plain_text(obj, options)
     return _pretty_text(obj, options, column)
+
+
+def _plain_text(obj: object, options: _Options) -> str:
+    """The printer with *print-pretty* NIL: one line, no reader abbreviations."""
+    parts: list[str] = []
+    pending: list[object] = [obj]
+    while pending:
+        item = pending.pop()
+        if type(item) is _Text:
+            parts.append(item.text)
+            continue
+        text = _atom_text(item, options)
+        if text is not None:
+            parts.append(text)
+            continue
+        elements, tail, opening = _plain_elements(item)
+        closing: list[object] = [_Text(")")]
+        if tail is not None:
+            closing = [_Text(" . "), tail, *closing]
+        sequence: list[object] = [_Text(opening)]
+        for index, element in enumerate(elements):
+            if index:
+                sequence.append(_Text(" "))
+            sequence.append(element)
+        pending.extend(reversed(sequence + closing))
+    return "".join(parts)
+
+
+class _Text:
+    """Literal output text in the plain printer's work list."""
+
+    __slots__ = ("text",)
+
+    def __init__(self, text: str):
+        self.text = text
+
+
+def _plain_elements(obj: object) -> tuple[list, object, str]:
+    """The elements of a list or vector, its dotted tail (None when proper) and the opener."""
+    if isinstance(obj, LispVector):
+        return list(obj.items), None, "#("
+    elements = []
+    while isinstance(obj, Cons):
+        elements.append(obj.car)
+        obj = obj.cdr
+    return elements, (None if obj is NIL else obj), "("
 
 
 class _Options:

@@ -121,7 +121,7 @@ def function_key(name: object) -> object:
 def _show(form: object) -> str:
     from cram_sfi.lisp.printer import prin1_to_string
 
-    text = prin1_to_string(form)
+    text = prin1_to_string(form, pretty=False)
     return text if len(text) < 80 else text[:77] + "..."
 
 
@@ -170,7 +170,7 @@ class Compiler:
             from cram_sfi.lisp.printer import princ_to_string
 
             message = (f"error while expanding {_show(form)}{_where(form)}: "
-                       f"{princ_to_string(error.condition)}")
+                       f"{princ_to_string(error.condition, pretty=False)}")
             return SignalError(LispError("PROGRAM-ERROR", message), form)
 
     def _compile(self, form: object, scope: Scope | None) -> n.Node:

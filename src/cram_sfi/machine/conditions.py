@@ -169,7 +169,7 @@ def condition_report(condition: ConditionObject) -> str:
     if isinstance(control, str):
         arguments = list(iter_list(condition.slots.get(FORMAT_ARGUMENTS, NIL)))
         try:
-            return format_to_string(control, arguments)
+            return format_to_string(control, arguments, pretty=False)
         except LispError:
             return control
     for cls in condition.cls.precedence:

@@ -8,7 +8,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
-from cram_sfi.lisp.data import NIL, Symbol
+from cram_sfi.lisp.data import NIL, Symbol, cl_symbol
 from cram_sfi.machine.builtins.registry import Builtin, LispError, Values
 from cram_sfi.machine.nodes import (
     HALT,
@@ -241,6 +241,21 @@ class Machine:
     def write_output(self, text: str) -> None:
         self.output = (text, self.output)
 
+    def output_column(self) -> int:
+        """Where the output cursor is on its line (for FRESH-LINE, ~& and line breaking)."""
+        chain, column = self.output, 0
+        while chain is not None:
+            text, chain = chain
+            newline = text.rfind("\n")
+            if newline >= 0:
+                return column + len(text) - newline - 1
+            column += len(text)
+        return column
+
+    def print_pretty(self) -> bool:
+        """*print-pretty*: NIL unless the program sets it (standard I/O syntax, one line)."""
+        return self.heap.get(_PRINT_PRETTY, NIL) is not NIL
+
     def output_text(self) -> str:
         from cram_sfi.machine.state import linked_items
 
@@ -468,6 +483,9 @@ class Machine:
             self.kont = RestoreDynamic(dyn, self.kont)
 
 
+_PRINT_PRETTY = cl_symbol("*PRINT-PRETTY*")
+
+
 def user_function_span(function: object):
     """Where a function written in the analysed sources is, or None (prelude, native)."""
     if type(function) is not Closure or not function.info.user:
@@ -490,7 +508,7 @@ def _type_label(type_spec: object) -> str:
     from cram_sfi.lisp.printer import prin1_to_string
 
     return display_name(type_spec) if isinstance(type_spec, Symbol) \
-        else prin1_to_string(type_spec)
+        else prin1_to_string(type_spec, pretty=False)
 
 
 def display_name(symbol: Symbol) -> str:

@@ -35,7 +35,7 @@ class Designator:
     def lisp_print(self, escape: bool) -> str:
         from cram_sfi.lisp.printer import prin1_to_string
 
-        return f"#<{self.kind.name}-DESIGNATOR {prin1_to_string(self.properties)}>"
+        return f"#<{self.kind.name}-DESIGNATOR {prin1_to_string(self.properties, pretty=False)}>"
 
 
 @dataclass(frozen=True, slots=True)

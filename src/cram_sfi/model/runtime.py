@@ -228,7 +228,7 @@ def _reference_failure(m, designator: Designator, call) -> None:
 
     cls = m.image.condition_class(m.image.registry.find("CRAM-EXECUTIVE")
                                   .intern("DESIGNATOR-REFERENCE-FAILURE"))
-    message = f"no action grounding or model entry for {prin1_to_string(designator)}"
+    message = f"no action grounding or model entry for {prin1_to_string(designator, pretty=False)}"
     m.record(TraceEvent("failure", f"perform: {message}", _span(call)))
     m.signal(ConditionObject(cls, {FORMAT_CONTROL: message, FORMAT_ARGUMENTS: NIL}), True)
 
@@ -312,7 +312,7 @@ def _bounded(path, worst: WorstCase, value: object):
 def _describe(value: object) -> str:
     from cram_sfi.lisp.printer import prin1_to_string
 
-    return prin1_to_string(value)
+    return prin1_to_string(value, pretty=False)
 
 
 def _failure_instance(m, failure: Symbol) -> ConditionObject:

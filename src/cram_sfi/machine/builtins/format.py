@@ -35,10 +35,11 @@ from cram_sfi.machine.builtins.registry import (
 
 
 def format_to_string(control: str, args: list, package: Package | None = None, *,
-                     column: int = 0) -> str:
-    """`(format nil control . args)`; `column` is where the output starts on its line."""
+                     column: int = 0, pretty: bool = True) -> str:
+    """`(format nil control . args)`; `column` is where the output starts on its line,
+    `pretty` is *print-pretty*."""
     output = _Output(column)
-    _Interpreter(package, output).run_control(control, _Args(list(args)))
+    _Interpreter(package, output, pretty).run_control(control, _Args(list(args)))
     return output.text()
 
 
@@ -48,11 +49,12 @@ def lisp_format(ctx: BuiltinContext, destination: object, control: object, *args
     if not isinstance(control, str):
         raise type_error(control, "STRING")
     if destination is NIL:
-        return format_to_string(control, list(args), ctx.current_package())
+        return format_to_string(control, list(args), ctx.current_package(),
+                                pretty=print_pretty(ctx))
     if destination is not T:
         raise type_error(destination, "STREAM")
     ctx.write_output(format_to_string(control, list(args), ctx.current_package(),
-                                      column=output_column(ctx)))
+                                      column=output_column(ctx), pretty=print_pretty(ctx)))
     return NIL
 
 
@@ -60,6 +62,12 @@ def output_column(ctx: BuiltinContext) -> int:
     """The column of the machine's output stream, when the machine can tell (else 0)."""
     column = getattr(ctx, "output_column", None)
     return column() if callable(column) else 0
+
+
+def print_pretty(ctx: BuiltinContext) -> bool:
+    """*print-pretty* as the machine has it (SBCL's default, T, if it cannot tell)."""
+    pretty = getattr(ctx, "print_pretty", None)
+    return pretty() if callable(pretty) else True
 
 
 # --- parsing ----------------------------------------------------------------------------------
@@ -262,7 +270,7 @@ _UNOPENED = {"]": "No corresponding open bracket", "}": "No corresponding open b
 def format_error(complaint: str, control: str, offset: int) -> LispError:
     """SBCL's FORMAT-ERROR report: the complaint, the control string, a caret under `offset`."""
     message = f"error in FORMAT: {complaint}\n  {control}\n  {' ' * offset}^"
-    return LispError("SIMPLE-ERROR", message)
+    return LispError("ERROR", message)  # SBCL's FORMAT-ERROR is an ERROR, not a SIMPLE-ERROR
 
 
 # --- interpretation ---------------------------------------------------------------------------
@@ -348,9 +356,10 @@ def _is_alphanumeric(ch: str) -> bool:
 
 
 class _Interpreter:
-    def __init__(self, package: Package | None, output: _Output):
+    def __init__(self, package: Package | None, output: _Output, pretty: bool = True):
         self.package = package
         self.output = output
+        self.pretty = pretty
         self.control = ""
         self.outside_args: list[_Args | None] = []  # the sublists left, in each ~:{
 
@@ -411,11 +420,12 @@ class _Interpreter:
     def print_object(self, obj: object, escape: bool) -> None:
         """PRINC or PRIN1 to the output, breaking lines relative to its column."""
         self.write(write_to_string(obj, escape=escape, package=self.package,
-                                   column=self.output.column))
+                                   column=self.output.column, pretty=self.pretty))
 
     def object_text(self, obj: object, escape: bool, base: int = 10) -> str:
         """PRINC-TO-STRING or PRIN1-TO-STRING (a fresh stream: column 0)."""
-        return write_to_string(obj, escape=escape, package=self.package, base=base)
+        return write_to_string(obj, escape=escape, package=self.package, base=base,
+                               pretty=self.pretty)
 
     def check_modifier(self, directive: _Directive, colon: bool = False,
                        atsign: bool = False) -> None:
@@ -516,7 +526,7 @@ def _format_integer(interp: _Interpreter, directive: _Directive, args: _Args) ->
     if not (directive.colon or directive.atsign or directive.params):
         interp.write(write_to_string(interp.next_arg(directive, args), escape=False,
                                      package=interp.package, column=interp.output.column,
-                                     base=base))
+                                     base=base, pretty=interp.pretty))
         return
     mincol, padchar, commachar, interval = interp.params(directive, args, 0, " ", ",", 3)
     _print_integer(interp, interp.next_arg(directive, args), directive, base, mincol,
@@ -531,7 +541,8 @@ def _print_integer(interp: _Interpreter, number: object, directive: _Directive, 
     """SBCL's FORMAT-PRINT-INTEGER; anything but an integer is just PRINC'd."""
     if isinstance(number, bool) or not isinstance(number, int):
         interp.write(write_to_string(number, escape=False, package=interp.package,
-                                     column=interp.output.column, base=base))
+                                     column=interp.output.column, base=base,
+                                     pretty=interp.pretty))
         return
     text = integer_digits(abs(number), base)
     if directive.colon:

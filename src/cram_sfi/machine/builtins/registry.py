@@ -46,7 +46,7 @@ def type_error(datum: object, expected_type: str) -> LispError:
 
     return LispError(
         "TYPE-ERROR",
-        f"The value {prin1_to_string(datum)} is not of type {expected_type}",
+        f"The value {prin1_to_string(datum, pretty=False)} is not of type {expected_type}",
         DATUM=datum,
         EXPECTED_TYPE=cl_symbol(expected_type) if expected_type in COMMON_LISP.external
         else NIL,
