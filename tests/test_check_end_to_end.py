@@ -9,8 +9,6 @@ worst-case outcomes. A handler's location is its clause in the failure-handling 
 import json
 from pathlib import Path
 
-import pytest
-
 from cram_sfi.cli import main
 
 DATA = Path(__file__).parent / "data" / "check"
