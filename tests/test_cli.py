@@ -10,7 +10,7 @@ import pytest
 from cram_sfi import __version__
 from cram_sfi.cli import main
 
-EXAMPLE = str(Path(__file__).parent.parent / "examples" / "fetch_and_deliver")
+EXAMPLE = str(Path(__file__).parent / "data" / "inventory_plans")
 
 
 def run(capsys, *argv):

@@ -7,7 +7,8 @@ import pytest
 from cram_sfi.loader import load_paths
 from cram_sfi.loader.inventory import inventory_report, render_json
 
-EXAMPLE = Path(__file__).parent.parent / "examples" / "fetch_and_deliver"
+# A small multi-package plan system with known contents (the first bundled example).
+EXAMPLE = Path(__file__).parent / "data" / "inventory_plans"
 
 
 @pytest.fixture(scope="module")
