@@ -1,16 +1,22 @@
 """Fingerprints of the live part of a state (DESIGN.md decision 6).
 
-A fingerprint is a canonical serialisation of what the rest of the execution can still reach:
-the next node, the value being delivered, the environment, the continuation, dynamic bindings,
-handler clusters, the current call site, the heap cells reachable from all of these plus the
-global variables, the histories of reachable conditions (for findings), and the path condition
-projected onto the symbolic variables reachable from the rest.
+A fingerprint is a canonical form of what the rest of the execution can still reach: the next
+node, the value being delivered, the environment, the continuation, dynamic bindings, handler
+clusters, the current call site, the heap cells reachable from all of these plus the global
+variables, the histories of reachable conditions (they decide findings), and the path
+condition projected onto the symbolic variables still reachable.
 
-Objects with identity (conses, frames, closures, conditions, designators, heap locations,
-symbolic variables) are numbered in the order the traversal first meets them, so two states
-that differ only in the names chosen for fresh cells and symbols, or in what is dead, have
-equal fingerprints. Fingerprints are tuples: a cache hit is decided by equality, so a hash
-collision can never prune a path.
+Immutable structure (frames, environments, closures, conses) is described by its shape: a
+small integer interned per distinct structure, memoised per object, so the parts a state shares
+with the states before it (most of its continuation) cost nothing to describe again. What has
+identity or changes, heap cells (`Location`), symbolic variables and conditions, is numbered in
+the order the description first meets it, so states that differ only in the names of fresh
+cells and symbols, or in what is dead, get equal fingerprints. Structures with the same shape
+and contents are taken as interchangeable: `eq` on two equal but distinct lists is the one
+thing this cannot tell apart (plan code does not compare lists with `eq`).
+
+Fingerprints are tuples of integers and atoms; a cache hit is decided by equality of the whole
+fingerprint, so a hash collision can never prune a path.
 """
 
 from __future__ import annotations
@@ -21,151 +27,235 @@ from functools import partial
 
 import immutables
 
-from cram_sfi.lisp.data import Char, Cons, LispVector, Symbol
-from cram_sfi.machine.nodes import Node
+from cram_sfi.lisp.data import Char, Cons, LispVector, Span, Symbol
+from cram_sfi.machine.nodes import Node, TagbodyFrame
 from cram_sfi.machine.state import State
-from cram_sfi.machine.values import Location
+from cram_sfi.machine.values import Closure, ConditionObject, Location
 from cram_sfi.solver import _slice
 from cram_sfi.solver.terms import Sym
 
-_ATOMIC = (int, float, Fraction, str, bool, Char, type(None))
-_VARIABLE = re.compile(r"[^\s()]+![0-9]+")
+_VARIABLE = re.compile(r"[^\s()|]+![0-9]+")
+_BY_IDENTITY = frozenset({"NativeFunction", "Primitive", "Builtin", "LambdaInfo",
+                          "ConditionClass", "StandardClass", "Scope", "Package", "function",
+                          "builtin_function_or_method", "method", "Image", "Halt"})
+_ATOM_TYPES = (int, float, str, bool, type(None), Symbol, Span, Fraction, Char)
 
 
-class _Canonicaliser:
-    def __init__(self, state: State):
-        self.state = state
-        self.tokens: list = []
-        self.numbers: dict[int, int] = {}
-        self.keep_alive: list = []      # ids are only unique while the objects live
-        self.variables: dict[str, int] = {}
-        self.pending: list = []
+class Fingerprinter:
+    """Makes fingerprints for the states of one exploration (it keeps its memo across them)."""
 
-    def fingerprint(self) -> tuple:
-        state = self.state
-        self.push(state.node is None, state.site, state.env, state.kont, state.dyn,
-                  state.handlers)
-        if state.node is None:
-            self.push(state.value, state.mv)
-        else:
-            self.push(state.node)
-        self.push(*_global_cells(state.heap))
-        self.run()
-        self.tokens.append("|path")
-        self.tokens.extend(self.path_tokens())
-        return tuple(self.tokens)
+    def __init__(self, baseline_heap: immutables.Map):
+        self.shapes: dict[tuple, int] = {}          # structure -> its number
+        self.memo: dict[int, tuple] = {}            # id(object) -> (object, shape, free)
+        self.fields: dict[type, tuple[str, ...]] = {}
+        self.baseline = baseline_heap
+        self.inert_globals = self._inert_globals(baseline_heap)
 
-    # -- traversal (iterative: continuations and lists can be long) ---------------------------
+    # -- the fingerprint of a state ------------------------------------------------------------
 
-    def push(self, *items: object) -> None:
-        self.pending.extend(reversed(items))
+    def fingerprint(self, state: State) -> tuple:
+        globals_changed = tuple(
+            item for key, value in sorted(_global_cells(state.heap), key=_cell_order)
+            if not (key in self.inert_globals and self.baseline.get(key) is value)
+            for item in (key, value))
+        value_part = (state.value, state.mv) if state.node is None else (state.node,)
+        root = (state.node is None, state.site, state.env, state.kont, state.dyn,
+                state.handlers, value_part, globals_changed)
+        try:
+            shape, free = self.shape_of(root)
+            return (shape, *self.describe_free(state, list(free)))
+        except _Cycle:
+            return ("not cached", id(state), state)  # unique: this state is explored
 
-    def run(self) -> None:
-        pending, tokens = self.pending, self.tokens
-        while pending:
-            item = pending.pop()
-            if isinstance(item, _ATOMIC) and type(item) is not Location:
-                tokens.append(item)
-            elif type(item) is Symbol:
-                tokens.append(item)
-            else:
-                self.visit(item)
+    def describe_free(self, state: State, free: list) -> tuple:
+        """What the numbered objects are: cell contents, conditions' histories, variables;
+        then the path condition over the variables, all in terms of their numbers."""
+        index = {_identity(item): position for position, item in enumerate(free)}
+        parts: list = []
+        variables: dict[str, int] = {}
+        position = 0
+        while position < len(free):
+            item = free[position]
+            if type(item) is Location:
+                contents = (state.heap.get(item),)
+            elif type(item) is ConditionObject:
+                contents = (id(item.cls), _sorted_slots(item.slots),
+                            state.histories.get(item))
+            else:  # a symbolic variable: its number is its name
+                variables[item[1]] = position
+                parts.append(("var", position))
+                position += 1
+                continue
+            shape, inner = self.shape_of(contents)
+            wiring = []
+            for other in inner:
+                key = _identity(other)
+                if key not in index:
+                    index[key] = len(free)
+                    free.append(other)
+                wiring.append(index[key])
+            parts.append((shape, tuple(wiring)))
+            position += 1
+        parts.append(self.path_part(state, variables))
+        return tuple(parts)
 
-    def first_visit(self, item: object) -> bool:
-        """Number `item` on its first visit (True) or emit a reference to it (False)."""
-        key = id(item)
-        number = self.numbers.get(key)
-        if number is not None:
-            self.tokens.append(("ref", number))
-            return False
-        self.numbers[key] = len(self.numbers)
-        self.keep_alive.append(item)
-        return True
-
-    def visit(self, item: object) -> None:
-        kind = type(item)
-        if kind is tuple:
-            self.tokens.append(("tuple", len(item)))
-            self.push(*item)
-        elif kind is Location:
-            if self.first_visit(item):
-                self.tokens.append("cell")
-                self.push(self.state.heap.get(item))
-        elif kind is Sym:
-            self.tokens.append(("sym", item.sort, self.renamed(item)))
-        elif kind is Cons:
-            if self.first_visit(item):
-                self.tokens.append("cons")
-                self.push(item.car, item.cdr)
-        elif isinstance(item, Node) or kind.__name__ in _BY_IDENTITY:
-            self.tokens.append(("id", id(item)))   # code and native functions never change
-        elif kind is immutables.Map:
-            self.visit_map(item)
-        elif kind is partial:
-            self.tokens.append(("partial", id(item.func)))
-            self.push(item.args)
-        else:
-            self.visit_object(item)
-
-    def visit_map(self, item: immutables.Map) -> None:
-        entries = sorted(item.items(), key=lambda pair: _sort_key(pair[0]))
-        self.tokens.append(("map", len(entries)))
-        for key, value in entries:
-            self.push(key, value)
-
-    def visit_object(self, item: object) -> None:
-        if not self.first_visit(item):
-            return
-        kind = type(item)
-        self.tokens.append(kind.__name__)
-        if kind.__name__ == "ConditionObject":
-            self.push(_sorted_slots(item.slots), self.state.histories.get(item))
-            self.tokens.append(("class", id(item.cls)))
-        elif kind.__name__ == "HashContents":
-            self.push(tuple(sorted(item.entries.values(), key=lambda entry: entry[0])))
-        elif kind is LispVector:
-            self.push(item.items)
-        else:
-            self.push(*(getattr(item, name) for name in _fields(kind)))
-
-    # -- symbolic variables and the path condition ----------------------------------------------
-
-    def renamed(self, value: Sym) -> str:
-        text = value.term.sexpr() if len(value.variables) != 1 or value.name == "" \
-            else value.name
-        return _VARIABLE.sub(lambda found: self.variable(found.group(0)), text)
-
-    def variable(self, name: str) -> str:
-        number = self.variables.get(name)
-        if number is None:
-            number = self.variables[name] = len(self.variables)
-        return f"v{number}"
-
-    def path_tokens(self) -> list:
-        live = frozenset(self.variables)
-        tokens = []
-        for constraint in reversed(_slice(self.state.path, live)):
+    def path_part(self, state: State, variables: dict[str, int]) -> tuple:
+        live = frozenset(variables)
+        rendered = []
+        for constraint in reversed(_slice(state.path, live)):
             atom = constraint.atom
             if atom is not None:
-                tokens.append((atom.op, self.variable(atom.variable), atom.constant))
+                rendered.append((atom.op, _renamed(atom.variable, variables), atom.constant))
             else:
-                tokens.append(_VARIABLE.sub(lambda found: self.variable(found.group(0)),
-                                            constraint.term.sexpr()))
-        return tokens
+                rendered.append(_VARIABLE.sub(lambda found: _renamed(found.group(0), variables),
+                                              constraint.term.sexpr()))
+        return tuple(rendered)
+
+    # -- shapes ---------------------------------------------------------------------------------
+
+    def shape_of(self, root: object) -> tuple[int, tuple]:
+        """(shape number, numbered objects in order of first occurrence) of `root`."""
+        memo = self.memo
+        stack = [(root, False)]
+        results: dict[int, tuple[int, tuple]] = {}
+        in_progress: set[int] = set()
+        while stack:
+            item, children_done = stack.pop()
+            key = id(item)
+            if key in memo or key in results:
+                continue
+            leaf = self.leaf(item)
+            if leaf is not None:
+                results[key] = leaf
+                if type(item) is Sym:  # printing its term is the costly part: keep it
+                    memo[key] = (item, *leaf)
+                continue
+            children = self.children(item)
+            if not children_done:
+                if key in in_progress:
+                    raise _Cycle
+                in_progress.add(key)
+                stack.append((item, True))
+                stack.extend((child, False) for child in reversed(children)
+                             if id(child) not in memo and id(child) not in results)
+                continue
+            in_progress.discard(key)
+            described = self.compose(item, children, memo, results)
+            results[key] = described
+            memo[key] = (item, *described)
+        cached = memo.get(id(root))
+        return (cached[1], cached[2]) if cached is not None else results[id(root)]
+
+    def leaf(self, item: object) -> tuple[int, tuple] | None:
+        kind = type(item)
+        if kind is Location or kind is ConditionObject:  # before atoms: a Location is an int
+            return self.intern(("free",)), (item,)
+        if kind in _ATOM_TYPES or isinstance(item, int | float):
+            return self.intern(("atom", kind.__name__, item)), ()
+        if kind is Sym:
+            return self.symbolic_leaf(item)
+        if isinstance(item, Node) or kind.__name__ in _BY_IDENTITY:
+            return self.intern(("id", id(item))), ()
+        return None
+
+    def symbolic_leaf(self, value: Sym) -> tuple[int, tuple]:
+        names: list[str] = []
+
+        def placeholder(found) -> str:
+            name = found.group(0)
+            if name not in names:
+                names.append(name)
+            return f"#{names.index(name)}"
+
+        template = _VARIABLE.sub(placeholder, value.term.sexpr())
+        return (self.intern(("sym", value.sort, template)),
+                tuple(("var", name) for name in names))
+
+    def children(self, item: object) -> tuple:
+        kind = type(item)
+        if kind is tuple:
+            return item
+        if kind is Closure:
+            return _closure_parts(item)
+        if kind is TagbodyFrame:  # its rib holds the frame itself: describe the rib's parent
+            return (item.node, item.env[0], item.dyn, item.handlers, item.next)
+        if kind is Cons:
+            return (item.car, item.cdr)
+        if kind is immutables.Map:
+            return tuple(x for pair in sorted(item.items(), key=_cell_order) for x in pair)
+        if kind is partial:
+            return (item.func, item.args)
+        if kind is LispVector:
+            return item.items
+        if kind.__name__ == "HashContents":
+            return tuple(sorted(item.entries.values(), key=lambda entry: entry[0]))
+        names = self.fields.get(kind)
+        if names is None:
+            names = self.fields[kind] = _slot_names(kind)
+        return tuple(getattr(item, name) for name in names)
+
+    def compose(self, item: object, children: tuple, memo: dict, results: dict) -> tuple:
+        free: list = []
+        seen: dict[object, int] = {}
+        parts = [type(item).__name__]
+        for child in children:
+            known = memo.get(id(child))
+            shape, child_free = (known[1], known[2]) if known is not None \
+                else results[id(child)]
+            wiring = []
+            for numbered in child_free:
+                key = _identity(numbered)
+                if key not in seen:
+                    seen[key] = len(free)
+                    free.append(numbered)
+                wiring.append(seen[key])
+            parts.append((shape, tuple(wiring)) if wiring else shape)
+        return self.intern(tuple(parts)), tuple(free)
+
+    def intern(self, structure: tuple) -> int:
+        number = self.shapes.get(structure)
+        if number is None:
+            number = self.shapes[structure] = len(self.shapes)
+        return number
+
+    def _inert_globals(self, heap: immutables.Map) -> set:
+        """Global variables whose baseline value reaches nothing that can change."""
+        inert = set()
+        for key, value in _global_cells(heap):
+            _, free = self.shape_of(value)
+            if not free:
+                inert.add(key)
+        return inert
 
 
-_BY_IDENTITY = frozenset({"NativeFunction", "Primitive", "Builtin", "LambdaInfo",
-                          "ConditionClass", "Scope", "Package", "function",
-                          "builtin_function_or_method", "method", "Image"})
+class _Cycle(Exception):
+    """The state's graph has a cycle these descriptions do not cover (it is not cached)."""
 
 
-def _fields(kind: type) -> list[str]:
+def _closure_parts(closure: Closure) -> tuple:
+    """A closure of labels sits in its own environment rib: describe that rib by its parent
+    and the functions in it, which is all it holds."""
+    rib = closure.env
+    if rib and any(slot is closure for slot in rib[1:]):
+        return (closure.info, "labels", rib[0], tuple(getattr(f, "info", f) for f in rib[1:]))
+    return (closure.info, rib)
+
+
+def _identity(item: object) -> object:
+    return item if type(item) is tuple else id(item)
+
+
+def _renamed(name: str, variables: dict[str, int]) -> str:
+    return f"v{variables[name]}" if name in variables else f"dead:{name}"
+
+
+def _slot_names(kind: type) -> tuple[str, ...]:
     names: list[str] = []
     for cls in kind.__mro__:
         slots = getattr(cls, "__slots__", ())
         names.extend(name for name in ((slots,) if isinstance(slots, str) else slots)
                      if name != "__weakref__")
-    return names
+    return tuple(names)
 
 
 def _sorted_slots(slots: dict) -> tuple:
@@ -178,13 +268,15 @@ def _sort_key(key: object) -> tuple:
     return (1, repr(key))
 
 
-def _global_cells(heap: immutables.Map) -> list:
+def _cell_order(cell: tuple) -> tuple:
+    return _sort_key(cell[0])
+
+
+def _global_cells(heap: immutables.Map) -> list[tuple]:
     """Global variable values and symbol plists: any code may read them."""
-    cells = [(key, value) for key, value in heap.items() if type(key) is not Location]
-    cells.sort(key=lambda cell: _sort_key(cell[0]))
-    return [item for cell in cells for item in cell]
+    return [(key, value) for key, value in heap.items() if type(key) is not Location]
 
 
 def fingerprint(state: State) -> tuple:
-    return _Canonicaliser(state).fingerprint()
-
+    """A one-off fingerprint (tests); explorations keep one Fingerprinter for all states."""
+    return Fingerprinter(state.heap).fingerprint(state)

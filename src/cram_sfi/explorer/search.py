@@ -89,8 +89,9 @@ class _Search:
         self.started = time.monotonic()
 
     def run(self, initial: State) -> None:
-        from cram_sfi.explorer.cache import fingerprint
+        from cram_sfi.explorer.cache import Fingerprinter
 
+        fingerprint = Fingerprinter(initial.heap).fingerprint
         worklist: deque[tuple[State, int]] = deque([(initial, self.add_node(None))])
         depth_first = self.limits.search == "dfs"
         exploration = self.exploration
