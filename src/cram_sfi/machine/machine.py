@@ -99,11 +99,11 @@ class Machine:
         self.histories = state.histories
 
     def snapshot(self, **changes: object) -> State:
-        state = State(self.node, self.value, self.mv, self.env, self.kont, self.dyn,
-                      self.handlers, self.heap, self.next_location, self.next_symbol,
-                      self.path, self.trace, self.output, self.unknown_functions, self.site,
-                      self.histories)
-        return state.with_changes(**changes) if changes else state
+        """The registers as a State, with `changes` for some of its fields."""
+        if not changes:
+            return State(*[getattr(self, name) for name in _STATE_FIELDS])
+        return State(*[changes[name] if name in changes else getattr(self, name)
+                       for name in _STATE_FIELDS])
 
     # -- the step loop --------------------------------------------------------------------------
 
@@ -484,6 +484,7 @@ class Machine:
 
 
 _PRINT_PRETTY = cl_symbol("*PRINT-PRETTY*")
+_STATE_FIELDS = tuple(State.__dataclass_fields__)  # each is also a register of the machine
 
 
 def user_function_span(function: object):

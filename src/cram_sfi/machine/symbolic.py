@@ -30,12 +30,13 @@ def truth_of(value: Sym) -> Sym:
     """The boolean Sym 'value is non-NIL'."""
     if value.sort == "bool":
         return value
-    return Sym(TRUTHY(value.term), "bool", value.variables, value.name)
+    return Sym(TRUTHY(value.term), "bool", value.variables, value.name, literal=value.literal)
 
 
 def negate(condition: Sym) -> Sym:
     atom = condition.atom.negated() if condition.atom is not None else None
-    return Sym(z3.Not(condition.term), "bool", condition.variables, atom=atom)
+    return Sym(z3.Not(condition.term), "bool", condition.variables, atom=atom,
+               literal=condition.literal)
 
 
 def call_symbolic(m, builtin: Builtin, args: tuple) -> None:
@@ -130,7 +131,7 @@ def _not(value: Sym) -> object:
     truth = value.truth_term()
     if truth is True:
         return NIL
-    return Sym(z3.Not(truth), "bool", value.variables)
+    return Sym(z3.Not(truth), "bool", value.variables, literal=value.literal)
 
 
 def _eq(left: object, right: object) -> object:

@@ -137,17 +137,17 @@ def _decide_by_domains(path: PathCondition, condition: Sym) -> bool | None:
     atom = condition.atom
     if atom is not None and atom.variable not in path.complex_variables:
         return not path.domains.get(atom.variable, Domain()).restrict(atom).is_empty()
-    if not condition.variables & path.variables():
-        if atom is not None or _is_literal(condition.term):
-            return True
+    if (atom is not None or condition.literal) and _independent(path, condition):
+        return True
     return None
 
 
-def _is_literal(term: z3.ExprRef) -> bool:
-    """A lone boolean variable or its negation: satisfiable on its own."""
-    if z3.is_not(term):
-        term = term.arg(0)
-    return z3.is_const(term) and term.decl().kind() == z3.Z3_OP_UNINTERPRETED
+def _independent(path: PathCondition, condition: Sym) -> bool:
+    """No constraint of the path mentions the condition's variables."""
+    for variable in condition.variables:
+        if variable in path.domains or variable in path.complex_variables:
+            return False
+    return True
 
 
 def _slice(path: PathCondition, variables: frozenset[str]) -> list[Sym]:

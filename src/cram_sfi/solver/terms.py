@@ -38,6 +38,9 @@ class Sym:
     variables: frozenset[str]
     name: str = ""
     atom: Atom | None = field(default=None)
+    # A lone boolean variable (or its negation, or truthy(o) of a lone object variable):
+    # satisfiable either way on its own, which the solver's fast path needs to know.
+    literal: bool = False
 
     def lisp_print(self, escape: bool) -> str:
         return f"#<SYMBOLIC {self.name or self.term}>"
@@ -54,4 +57,4 @@ class Sym:
 def fresh_symbol(sort: str, name: str) -> Sym:
     maker = {"int": z3.Int, "real": z3.Real, "bool": z3.Bool}.get(sort)
     term = maker(name) if maker else z3.Const(name, OBJECT_SORT)
-    return Sym(term, sort, frozenset([name]), name)
+    return Sym(term, sort, frozenset([name]), name, literal=sort in ("bool", "object"))
