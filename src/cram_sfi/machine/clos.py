@@ -194,36 +194,15 @@ def _write_slot(slot: Symbol, m, args, node) -> None:
 # -- instances ------------------------------------------------------------------------------
 
 def make_instance(m, cls: StandardClass, initargs: list, then) -> None:
-    from cram_sfi.machine.conditions import _default_initargs
+    """A new instance of `cls` from initargs and initforms; then `then(m, instance)`."""
+    from cram_sfi.machine.conditions import fill_initforms, initial_slots
 
-    if len(initargs) % 2:
-        raise LispError("PROGRAM-ERROR", "odd number of initargs to MAKE-INSTANCE")
-    given = dict(zip(initargs[0::2], initargs[1::2], strict=True))
-    for key, value in _default_initargs(cls):
-        given.setdefault(key, value)
-    slots: dict[Symbol, object] = {}
-    pending = []
-    for spec in cls.all_slots():
-        supplied = next((given[k] for k in spec.initargs if k in given), _MISSING)
-        if supplied is not _MISSING:
-            slots[spec.name] = supplied
-        elif spec.initform is not None:
-            pending.append(spec)
-    _fill(m, cls, slots, tuple(pending), then)
+    _, slots, pending = initial_slots(cls, initargs, "MAKE-INSTANCE")
+    fill_initforms(m, slots, pending, partial(_instance_made, cls, then))
 
 
-_MISSING = object()
-
-
-def _fill(m, cls, slots: dict, pending: tuple, then) -> None:
-    if not pending:
-        then(m, Instance(cls, m.allocate(immutables.Map(slots))))
-        return
-    m.call_function(pending[0].initform, (), partial(_filled, cls, slots, pending, then))
-
-
-def _filled(cls, slots, pending, then, m, value) -> None:
-    _fill(m, cls, {**slots, pending[0].name: value}, pending[1:], then)
+def _instance_made(cls, then, m, slots: dict) -> None:
+    then(m, Instance(cls, m.allocate(immutables.Map(slots))))
 
 
 def slot_value(m, instance: object, slot: Symbol) -> object:

@@ -96,13 +96,28 @@ def make_condition(m, cls: ConditionClass, initargs: list, then) -> None:
     """Make an instance of `cls` from `:initarg value ...`, evaluating initforms of the slots
     not given; continue with `then(m, condition)`. Initargs no slot declares are accepted and
     ignored (R8); the format control and arguments of simple conditions are kept."""
+    given, slots, pending = initial_slots(cls, initargs, "MAKE-CONDITION")
+    for key in (FORMAT_CONTROL, FORMAT_ARGUMENTS):
+        if key in given:
+            slots.setdefault(key, given[key])
+    fill_initforms(m, slots, pending, partial(_condition_made, cls, then))
+
+
+def _condition_made(cls, then, m, slots: dict) -> None:
+    then(m, ConditionObject(cls, slots))
+
+
+def initial_slots(cls, initargs: list, operator: str) -> tuple[dict, dict, tuple]:
+    """The initargs given (the first of a repeated one wins, then the class's default
+    initargs), the slots they fill, and the slots still to fill from their initforms."""
     if len(initargs) % 2:
-        raise LispError("PROGRAM-ERROR", "odd number of initargs to MAKE-CONDITION")
+        raise LispError("PROGRAM-ERROR", f"odd number of initargs to {operator}")
     given: dict[Symbol, object] = {}
     for key, value in zip(initargs[0::2], initargs[1::2], strict=True):
         given.setdefault(key, value)
-    for key, value in _default_initargs(cls):
-        given.setdefault(key, value)
+    for ancestor in cls.precedence:
+        for key, value in ancestor.default_initargs:
+            given.setdefault(key, value)
     slots: dict[Symbol, object] = {}
     pending = []
     for spec in cls.all_slots():
@@ -111,32 +126,22 @@ def make_condition(m, cls: ConditionClass, initargs: list, then) -> None:
             slots[spec.name] = supplied
         elif spec.initform is not None:
             pending.append(spec)
-    for key in (FORMAT_CONTROL, FORMAT_ARGUMENTS):
-        if key in given:
-            slots.setdefault(key, given[key])
-    _fill_initforms(m, cls, slots, tuple(pending), then)
+    return given, slots, tuple(pending)
 
 
 _MISSING = object()
 
 
-def _default_initargs(cls: ConditionClass) -> list[tuple]:
-    result = []
-    for ancestor in cls.precedence:
-        result.extend(ancestor.default_initargs)
-    return result
-
-
-def _fill_initforms(m, cls, slots: dict, pending: tuple, then) -> None:
+def fill_initforms(m, slots: dict, pending: tuple, then) -> None:
+    """Evaluate the initforms of the `pending` slots in order; then `then(m, slots)`."""
     if not pending:
-        then(m, ConditionObject(cls, slots))
+        then(m, slots)
         return
-    spec = pending[0]
-    m.call_function(spec.initform, (), partial(_initform_done, cls, slots, pending, then))
+    m.call_function(pending[0].initform, (), partial(_initform_done, slots, pending, then))
 
 
-def _initform_done(cls, slots, pending, then, m, value) -> None:
-    _fill_initforms(m, cls, {**slots, pending[0].name: value}, pending[1:], then)
+def _initform_done(slots, pending, then, m, value) -> None:
+    fill_initforms(m, {**slots, pending[0].name: value}, pending[1:], then)
 
 
 def coerce_to_condition(m, datum: object, arguments: list, default_type: str, then) -> None:

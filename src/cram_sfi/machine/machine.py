@@ -381,7 +381,7 @@ class Machine:
                 self.env = frame.env
                 self.dyn = frame.dyn
                 self.handlers = frame.handlers
-                self.node = frame.cleanup
+                self.node = frame.after
                 return
             frame = frame.next
         self.kont = frame

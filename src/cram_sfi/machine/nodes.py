@@ -841,22 +841,32 @@ class UnwindProtect(Node):
         m.node = self.protected
 
 
-class UnwindProtectFrame(Frame):
-    """Normal exit: run the cleanup, then deliver the protected form's values."""
+class RunThenRestore(Frame):
+    """Evaluate `after` (in `env`), then deliver the values that were being returned."""
 
-    __slots__ = ("cleanup", "env", "dyn", "handlers")
+    __slots__ = ("after", "env")
 
-    def __init__(self, cleanup, env, dyn, handlers, next_frame):
-        self.cleanup = cleanup
+    def __init__(self, after, env, next_frame):
+        self.after = after
         self.env = env
-        self.dyn = dyn
-        self.handlers = handlers
         self.next = next_frame
 
     def resume(self, m) -> None:
         m.kont = RestoreValues(m.value, m.mv, self.next)
         m.env = self.env
-        m.node = self.cleanup
+        m.node = self.after
+
+
+class UnwindProtectFrame(RunThenRestore):
+    """Normal exit: run the cleanup, then deliver the protected form's values. A non-local
+    exit runs the cleanup too (Machine.unwind), in the dynamic context saved here."""
+
+    __slots__ = ("dyn", "handlers")
+
+    def __init__(self, cleanup, env, dyn, handlers, next_frame):
+        super().__init__(cleanup, env, next_frame)
+        self.dyn = dyn
+        self.handlers = handlers
 
 
 class RestoreValues(Frame):
@@ -945,22 +955,8 @@ class MultipleValueProg1(Node):
         self.form = form
 
     def eval(self, m) -> None:
-        m.kont = Prog1Frame(self.rest, m.env, m.kont)
+        m.kont = RunThenRestore(self.rest, m.env, m.kont)
         m.node = self.first
-
-
-class Prog1Frame(Frame):
-    __slots__ = ("rest", "env")
-
-    def __init__(self, rest, env, next_frame):
-        self.rest = rest
-        self.env = env
-        self.next = next_frame
-
-    def resume(self, m) -> None:
-        m.kont = RestoreValues(m.value, m.mv, self.next)
-        m.env = self.env
-        m.node = self.rest
 
 
 # ---------------------------------------------------------------------------------------------
