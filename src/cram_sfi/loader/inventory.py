@@ -5,9 +5,10 @@ from __future__ import annotations
 import json
 
 from cram_sfi.diagnostics import Diagnostic
-from cram_sfi.lisp.data import COMMON_LISP, KEYWORD, SFI_IMPL, Package
+from cram_sfi.lisp.data import COMMON_LISP, KEYWORD, SFI_IMPL, Package, list_items
 from cram_sfi.lisp.printer import prin1_to_string
 from cram_sfi.loader.model import Definition, LoadResult
+from cram_sfi.reader.packages import operator_name
 
 # Kinds in the order the summary counts them: (singular, plural).
 _KINDS = {
@@ -32,9 +33,46 @@ def inventory_report(result: LoadResult) -> dict:
         "undefined_packages": sorted(
             package.name for package in result.registry.all()
             if package.name not in defined and not _standard(package, result)),
+        "action_types": _action_types(result),
         "summary": _summary(result),
         "diagnostics": [_diagnostic_entry(diagnostic) for diagnostic in result.diagnostics],
     }
+
+
+# -- action types the grounding rules map (R20) --------------------------------------------------
+
+def _action_types(result: LoadResult) -> list[dict]:
+    """Each mapping of an action type to a plan by an action-grounding rule, in rule order."""
+    from cram_sfi.model.groundings import action_groundings
+
+    entries = []
+    for definition in (d for d in result.definitions if d.kind == "fact-group"):
+        forms = [form for form in list_items(definition.details["form"])[3:]
+                 if operator_name(form) == "<-"]
+        spans = [span for _head, span in definition.details["rules"]]
+        package = definition.details["package"]
+        for grounding in action_groundings([(definition.name, forms, spans)]):
+            entries.append(_action_type_entry(grounding, definition.file, package))
+    return entries
+
+
+def _action_type_entry(grounding, file: str, package: Package) -> dict:
+    return {"type": grounding.action_type.lower(),
+            "plan": grounding.function.qualified_name(),
+            "arguments": [_argument_entry(argument, package)
+                          for argument in grounding.arguments],
+            "properties": [prin1_to_string(key) for key in grounding.properties],
+            "fact_group": grounding.fact_group.qualified_name(),
+            "file": file, "line": grounding.span.line if grounding.span else None}
+
+
+def _argument_entry(argument, package: Package) -> dict:
+    entry: dict = {"from": argument.source}
+    if argument.source == "property":
+        entry["property"] = prin1_to_string(argument.key)
+    elif argument.source in ("constant", "computed"):
+        entry["form"] = prin1_to_string(argument.term, package)
+    return entry
 
 
 def _standard(package: Package, result: LoadResult) -> bool:
@@ -112,6 +150,7 @@ def render_text(report: dict) -> str:
         if not file["definitions"]:
             lines.append("        (no top-level forms)")
         lines.append("")
+    lines.extend(_action_type_lines(report["action_types"]))
     if report["undefined_packages"]:
         lines.append("packages used but not defined in these files (created automatically): "
                      + ", ".join(report["undefined_packages"]))
@@ -137,6 +176,29 @@ def _entry_lines(entry: dict) -> str:
     rules = [f"\n  {rule['line']:>4}    rule         {rule['head']}"
              for rule in entry.get("rules", ())]
     return text + "".join(rules)
+
+
+def _action_type_lines(action_types: list[dict]) -> list[str]:
+    if not action_types:
+        return []
+    width = max(len(entry["type"]) for entry in action_types)
+    lines = ["action types the grounding rules map (type -> plan (arguments)):"]
+    for entry in action_types:
+        arguments = ", ".join(_argument_text(argument) for argument in entry["arguments"])
+        lines.append(f"  {entry['type']:<{width}} -> {entry['plan']} ({arguments})  "
+                     f"{entry['file']}:{entry['line']}")
+    return [*lines, ""]
+
+
+def _argument_text(argument: dict) -> str:
+    source = argument["from"]
+    if source == "property":
+        return argument["property"].lower()
+    if source == "designator":
+        return "the designator"
+    if source == "constant":
+        return f"'{argument['form']}"
+    return f"{argument['form']} (computed)"
 
 
 def _summary_line(summary: dict) -> str:

@@ -187,3 +187,15 @@ def _is_property_predicate(symbol: Symbol | None) -> bool:
 def _is_variable(term: object) -> bool:
     return isinstance(term, Symbol) and term.name.startswith("?") and not term.is_keyword \
         and term.name not in ("?", "?_")
+
+
+# -- the worst case for predicates nobody defines (for reports) ----------------------------------
+
+def assumed_predicates(state) -> list[Symbol]:
+    """The predicates a path assumed under the worst case (no rule and no builtin defines
+    them: each may fail or succeed with fresh values), oldest first. The engine keeps them per
+    path in `sfi-impl::*assumed-predicates*` (45-prolog-engine.lisp)."""
+    from cram_sfi.lisp.data import NIL, impl_symbol
+
+    recorded = state.heap.get(impl_symbol("*ASSUMED-PREDICATES*"), NIL)
+    return list(reversed(list_items(recorded)))

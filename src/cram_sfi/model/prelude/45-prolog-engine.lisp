@@ -30,7 +30,7 @@
 (defun walk (term bindings)
   "TERM, or what the variable TERM is bound to, followed through variables."
   (loop while (variable-p term)
-        do (let ((binding (assoc term bindings)))
+        do (let ((binding (sfi-impl::%assoc term bindings)))
              (if binding
                  (setq term (cdr binding))
                  (return))))
@@ -51,7 +51,9 @@
 (defun term-variables (term &optional found)
   "The named variables of TERM, in order of first occurrence, after FOUND."
   (cond ((variable-p term)
-         (if (or (anonymous-p term) (member term found)) found (append found (list term))))
+         (if (or (anonymous-p term) (sfi-impl::%member term found))
+             found
+             (append found (list term))))
         ((consp term) (term-variables (cdr term) (term-variables (car term) found)))
         (t found)))
 
@@ -76,20 +78,90 @@ comparing a symbolic value with anything is a question for the machine."
         :no-match
         (unify (cdr x) (cdr y) bindings))))
 
-(defun rename-variables (term)
-  "TERM with each named variable replaced by a new one: a rule is renamed apart per use."
-  (let ((renaming '()))
-    (labels ((rename (term)
-               (cond ((and (variable-p term) (not (anonymous-p term)))
-                      (let ((known (assoc term renaming)))
-                        (if known
-                            (cdr known)
-                            (let ((fresh (make-symbol (symbol-name term))))
-                              (push (cons term fresh) renaming)
-                              fresh))))
-                     ((consp term) (cons (rename (car term)) (rename (cdr term))))
-                     (t term))))
-      (rename term))))
+(defun renaming-for (variables)
+  "A new variable for each of VARIABLES: a rule is renamed apart per use."
+  (mapcar (lambda (variable) (cons variable (make-symbol (symbol-name variable)))) variables))
+
+(defun renamed (term renaming)
+  "TERM with the variables of RENAMING replaced by their new ones."
+  (cond ((consp term) (cons (renamed (car term) renaming) (renamed (cdr term) renaming)))
+        ((symbolp term)
+         (let ((pair (sfi-impl::%assoc term renaming)))
+           (if pair (cdr pair) term)))
+        (t term)))
+
+;;; The rule table. It is kept as the value of functions, not of special variables: functions
+;;; live in the image, shared by every state, so the table is not part of any state (nor of
+;;; its fingerprint). Fact groups are defined while loading, before exploration forks.
+
+(defun sfi-impl::fact-group-table ()
+  "((fact-group-name . rules) ...), in the order the fact groups were first defined."
+  '())
+
+(defun sfi-impl::rule-index ()
+  "((predicate . rules) ...): the rules of every predicate, in fact-group then rule order.
+Action and motion groundings are always defined: no rule means no grounding."
+  '((desig:action-grounding) (desig:motion-grounding)))
+
+(defun rule-form-p (form)
+  "(<- head goal...), whatever package <- was read in."
+  (and (consp form) (symbolp (car form)) (string= (symbol-name (car form)) "<-")
+       (consp (cdr form)) (consp (second form))))
+
+(defun replace-fact-group (table name rules)
+  "TABLE with fact group NAME holding RULES: a later definition replaces an earlier one in
+its place, a new one goes last."
+  (if (assoc name table)
+      (mapcar (lambda (entry) (if (eq (car entry) name) (cons name rules) entry)) table)
+      (append table (list (cons name rules)))))
+
+(defun adjoin-all (known items)
+  "KNOWN, then each symbol of ITEMS not yet among them, in order."
+  (dolist (item items known)
+    (when (and (symbolp item) (not (member item known)))
+      (setf known (append known (list item))))))
+
+(defun rules-of (predicate table)
+  "The rules of PREDICATE in TABLE, in fact-group then rule order, as RULE-ENTRY makes them."
+  (loop for group in table
+        append (loop for rule in (cdr group)
+                     when (eq (car (second rule)) predicate)
+                       collect (rule-entry rule))))
+
+(defun rule-entry (rule)
+  "RULE, (<- head goal...), as the engine keeps it: (variables type-guard head goal...).
+Its variables are found once, not at every use; see TYPE-GUARD."
+  (list* (term-variables (cdr rule)) (type-guard (second rule) (third rule)) (cdr rule)))
+
+(defun type-guard (head first-goal)
+  "The type K when FIRST-GOAL is (spec:property ?d (:type K)) for the first argument ?d of
+HEAD (as grounding rules begin), else NIL."
+  (let ((subject (second head)))
+    (when (and (variable-p subject) (consp first-goal)
+               (member (car first-goal) '(spec:property desig:desig-prop))
+               (eq (second first-goal) subject))
+      (let ((pattern (third first-goal)))
+        (when (and (consp pattern) (eq (first pattern) :type) (consp (rest pattern))
+                   (keywordp (second pattern)) (null (cddr pattern)))
+          (second pattern))))))
+
+(defun index-rules (table declared)
+  "The rule index of TABLE, with an entry for every DECLARED predicate (rules or not)."
+  (let ((heads (loop for group in table
+                     append (mapcar (lambda (rule) (car (second rule))) (cdr group)))))
+    (mapcar (lambda (predicate) (cons predicate (rules-of predicate table)))
+            (adjoin-all declared heads))))
+
+(defun sfi-impl::register-fact-group (name predicates rules)
+  "Make the rules of fact group NAME the ones the engine uses (see def-fact-group).
+The predicates a fact group declares are defined from then on, even with no rule."
+  (let* ((table (replace-fact-group (sfi-impl::fact-group-table) name
+                                    (remove-if-not #'rule-form-p rules)))
+         (declared (adjoin-all (mapcar #'car (sfi-impl::rule-index)) predicates))
+         (index (index-rules table declared)))
+    (sfi-impl::%defun 'sfi-impl::fact-group-table (lambda () table))
+    (sfi-impl::%defun 'sfi-impl::rule-index (lambda () index))
+    name))
 
 ;;; The solver
 
@@ -106,7 +178,7 @@ comparing a symbolic value with anything is a question for the machine."
          (goal (if (and (symbolp goal) goal) (list goal) goal)))
     (unless (and (consp goal) (symbolp (car goal)))
       (error "PROLOG: ~s is not a goal (predicate argument...)" goal))
-    (let ((rules (assoc (car goal) (sfi-impl::rule-index))))
+    (let ((rules (sfi-impl::%assoc (car goal) (sfi-impl::rule-index))))
       (if rules
           (prove-with-rules goal (cdr rules) bindings success)
           (let ((handler (builtin-handler (car goal))))
@@ -115,12 +187,38 @@ comparing a symbolic value with anything is a question for the machine."
                 (prove-unknown goal bindings success)))))))
 
 (defun prove-with-rules (goal rules bindings success)
-  "Each rule (head goal...) in order, renamed apart, whose head unifies with GOAL."
+  "Each rule in order whose head unifies with GOAL, renamed apart; a goal of its body is
+renamed when the search reaches it (most rules fail at their first goals)."
   (dolist (rule rules)
-    (let* ((renamed (rename-variables rule))
-           (matched (unify goal (car renamed) bindings)))
-      (unless (eq matched :no-match)
-        (prove-all (cdr renamed) matched success)))))
+    (unless (excluded-by-type-p (second rule) goal bindings)
+      (let* ((renaming (renaming-for (first rule)))
+             (matched (unify goal (renamed (third rule) renaming) bindings)))
+        (unless (eq matched :no-match)
+          (prove-renamed (cdddr rule) renaming matched success))))))
+
+(defun excluded-by-type-p (type goal bindings)
+  "A shortcut with the same answer as trying the rule: GOAL's first argument is a designator
+none of whose properties can unify with the (:type TYPE) the rule's first goal asks for."
+  (when type
+    (let ((designator (walk (second goal) bindings)))
+      (and (desig:designator-p designator)
+           (dolist (property (desig:properties designator) t)
+             (unless (other-property-p property type)
+               (return nil)))))))
+
+(defun other-property-p (property type)
+  "PROPERTY is plainly not (:type TYPE): another key, or another type (symbols only)."
+  (let ((key (first property)))
+    (and (symbolp key) (not (variable-p key))
+         (or (not (eq key :type))
+             (let ((value (second property)))
+               (and (symbolp value) (not (variable-p value)) (not (eq value type))))))))
+
+(defun prove-renamed (goals renaming bindings success)
+  (if (null goals)
+      (funcall success bindings)
+      (prove (renamed (first goals) renaming) bindings
+             (lambda (solution) (prove-renamed (rest goals) renaming solution success)))))
 
 (defun first-solution (goals bindings)
   "(bindings) of the first solution of GOALS, or NIL; the search stops at it."
@@ -159,10 +257,10 @@ fresh symbolic values. The choice forks directly, like an injected outcome."
 ;;; designator predicates by their symbols.
 
 (defun builtin-handler (predicate)
-  (cdr (or (assoc predicate '((spec:property . prove-property)
-                              (desig:desig-prop . prove-property)
-                              (desig:current-designator . prove-current-designator)))
-           (assoc (symbol-name predicate)
+  (cdr (or (sfi-impl::%assoc predicate '((spec:property . prove-property)
+                                          (desig:desig-prop . prove-property)
+                                          (desig:current-designator . prove-current-designator)))
+           (sfi-impl::%assoc (symbol-name predicate)
                   '(("AND" . prove-all) ("OR" . prove-or) ("->" . prove-if-then-else)
                     ("ONCE" . prove-once) ("NOT" . prove-not) ("TRUE" . prove-true)
                     ("FAIL" . prove-fail) ("EQUAL" . prove-equal) ("==" . prove-identical)
@@ -170,7 +268,7 @@ fresh symbolic values. The choice forks directly, like an injected outcome."
                     ("LISP-PRED" . prove-lisp-pred) ("LISP-TYPE" . prove-lisp-type)
                     ("BOUND" . prove-bound) ("GROUND" . prove-ground)
                     ("FINDALL" . prove-findall) ("FORALL" . prove-forall))
-                  :test #'string=))))
+                  'string=))))
 
 (defun prove-or (goals bindings success)
   "(or goal...): the solutions of each goal in turn."
@@ -297,7 +395,7 @@ fail)."
 
 (defun prolog (query &optional bindings)
   "Every solution of QUERY, in order, as a list of binding alists (CRAM's is lazy)."
-  (let ((variables (term-variables query (mapcar #'car bindings)))
+  (let ((variables (adjoin-all (term-variables query) (mapcar #'car bindings)))
         (solutions '()))
     (prove query bindings
            (lambda (solution) (push (solution-bindings variables solution) solutions)))
