@@ -213,8 +213,6 @@ def plot_series(axis, rows: list[dict], name: str) -> None:
     cut = [(x, run["states"]) for x, run in done if not run["complete"]]
     if cut:
         axis.plot(*zip(*cut, strict=True), "rx", markersize=10, label="no cache: time limit")
-    axis.plot(xs, [max(row["cached"]["paths_represented"], 1) for row in rows], ":",
-              color="grey", label="paths represented")
     axis.set_yscale("log")
     axis.set_xticks(xs)
     axis.set_xlabel("retry budget" if name == "budget" else "nesting depth")
@@ -229,7 +227,13 @@ def main() -> None:
     parser.add_argument("--uncached-limit", type=float, default=30.0)
     parser.add_argument("--cached-limit", type=float, default=300.0)
     parser.add_argument("--quick", action="store_true", help="sizes up to 4 only")
+    parser.add_argument("--plot-only", action="store_true",
+                        help="redraw the PNG from the last JSON, without measuring")
     arguments = parser.parse_args()
+    if arguments.plot_only:
+        plot(json.loads((OUT / "caching_growth.json").read_text())["rows"],
+             OUT / "caching_growth.png")
+        return
     print(" " * 22 + "| with the state cache" + " " * 26 + "| without the cache")
     print(HEADER)
     rows = run_all(sizes(arguments.quick), arguments.uncached_limit, arguments.cached_limit)
