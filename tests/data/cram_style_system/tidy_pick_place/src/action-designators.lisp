@@ -1,0 +1,25 @@
+(in-package :tidy-pick-place)
+
+(def-fact-group tidy-pick-place-actions (desig:action-grounding)
+
+  (<- (desig:action-grounding ?action-designator (pick-up ?object ?arm ?grasp))
+    (spec:property ?action-designator (:type :picking-up))
+    (spec:property ?action-designator (:object ?object))
+    (once (or (spec:property ?action-designator (:arm ?arm))
+              (lisp-fun default-arm ?arm)))
+    (-> (desig:desig-prop ?action-designator (:grasp ?grasp))
+        (true)
+        (once (member ?grasp (:top :side :front)))))
+
+  (<- (desig:action-grounding ?action-designator (place ?object ?location ?arm))
+    (spec:property ?action-designator (:type :placing))
+    (spec:property ?action-designator (:object ?object))
+    (spec:property ?action-designator (:target ?target))
+    (desig:current-designator ?target ?location)
+    (once (or (spec:property ?action-designator (:arm ?arm))
+              (lisp-fun default-arm ?arm))))
+
+  (<- (desig:action-grounding ?action-designator (park-arms ?arm))
+    (spec:property ?action-designator (:type :parking-arms))
+    (once (or (spec:property ?action-designator (:arm ?arm))
+              (equal ?arm :both)))))
