@@ -43,8 +43,13 @@ class _Component:
         return None if value is None else value[0]
 
 
-def asd_files(asd: Path, features: frozenset[str], diagnostics: list[Diagnostic]) -> list[str]:
-    """The .lisp files of every system defined in `asd`, in load order."""
+def asd_files(asd: Path, features: frozenset[str], diagnostics: list[Diagnostic],
+              loading: set[Path] | None = None) -> list[str]:
+    """The .lisp files of every system defined in `asd`, in load order, after those of the
+    systems they `:depends-on` that are defined by an .asd file nearby (see `_find_system`).
+    Other dependencies (CRAM's own systems, libraries) are not loaded."""
+    loading = set() if loading is None else loading
+    loading.add(asd.resolve())
     text = read_source_text(str(asd), diagnostics)
     if text is None:
         return []
@@ -54,8 +59,34 @@ def asd_files(asd: Path, features: frozenset[str], diagnostics: list[Diagnostic]
                                  "(defsystem \"name\" :components (...))", file=str(asd)))
     files: list[str] = []
     for form, span in systems:
+        for dependency in _system_dependencies(form, span, asd):
+            if dependency.resolve() not in loading:
+                files.extend(asd_files(dependency, features, diagnostics, loading))
         files.extend(_system_files(form, span, asd.parent, features, diagnostics))
     return files
+
+
+def _system_dependencies(form: object, span: Span, asd: Path) -> list[Path]:
+    try:
+        system = _component("SYSTEM", elements_with_spans(form, span)[1:], span)
+    except _AsdError:
+        return []  # reported when its files are listed
+    found = (_find_system(name, asd) for name in _dependency_names(system))
+    return [path for path in found if path is not None]
+
+
+def _find_system(name: str, asd: Path) -> Path | None:
+    """`name.asd` beside `asd`, up to three folders below its folder, or below the folder
+    above it (sibling systems of one repository); the first in sorted order."""
+    file_name = f"{name.split('/')[0].lower()}.asd"
+    for root in (asd.parent, asd.parent.parent):
+        for depth in range(4):
+            pattern = "/".join(["*"] * depth + [file_name])
+            candidates = sorted(path for path in root.glob(pattern)
+                                if not any(part.startswith(".") for part in path.parts))
+            if candidates:
+                return candidates[0]
+    return None
 
 
 def _systems(text: str, file: str, features: frozenset[str],

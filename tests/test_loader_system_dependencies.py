@@ -1,0 +1,45 @@
+"""An .asd's system-level :depends-on loads the systems defined by .asd files nearby first."""
+
+from __future__ import annotations
+
+from cram_sfi.loader import load_paths
+
+
+def write_system(folder, name: str, depends_on: str, defines: str) -> None:
+    folder.mkdir(parents=True, exist_ok=True)
+    (folder / f"{name}.asd").write_text(
+        f'(defsystem "{name}" :depends-on ({depends_on}) :components ((:file "code")))\n')
+    (folder / "code.lisp").write_text(f"(defun {defines} () t)\n")
+
+
+def loaded_functions(path) -> list[str]:
+    result = load_paths([str(path)])
+    return [d.name.name for d in result.definitions if d.kind == "function"]
+
+
+def test_a_dependency_below_the_systems_folder_is_loaded_first(tmp_path):
+    write_system(tmp_path, "top", '"base"', "top-fn")
+    write_system(tmp_path / "base", "base", "", "base-fn")
+    assert loaded_functions(tmp_path / "top.asd") == ["BASE-FN", "TOP-FN"]
+
+
+def test_a_sibling_system_is_found_beside_the_folder(tmp_path):
+    write_system(tmp_path / "app", "app", '#:lib', "app-fn")
+    write_system(tmp_path / "lib", "lib", "", "lib-fn")
+    assert loaded_functions(tmp_path / "app" / "app.asd") == ["LIB-FN", "APP-FN"]
+
+
+def test_dependencies_nobody_defines_nearby_are_not_an_error(tmp_path):
+    write_system(tmp_path, "top", '"cram-language" "cl-transforms"', "top-fn")
+    result = load_paths([str(tmp_path / "top.asd")])
+    assert not result.has_errors
+    assert [d.name.name for d in result.definitions if d.kind == "function"] == ["TOP-FN"]
+
+
+def test_a_system_shared_by_two_dependents_is_loaded_once(tmp_path):
+    write_system(tmp_path, "top", '"left" "right"', "top-fn")
+    write_system(tmp_path / "left", "left", '"base"', "left-fn")
+    write_system(tmp_path / "right", "right", '"base"', "right-fn")
+    write_system(tmp_path / "base", "base", "", "base-fn")
+    assert loaded_functions(tmp_path / "top.asd") == ["BASE-FN", "LEFT-FN", "RIGHT-FN",
+                                                      "TOP-FN"]
