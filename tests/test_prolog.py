@@ -207,11 +207,23 @@ def test_spec_property_of_something_that_is_not_a_designator_fails():
     assert solutions("(spec:property 42 (?k ?v))") == "NIL"
 
 
+def test_a_property_of_a_symbolic_value_may_be_missing_or_any_value():
+    assert outcomes("(let ((x (sfi:sym-value))) (prolog:prolog `(spec:property ,x (:type ?t))))") \
+        == ["NIL", "(((?T . #<SYMBOLIC T!2>)))"]
+
+
 def test_current_designator_follows_the_chain_to_the_newest_designator():
     (result,) = outcomes("(let ((old (desig:a location (pose 1))) (new (desig:a location "
                          "(pose 2)))) (desig:equate old new) (eq (cut:var-value '?c (first "
                          "(prolog:prolog `(desig:current-designator ,old ?c)))) new))")
     assert result == "T"
+
+
+def test_designator_makes_a_designator_from_its_properties():
+    (result,) = outcomes("(desig:properties (cut:var-value '?d (first (prolog:prolog "
+                         "'(and (equal ?o :cup) (desig:designator :action ((:type :picking-up) "
+                         "(:object ?o)) ?d))))))")
+    assert result == "((:TYPE :PICKING-UP) (:OBJECT :CUP))"
 
 
 # -- predicates nobody defines --------------------------------------------------------------------

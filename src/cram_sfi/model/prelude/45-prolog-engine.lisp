@@ -242,11 +242,16 @@ them), each once, newest first.")
     (push predicate sfi-impl::*assumed-predicates*)))
 
 (defun prove-unknown (goal bindings success)
-  "A reasoning subroutine: it fails, or succeeds once with its unbound variables bound to
-fresh symbolic values. The choice forks directly, like an injected outcome."
+  "A reasoning subroutine: see PROVE-ANYHOW."
   (sfi-impl::note-assumed-predicate (car goal))
+  (prove-anyhow goal bindings success))
+
+(defun prove-anyhow (term bindings success)
+  "The worst case of a question nothing can answer: no solution, or one with the unbound
+variables of TERM bound to fresh symbolic values. The choice forks directly, like an
+injected outcome."
   (when (eq (sfi-impl::%choose '(:fails :succeeds)) :succeeds)
-    (funcall success (bind-fresh-values (term-variables (instantiate goal bindings))
+    (funcall success (bind-fresh-values (term-variables (instantiate term bindings))
                                         bindings))))
 
 (defun bind-fresh-values (variables bindings)
@@ -259,7 +264,8 @@ fresh symbolic values. The choice forks directly, like an injected outcome."
 (defun builtin-handler (predicate)
   (cdr (or (sfi-impl::%assoc predicate '((spec:property . prove-property)
                                           (desig:desig-prop . prove-property)
-                                          (desig:current-designator . prove-current-designator)))
+                                          (desig:current-designator . prove-current-designator)
+                                          (desig:designator . prove-designator)))
            (sfi-impl::%assoc (symbol-name predicate)
                   '(("AND" . prove-all) ("OR" . prove-or) ("->" . prove-if-then-else)
                     ("ONCE" . prove-once) ("NOT" . prove-not) ("TRUE" . prove-true)
@@ -367,22 +373,49 @@ fail)."
   (destructuring-bind (condition action) arguments
     (prove-not (list (list 'and condition (list 'not action))) bindings success)))
 
-;;; Designator predicates
+;;; Designator predicates. A symbolic value (a plan's argument, a property of a designator
+;;; under `check --action`, what a reasoning subroutine returned) may be any designator:
+;;; what is asked about it has the worst-case answer (PROVE-ANYHOW).
+
+(defun unknown-value-p (value)
+  "VALUE is symbolic, or another object the machine cannot look into: TYPE-OF answers T for
+those (and for designators, which are known)."
+  (and (eq (type-of value) t) (not (desig:designator-p value))))
 
 (defun prove-property (arguments bindings success)
   "(spec:property designator (key value)): each property of the designator, in order."
   (destructuring-bind (designator pattern) arguments
     (let ((designator (walk designator bindings)))
-      (when (desig:designator-p designator)
-        (dolist (property (desig:properties designator))
-          (succeed-if-unified pattern property bindings success))))))
+      (cond ((desig:designator-p designator)
+             (dolist (property (desig:properties designator))
+               (succeed-if-unified pattern property bindings success)))
+            ((unknown-value-p designator) (prove-anyhow pattern bindings success))))))
 
 (defun prove-current-designator (arguments bindings success)
-  "(desig:current-designator designator ?current): the newest designator of its chain."
+  "(desig:current-designator designator ?current): the newest designator of its chain (an
+unknown designator stands for its newest one)."
   (destructuring-bind (designator current) arguments
     (let ((designator (walk designator bindings)))
-      (when (desig:designator-p designator)
-        (succeed-if-unified current (desig:current-desig designator) bindings success)))))
+      (cond ((desig:designator-p designator)
+             (succeed-if-unified current (desig:current-desig designator) bindings success))
+            ((unknown-value-p designator)
+             (succeed-if-unified current designator bindings success))))))
+
+;; Grounding rules build the designator they pass on with this one.
+(defun prove-designator (arguments bindings success)
+  "(desig:designator kind properties ?designator): a new designator of KIND with PROPERTIES
+when ?DESIGNATOR is unbound; for a designator, its properties unify with PROPERTIES (its kind
+is not compared)."
+  (destructuring-bind (kind properties designator) arguments
+    (let ((designator (walk designator bindings)))
+      (cond ((variable-p designator)
+             (succeed-if-unified designator
+                                 (desig:make-designator (instantiate kind bindings)
+                                                        (instantiate properties bindings))
+                                 bindings success))
+            ((desig:designator-p designator)
+             (succeed-if-unified properties (desig:properties designator) bindings success))
+            ((unknown-value-p designator) (prove-anyhow properties bindings success))))))
 
 ;;; Queries
 
