@@ -287,6 +287,15 @@ def test_r12_a_counter_inside_an_outer_retried_body_is_reinitialised():
     assert value(program) == "(:INNER-RETRY :INNER-RETRY)"
 
 
+def test_r12_a_counter_named_by_a_gensym_works_in_macros():
+    assert value("""(defmacro counted (&body body)
+                      (let ((counter (gensym)))
+                        `(cpl:with-retry-counters ((,counter 2))
+                           (cpl:do-retry ,counter)
+                           (list (cpl:get-counter ,counter) ,@body))))
+                    (counted :done)""") == "(1 :DONE)"
+
+
 def test_r12_do_retry_of_an_unknown_counter_is_an_error_naming_it():
     result = evaluate_source("(cpl:do-retry no-such-counter (cpl:retry))")
     (outcome,) = result.outcomes

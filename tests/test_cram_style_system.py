@@ -34,7 +34,11 @@ PICKING_UP = "tidy_pick_place/src/picking-up.lisp"
 PLACING = "tidy_pick_place/src/placing.lisp"
 GOING, LOOKING, DETECTING = f"{MOTIONS}:10:2", f"{MOTIONS}:13:2", f"{MOTIONS}:19:2"
 MOVING_TCP, OPENING, GRIPPING = f"{MOTIONS}:28:2", f"{MOTIONS}:36:2", f"{MOTIONS}:39:2"
-NEXT_SOLUTION, GIVE_UP = f"{MACROS}:15:29", f"{MACROS}:19:14"
+# with-retries-on builds its next-solution call and its failure with backquote: a form a macro
+# builds is reported where the macro is used (as SBCL attributes expanded code to the macro
+# call), so these two findings are told apart by the plan that uses the macro.
+FETCHING_RETRIES = "tidy_fetch_deliver/src/fetching.lisp:8:4"
+DELIVERING_RETRIES = "tidy_fetch_deliver/src/delivering.lisp:8:6"
 LIFT_HANDLER = f"{PICKING_UP}:21:11"
 
 CF = "COMMON-FAIL:"
@@ -69,8 +73,8 @@ SEARCHING_FINDINGS = [
 ]
 FETCHING_FINDINGS = [
     (DESIGNATOR_ERROR, "tidy_fetch_deliver/src/fetching.lisp:11:17", ()),
-    (DESIGNATOR_ERROR, NEXT_SOLUTION, ()),
-    (f"{CF}NAVIGATION-HIGH-LEVEL-FAILURE", GIVE_UP, ()),
+    (DESIGNATOR_ERROR, FETCHING_RETRIES, ()),
+    (f"{CF}NAVIGATION-HIGH-LEVEL-FAILURE", FETCHING_RETRIES, ()),
     (f"{CF}PTU-LOW-LEVEL-FAILURE", LOOKING, ()),
     (f"{CF}PTU-GOAL-NOT-REACHED", LOOKING, ()),
     (f"{CF}PERCEPTION-LOW-LEVEL-FAILURE", DETECTING, ()),
@@ -79,8 +83,8 @@ FETCHING_FINDINGS = [
 ]
 DELIVERING_FINDINGS = [
     (DESIGNATOR_ERROR, "tidy_fetch_deliver/src/delivering.lisp:10:19", ()),
-    (DESIGNATOR_ERROR, NEXT_SOLUTION, ()),
-    ("TIDY-FAIL:RETRIES-EXHAUSTED", GIVE_UP, ()),
+    (DESIGNATOR_ERROR, DELIVERING_RETRIES, ()),
+    ("TIDY-FAIL:RETRIES-EXHAUSTED", DELIVERING_RETRIES, ()),
     *[finding for finding in PLACING_FINDINGS if finding[0] != "TIDY-FAIL:PLACEMENT-FAILED"],
 ]
 TRANSPORTING_FINDINGS = [
@@ -103,18 +107,6 @@ PERCEIVED = ["BTR:OBJECT-POSE", "class CRAM-PLAN-OCCASIONS-EVENTS:OBJECT-PERCEIV
 UNKNOWN = {"fetching": PERCEIVED,
            "transporting": [*PERCEIVED, "class CRAM-PLAN-OCCASIONS-EVENTS:ROBOT-STATE-CHANGED"]}
 
-GENSYM_COUNTER = ("with-retry-counters cannot expand with an uninterned counter name (a "
-                  "macro's gensym): a PROGRAM-ERROR ('The name NIL does not designate any "
-                  "package') escapes instead")
-SYMBOLIC_COMPARISON = ("comparing a symbolic property value with a keyword (ecase on the "
-                       "arm) ends the path incomplete instead of forking over the cases")
-MACRO_ORIGIN = ("a failure signalled by a macro-expanded form that has an unquoted part "
-                "(cpl:fail ,give-up ...) has no origin; the template's position is known")
-ASD_DEPENDENCIES = "the systems an .asd :depends-on are not loaded from their own .asd files"
-XFAIL = {"searching": GENSYM_COUNTER, "parking-arms": SYMBOLIC_COMPARISON}
-XFAIL_COMPLETE = {"parking-arms": SYMBOLIC_COMPARISON}
-XFAIL_ORIGINS = XFAIL | {action: MACRO_ORIGIN
-                         for action in ("fetching", "delivering", "transporting")}
 
 
 @functools.cache
@@ -149,17 +141,6 @@ def findings(report: dict) -> list[tuple]:
 
 def expected(action: str) -> list[tuple]:
     return sorted(EXPECTED[action], key=repr)
-
-
-def without_macro_origins(found: list[tuple]) -> list[tuple]:
-    """The findings with an origin in the tidy-rec macros, or none, as one placeholder."""
-    return sorted(((failure, "macro or none" if origin is None or origin.startswith(MACROS)
-                    else origin, handlers) for failure, origin, handlers in found), key=repr)
-
-
-def actions(marks: dict[str, str]) -> list:
-    return [pytest.param(action, marks=pytest.mark.xfail(strict=True, reason=marks[action]))
-            if action in marks else action for action in ACTION_TYPES]
 
 
 # -- inventory ----------------------------------------------------------------------------------
@@ -226,31 +207,24 @@ def test_inventory_has_no_errors_and_no_unknown_top_level_forms():
     assert {d["code"] for d in report["diagnostics"]} == {"unknown-package"}
 
 
-@pytest.mark.xfail(strict=True, reason=ASD_DEPENDENCIES)
 def test_inventory_of_the_top_asd_loads_the_systems_it_depends_on():
     assert definitions(inventory([TOP]))["package"] == INVENTORY["package"]
 
 
 # -- check --action -----------------------------------------------------------------------------
 
-@pytest.mark.parametrize("action", actions(XFAIL_ORIGINS))
+@pytest.mark.parametrize("action", ACTION_TYPES)
 def test_check_action_finds_the_failures_worked_out_from_the_plans(action):
     assert findings(check(action, "--assume-unknown")) == expected(action)
 
 
-@pytest.mark.parametrize("action", actions(XFAIL))
-def test_check_action_findings_agree_apart_from_origins_in_macros(action):
-    assert without_macro_origins(findings(check(action, "--assume-unknown"))) == \
-        without_macro_origins(expected(action))
-
-
-@pytest.mark.parametrize("action", actions(XFAIL_COMPLETE))
+@pytest.mark.parametrize("action", ACTION_TYPES)
 def test_check_action_is_complete_with_unknown_functions_assumed(action):
     report = check(action, "--assume-unknown")
     assert (report["verdict"], report["incomplete_reasons"]) == ("escapes", [])
 
 
-@pytest.mark.parametrize("action", actions(XFAIL_COMPLETE))
+@pytest.mark.parametrize("action", ACTION_TYPES)
 def test_only_undeclared_unknowns_make_the_analysis_incomplete(action):
     report = check(action)
     unknown = UNKNOWN.get(action, [])
@@ -270,7 +244,7 @@ def test_unknown_functions_do_not_change_the_findings(action):
 CONSTRUCT_ERRORS = {"CL:PROGRAM-ERROR", "CL:UNDEFINED-FUNCTION", "CL:UNBOUND-VARIABLE"}
 
 
-@pytest.mark.parametrize("action", actions(XFAIL))
+@pytest.mark.parametrize("action", ACTION_TYPES)
 def test_no_finding_or_reason_comes_from_an_unsupported_construct(action):
     report = check(action)
     unknown = f"unknown functions assumed to return any value: {', '.join(UNKNOWN.get(action, []))}"
@@ -295,7 +269,6 @@ def test_placing_cleanup_failures_replace_the_failure_in_flight():
             paths["TIDY-FAIL:PLACEMENT-FAILED"]) == (21, 5, 2)
 
 
-@pytest.mark.xfail(strict=True, reason=ASD_DEPENDENCIES)
 def test_check_on_the_top_asd_alone_analyses_the_whole_system():
     assert findings(check("delivering", "--assume-unknown", top_only=True)) == \
         expected("delivering")

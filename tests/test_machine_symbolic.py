@@ -138,3 +138,30 @@ def test_breadth_first_search_finds_the_same_outcomes():
     depth_first = set(outcomes(source))
     breadth_first = set(outcomes(source, limits=Limits(search="bfs")))
     assert depth_first == breadth_first == {"(1 3)", "(1 4)", "(2 3)", "(2 4)"}
+
+
+def test_an_opaque_value_compared_with_a_constant_forks_into_equal_and_not_equal():
+    source = """(let ((arm (sfi:sym-value "arm")))
+                  (ecase arm (:left 1) (:right 2)))"""
+    assert outcomes(source) == ["1", "2", "COMMON-LISP:TYPE-ERROR"]
+
+
+def test_an_opaque_value_equal_to_one_constant_is_no_other_constant():
+    source = """(let ((arm (sfi:sym-value "arm")))
+                  (if (eq arm :left) (if (eq arm :right) :impossible :left) :not-left))"""
+    assert outcomes(source) == [":LEFT", ":NOT-LEFT"]
+
+
+def test_an_opaque_value_equal_to_a_constant_has_that_constants_type_and_truth():
+    source = """(let ((x (sfi:sym-value "x")))
+                  (if (eql x 3)
+                      (if (and x (numberp 3) (not (symbolp x)) (typep x 'integer)) :three
+                          :impossible)
+                      :other))"""
+    assert outcomes(source) == [":THREE", ":OTHER"]
+
+
+def test_a_type_test_on_an_opaque_value_is_a_choice_kept_along_the_path():
+    source = """(let ((x (sfi:sym-value "x")))
+                  (if (stringp x) (if (stringp x) :string :impossible) :not-a-string))"""
+    assert outcomes(source) == [":STRING", ":NOT-A-STRING"]

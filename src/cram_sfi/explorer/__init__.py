@@ -92,12 +92,12 @@ class Session:
         self.plan_names = [d.name for d in loaded.definitions if d.kind == "plan"]
         if loaded.has_errors:
             raise InputError(*[d for d in loaded.diagnostics if d.severity == "error"])
-        self.image.compiler_options(file_compilation=True)
+        self.image.compiler_options(file_compilation=True, user_code=True)
         try:
             for source in loaded.files:
                 self.load_forms([(top.form, top.package) for top in source.forms])
         finally:
-            self.image.compiler_options(file_compilation=False)
+            self.image.compiler_options(file_compilation=False, user_code=False)
 
     def cram_functions(self) -> list:
         """The def-cram-functions of the loaded sources, in the order they were defined."""
@@ -110,8 +110,10 @@ class Session:
             results = exploration.results
             if len(results) != 1 or results[0].kind != "value":
                 raise LoadError(describe_failure(exploration), form)
+            # What loading did is no part of any execution analysed afterwards: no call site,
+            # no witness steps.
             self.state = results[0].state.with_changes(node=None, kont=self.state.kont,
-                                                       env=(), mv=None)
+                                                       env=(), mv=None, site=None, trace=None)
 
     def run(self, node) -> Exploration:
         initial = self.state.with_changes(node=node, env=())

@@ -54,7 +54,6 @@ def load_session(options: CheckOptions) -> Session:
     limits = Limits(max_steps=options.max_steps, max_states=options.max_states,
                     time_limit=options.time_limit, search=options.search, cache=options.cache)
     session = Session(limits)
-    session.image.compiler_options(user_code=True)
     try:
         session.load_paths(options.paths, options.features)
     except LoadError as error:

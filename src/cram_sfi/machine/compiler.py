@@ -143,6 +143,7 @@ class Compiler:
         # Compiling the analysed sources (not the prelude): calls there are call sites and
         # functions there are reported in witnesses.
         self.user_code = False
+        self.position = None  # the source position of the form being compiled
         self.special_forms = {_sym(name): getattr(self, method)
                               for name, method in _SPECIAL_FORMS.items()}
         self.special_forms.update({impl_symbol(name): getattr(self, method)
@@ -152,11 +153,26 @@ class Compiler:
 
     def compile_toplevel(self, form: object, package, m) -> n.Node:
         self.machine = m
+        self.position = None
         if package is not None:
             m.heap = m.heap.set(_sym("*PACKAGE*"), package)
         return self.compile(form, None)
 
     def compile(self, form: object, scope: Scope | None) -> n.Node:
+        if isinstance(form, Cons):
+            if form.pos is None:
+                # Made by a macro: it stands where the nearest positioned form around it stands,
+                # so origins and witness steps inside macro expansions point into the source.
+                form.pos = self.position
+            elif form.pos is not self.position:
+                outer, self.position = self.position, form.pos
+                try:
+                    return self._compile_reporting(form, scope)
+                finally:
+                    self.position = outer
+        return self._compile_reporting(form, scope)
+
+    def _compile_reporting(self, form: object, scope: Scope | None) -> n.Node:
         try:
             return self._compile(form, scope)
         except CompileError as error:
@@ -249,12 +265,11 @@ class Compiler:
             if local is not None:
                 kind, value = local
                 if kind == "macro":
-                    return self.compile(_positioned(self.run_expander(value, form, scope),
-                                                    form), scope)
+                    return self.compile(self.run_expander(value, form, scope), scope)
                 return n.LocalCall(value, self.compile_args(form, scope), form)
             expansion = self.expand_global_macro(form, scope)
             if expansion is not None:
-                return self.compile(_positioned(expansion, form), scope)
+                return self.compile(expansion, scope)
             call = n.UserCall if self.user_code else n.Call
             return call(head, self.compile_args(form, scope), form)
         if isinstance(head, Cons) and head.car is LAMBDA:
@@ -837,14 +852,6 @@ class _PlainBinding:
 
 
 _PLAIN = _PlainBinding()
-
-
-def _positioned(expansion: object, form: Cons) -> object:
-    """A macro's expansion stands where the macro form stood: it takes its position, unless
-    it has one of its own (so witnesses and errors point into the source)."""
-    if isinstance(expansion, Cons) and expansion.pos is None:
-        expansion.pos = form.pos
-    return expansion
 
 
 def _thunk_info(body: n.Node, form: object) -> LambdaInfo:

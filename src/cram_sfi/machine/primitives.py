@@ -137,7 +137,24 @@ def make_condition(m, args, node) -> None:
 
 @primitive("TYPEP", 2, 3)
 def typep(m, args, node) -> None:
-    _return(m, T if m.image.typep(m, args[0], args[1]) else NIL)
+    value, type_spec = args[0], args[1]
+    if type(value) is Sym and value.sort == "object" and isinstance(type_spec, Symbol):
+        _return(m, _symbolic_typep(m, value, type_spec))
+        return
+    _return(m, T if m.image.typep(m, value, type_spec) else NIL)
+
+
+def _symbolic_typep(m, value: Sym, type_spec: Symbol) -> Sym:
+    """Whether an opaque value is of a type: a choice the path records."""
+    from cram_sfi.solver.terms import type_predicate
+
+    image = m.image
+
+    def test(concrete: object) -> bool:
+        return image.typep(m, concrete, type_spec)
+
+    predicate = type_predicate(f"TYPEP-{type_spec.qualified_name()}", test)
+    return Sym(predicate(value.term), "bool", value.variables)
 
 
 @primitive("SFI-IMPL:%CHECK-TYPE", 2, 2)
@@ -526,6 +543,12 @@ def assume(m, args, node) -> None:
             m.stop_infeasible()
         m.path = m.path.add(truth)
     _return(m, T)
+
+
+@primitive("SFI:SYMBOLIC-P", 1, 1)
+def symbolic_p(m, args, node) -> None:
+    """Is the value symbolic (for prelude code that must not look into one)?"""
+    _return(m, T if type(args[0]) is Sym else NIL)
 
 
 @primitive("SFI:CHECKPOINT", 0, 0)

@@ -12,17 +12,16 @@ from functools import reduce
 
 import z3
 
-from cram_sfi.lisp.data import NIL, T
+from cram_sfi.lisp.data import NIL, Char, Symbol, T
 from cram_sfi.machine.builtins.registry import Builtin, LispError
 from cram_sfi.machine.values import IncompletePath
-from cram_sfi.solver.terms import TRUTHY, Atom, Sym
+from cram_sfi.solver.terms import TRUTHY, Atom, Sym, literal, type_predicate
 
 # Builtins that never look inside their arguments.
 STRUCTURAL = frozenset({
     "CONS", "LIST", "LIST*", "VECTOR", "IDENTITY", "FORMAT", "PRINC-TO-STRING",
     "PRIN1-TO-STRING", "WRITE-TO-STRING", "PRINT", "PRINC", "PRIN1", "ACONS", "VALUES",
-    "SFI-IMPL:PUTHASH", "SYMBOLP", "CONSP", "LISTP", "ATOM", "STRINGP", "CHARACTERP",
-    "KEYWORDP", "FUNCTIONP", "HASH-TABLE-P", "VECTORP",
+    "SFI-IMPL:PUTHASH",
 })
 
 
@@ -147,7 +146,70 @@ def _eq(left: object, right: object) -> object:
         return Sym(left.term == right.term, "bool", left.variables | right.variables)
     if right is T and left.sort == "bool":
         return left
+    if left.sort == "object":
+        return object_equals(left, right)
     raise IncompletePath("comparing a symbolic value with a concrete object")
+
+
+def object_equals(value: Sym, concrete: object) -> object:
+    """'The opaque value is (eql to) this concrete value': a choice the path records."""
+    key = _literal_key(concrete)
+    if key is None:
+        raise IncompletePath("comparing a symbolic value with a list or other structure")
+    term = value.term == literal(key, concrete)
+    variable = next(iter(value.variables)) if len(value.variables) == 1 else None
+    atom = Atom("==", variable, ("literal", key)) if variable and value.literal else None
+    return Sym(term, "bool", value.variables, atom=atom)
+
+
+def _literal_key(value: object) -> tuple | None:
+    """How a concrete atom is identified as a literal (None: not an atom)."""
+    if isinstance(value, Symbol):
+        return ("symbol", id(value))
+    if isinstance(value, bool) or not isinstance(value, int | float | Fraction | str | Char):
+        return None
+    return (type(value).__name__, value.code if isinstance(value, Char) else value)
+
+
+def _object_type_test(name: str, concrete_test, number_answer: bool, boolean_answer):
+    """A type predicate: a fresh choice for an opaque object, the answer for other sorts."""
+    def apply(value: object) -> object:
+        if type(value) is not Sym:
+            return T if concrete_test(value) else NIL
+        if value.sort in ("int", "real"):
+            return T if number_answer else NIL
+        if value.sort == "bool":
+            return boolean_answer(value)
+        predicate = type_predicate(name, concrete_test)
+        return Sym(predicate(value.term), "bool", value.variables)
+    return apply
+
+
+def _type_tests() -> dict:
+    import cram_sfi.machine.builtins  # noqa: F401  (registers the concrete predicates)
+    from cram_sfi.machine.builtins.registry import BUILTINS
+
+    def concrete(builtin_name: str):
+        function = BUILTINS[builtin_name].function
+        return lambda value: function(value) is not NIL
+
+    def nil_or_t(answer_when_t: bool, answer_when_nil: bool):
+        def decide(value: Sym) -> object:
+            if answer_when_t == answer_when_nil:
+                return T if answer_when_t else NIL
+            condition = value.term if answer_when_t else z3.Not(value.term)
+            return Sym(condition, "bool", value.variables)
+        return decide
+
+    specs = {  # name: (answer for numbers, answer for T, answer for NIL)
+        "SYMBOLP": (False, True, True), "KEYWORDP": (False, False, False),
+        "CONSP": (False, False, False), "LISTP": (False, False, True),
+        "ATOM": (True, True, True), "STRINGP": (False, False, False),
+        "CHARACTERP": (False, False, False), "FUNCTIONP": (False, False, False),
+        "HASH-TABLE-P": (False, False, False), "VECTORP": (False, False, False),
+    }
+    return {name: _object_type_test(name, concrete(name), numbers, nil_or_t(when_t, when_nil))
+            for name, (numbers, when_t, when_nil) in specs.items() if name in BUILTINS}
 
 
 def _predicate(test):
@@ -190,4 +252,6 @@ SYMBOLIC = {
     "INTEGERP": lambda x: T if type(x) is Sym and x.sort == "int" else NIL,
     "REALP": lambda x: T if type(x) is Sym and x.sort in ("int", "real") else NIL,
 }
+
+SYMBOLIC.update(_type_tests())
 

@@ -4,7 +4,7 @@ from __future__ import annotations
 
 from cram_sfi.lisp.data import NIL, Cons, Symbol, T, cl_symbol, iter_list
 from cram_sfi.machine.builtins.registry import LispError
-from cram_sfi.machine.values import Closure, ConditionObject, NativeFunction
+from cram_sfi.machine.values import Closure, ConditionObject, IncompletePath, NativeFunction
 from cram_sfi.solver.terms import Sym
 
 OR, AND, NOT, MEMBER, EQL, SATISFIES = (cl_symbol(name) for name in
@@ -74,4 +74,8 @@ def _symbolic_typep(value: Sym, spec: object) -> bool:
         return spec in _NUMBER_TYPES
     if value.sort == "bool":
         return spec in (cl_symbol("SYMBOL"), cl_symbol("BOOLEAN"), cl_symbol("ATOM"))
-    raise LispError("SIMPLE-ERROR", "type test on an opaque symbolic value is not supported")
+    raise IncompletePath(f"a type test ({_name(spec)}) on an opaque symbolic value here")
+
+
+def _name(spec: object) -> str:
+    return spec.qualified_name() if isinstance(spec, Symbol) else repr(spec)

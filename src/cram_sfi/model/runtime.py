@@ -12,7 +12,7 @@ from functools import partial
 from cram_sfi.lisp.data import NIL, Cons, Symbol, T, keyword
 from cram_sfi.machine.builtins.registry import LispError
 from cram_sfi.machine.machine import Primitive, display_name
-from cram_sfi.machine.nodes import Const, Node
+from cram_sfi.machine.nodes import Const, Node, UserCall
 from cram_sfi.machine.state import TraceEvent
 from cram_sfi.machine.values import ConditionObject, NativeFunction
 from cram_sfi.model import Model, PlanMapping, WorstCase
@@ -176,6 +176,7 @@ def perform(m, args, node) -> None:
 
 
 def _perform_body(designator: object, call: Node | None, m, args, node) -> None:
+    _at_call(m, call)
     if not isinstance(designator, Designator):
         raise LispError("TYPE-ERROR", "EXE:PERFORM: not a designator", DATUM=designator)
     model: Model = m.image.model
@@ -222,13 +223,22 @@ def _call_plan(m, mapping: PlanMapping, designator: Designator, call) -> None:
     m.call_global(mapping.function, tuple(arguments), call)
 
 
+def _at_call(m, call: Node | None) -> None:
+    """What perform signals comes from the perform call (code run in between, such as a
+    grounding rule's lisp-fun, may have moved the call site)."""
+    if isinstance(call, UserCall):
+        m.site = call
+
+
 def _reference_failure(m, designator: Designator, call) -> None:
     from cram_sfi.lisp.printer import prin1_to_string
     from cram_sfi.machine.conditions import FORMAT_ARGUMENTS, FORMAT_CONTROL
 
     cls = m.image.condition_class(m.image.registry.find("CRAM-EXECUTIVE")
                                   .intern("DESIGNATOR-REFERENCE-FAILURE"))
-    message = f"no action grounding or model entry for {prin1_to_string(designator, pretty=False)}"
+    described = prin1_to_string(designator, pretty=False)
+    message = f"no action grounding or model entry for {described}"
+    _at_call(m, call)
     m.record(TraceEvent("failure", f"perform: {message}", _span(call)))
     m.signal(ConditionObject(cls, {FORMAT_CONTROL: message, FORMAT_ARGUMENTS: NIL}), True)
 

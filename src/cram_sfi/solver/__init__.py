@@ -13,7 +13,7 @@ from dataclasses import dataclass, field
 import immutables
 import z3
 
-from cram_sfi.solver.terms import Atom, Sym
+from cram_sfi.solver.terms import Atom, Sym, axioms
 
 
 @dataclass(frozen=True, slots=True)
@@ -26,6 +26,12 @@ class Domain:
 
     def restrict(self, atom: Atom) -> Domain:
         k, low, high, excluded = atom.constant, self.low, self.high, self.excluded
+        if not isinstance(k, int):  # an object: only == and != a literal
+            if atom.op == "!=":
+                return Domain(low, high, excluded | {k})
+            if low is not None and low != k:
+                return Domain(low, k, excluded)  # two different literals: empty
+            return Domain(k, k, excluded)
         if atom.op == "==":
             return Domain(k, k, excluded) if self.contains(k) else Domain(1, 0)
         if atom.op == "!=":
@@ -44,6 +50,8 @@ class Domain:
     def is_empty(self) -> bool:
         if self.low is None or self.high is None:
             return False
+        if not isinstance(self.low, int):  # an object equal to a literal
+            return self.low != self.high or self.low in self.excluded
         if self.low > self.high:
             return True
         inside = sum(1 for value in self.excluded if self.low <= value <= self.high)
@@ -103,12 +111,12 @@ class Solver:
         if decided is not None:
             return decided
         sliced = _slice(path, condition.variables)
-        return self._z3_satisfiable([c.term for c in sliced] + [condition.term])
+        return self._z3_satisfiable([c.term for c in sliced] + [condition.term] + axioms())
 
     def model(self, path: PathCondition) -> dict[str, object]:
         """Concrete values for the path's variables (for witnesses); {} when unconstrained."""
         solver = z3.Solver()
-        solver.add(*path.terms())
+        solver.add(*path.terms(), *axioms())
         self.stats.z3_calls += 1
         if solver.check() != z3.sat:
             return {}

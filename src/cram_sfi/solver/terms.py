@@ -10,13 +10,50 @@ OBJECT_SORT = z3.DeclareSort("LispObject")
 TRUTHY = z3.Function("truthy", OBJECT_SORT, z3.BoolSort())
 
 
+# Concrete Lisp values an opaque symbolic object was compared with, as distinct z3 constants,
+# and the type predicates asked of opaque objects. The solver adds their axioms to every
+# query: literals are pairwise distinct, non-NIL, and of the types their values have.
+LITERALS: dict[object, tuple[z3.ExprRef, object]] = {}
+TYPE_PREDICATES: dict[str, tuple[z3.FuncDeclRef, object]] = {}
+
+
+def literal(key: object, value: object) -> z3.ExprRef:
+    """The z3 constant standing for the concrete value `value` (identified by `key`)."""
+    found = LITERALS.get(key)
+    if found is None:
+        found = LITERALS[key] = (z3.Const(f"lit{len(LITERALS)}", OBJECT_SORT), value)
+    return found[0]
+
+
+def type_predicate(name: str, test) -> z3.FuncDeclRef:
+    """An uninterpreted predicate 'is of type `name`' over objects; `test(value)` is its
+    truth for a concrete value (for the literals' axioms)."""
+    found = TYPE_PREDICATES.get(name)
+    if found is None:
+        found = TYPE_PREDICATES[name] = (z3.Function(f"is-{name}", OBJECT_SORT, z3.BoolSort()),
+                                         test)
+    return found[0]
+
+
+def axioms() -> list[z3.BoolRef]:
+    constants = [term for term, _ in LITERALS.values()]
+    facts: list[z3.BoolRef] = [TRUTHY(term) for term in constants]
+    if len(constants) > 1:
+        facts.append(z3.Distinct(*constants))
+    for predicate, test in TYPE_PREDICATES.values():
+        facts.extend(predicate(term) if test(value) else z3.Not(predicate(term))
+                     for term, value in LITERALS.values())
+    return facts
+
+
 @dataclass(frozen=True, slots=True)
 class Atom:
-    """A constraint of the simple form `variable OP constant` (fast paths use it, not z3)."""
+    """A constraint of the simple form `variable OP constant` (fast paths use it, not z3):
+    an integer comparison, or (`==`/`!=` only) an object's equality with a literal key."""
 
     op: str           # one of == != < <= > >=
     variable: str
-    constant: int
+    constant: object  # an int, or ("literal", key)
 
     def negated(self) -> Atom:
         return Atom(_NEGATED[self.op], self.variable, self.constant)

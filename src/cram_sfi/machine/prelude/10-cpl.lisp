@@ -156,9 +156,11 @@ that leaves it unwinds the child completely and is then signalled again at the c
   nil)
 
 (defun sfi-impl::counter-variable (name kind)
-  (intern (concatenate 'string kind "-" (package-name (symbol-package name)) "::"
-                       (symbol-name name))
-          "SFI-IMPL"))
+  "The hidden variable of a retry counter (a gensym's name is unique: it needs no package)."
+  (let ((package (symbol-package name)))
+    (intern (concatenate 'string kind "-" (if package (package-name package) "#") "::"
+                         (symbol-name name))
+            "SFI-IMPL")))
 
 (defun sfi-impl::visible-counters (environment)
   (macroexpand-1 '(sfi-impl::%retry-counters) environment))

@@ -19,9 +19,19 @@
 ;;; Variables and bindings
 
 (defun variable-p (term)
-  (and (symbolp term) (not (keywordp term))
+  (and (plain-symbolp term) (not (plain-keywordp term))
        (let ((name (symbol-name term)))
          (and (> (length name) 0) (char= (char name 0) #\?)))))
+
+(defun plain-consp (x)
+  "CONSP of a term; a symbolic value is an atom of the term, never looked into."
+  (and (not (sfi:symbolic-p x)) (consp x)))
+
+(defun plain-symbolp (x)
+  (and (not (sfi:symbolic-p x)) (symbolp x)))
+
+(defun plain-keywordp (x)
+  (and (not (sfi:symbolic-p x)) (keywordp x)))
 
 (defun anonymous-p (variable)
   (let ((name (symbol-name variable)))
@@ -44,7 +54,7 @@
 (defun instantiate (term bindings)
   "TERM with every bound variable replaced by its value, recursively."
   (let ((term (walk term bindings)))
-    (if (consp term)
+    (if (plain-consp term)
         (cons (instantiate (car term) bindings) (instantiate (cdr term) bindings))
         term)))
 
@@ -54,7 +64,7 @@
          (if (or (anonymous-p term) (sfi-impl::%member term found))
              found
              (append found (list term))))
-        ((consp term) (term-variables (cdr term) (term-variables (car term) found)))
+        ((plain-consp term) (term-variables (cdr term) (term-variables (car term) found)))
         (t found)))
 
 ;;; Unification
@@ -67,8 +77,8 @@ comparing a symbolic value with anything is a question for the machine."
     (cond ((variable-p x)
            (if (and (variable-p y) (eq x y)) bindings (bind x y bindings)))
           ((variable-p y) (bind y x bindings))
-          ((consp x) (if (consp y) (unify-conses x y bindings) :no-match))
-          ((consp y) :no-match)
+          ((plain-consp x) (if (plain-consp y) (unify-conses x y bindings) :no-match))
+          ((plain-consp y) :no-match)
           ((equal x y) bindings)
           (t :no-match))))
 
@@ -84,8 +94,8 @@ comparing a symbolic value with anything is a question for the machine."
 
 (defun renamed (term renaming)
   "TERM with the variables of RENAMING replaced by their new ones."
-  (cond ((consp term) (cons (renamed (car term) renaming) (renamed (cdr term) renaming)))
-        ((symbolp term)
+  (cond ((plain-consp term) (cons (renamed (car term) renaming) (renamed (cdr term) renaming)))
+        ((plain-symbolp term)
          (let ((pair (sfi-impl::%assoc term renaming)))
            (if pair (cdr pair) term)))
         (t term)))
@@ -105,8 +115,8 @@ Action and motion groundings are always defined: no rule means no grounding."
 
 (defun rule-form-p (form)
   "(<- head goal...), whatever package <- was read in."
-  (and (consp form) (symbolp (car form)) (string= (symbol-name (car form)) "<-")
-       (consp (cdr form)) (consp (second form))))
+  (and (plain-consp form) (plain-symbolp (car form)) (string= (symbol-name (car form)) "<-")
+       (plain-consp (cdr form)) (plain-consp (second form))))
 
 (defun replace-fact-group (table name rules)
   "TABLE with fact group NAME holding RULES: a later definition replaces an earlier one in
@@ -118,7 +128,7 @@ its place, a new one goes last."
 (defun adjoin-all (known items)
   "KNOWN, then each symbol of ITEMS not yet among them, in order."
   (dolist (item items known)
-    (when (and (symbolp item) (not (member item known)))
+    (when (and (plain-symbolp item) (not (member item known)))
       (setf known (append known (list item))))))
 
 (defun rules-of (predicate table)
@@ -137,12 +147,12 @@ Its variables are found once, not at every use; see TYPE-GUARD."
   "The type K when FIRST-GOAL is (spec:property ?d (:type K)) for the first argument ?d of
 HEAD (as grounding rules begin), else NIL."
   (let ((subject (second head)))
-    (when (and (variable-p subject) (consp first-goal)
+    (when (and (variable-p subject) (plain-consp first-goal)
                (member (car first-goal) '(spec:property desig:desig-prop))
                (eq (second first-goal) subject))
       (let ((pattern (third first-goal)))
-        (when (and (consp pattern) (eq (first pattern) :type) (consp (rest pattern))
-                   (keywordp (second pattern)) (null (cddr pattern)))
+        (when (and (plain-consp pattern) (eq (first pattern) :type) (plain-consp (rest pattern))
+                   (plain-keywordp (second pattern)) (null (cddr pattern)))
           (second pattern))))))
 
 (defun index-rules (table declared)
@@ -175,8 +185,8 @@ The predicates a fact group declares are defined from then on, even with no rule
 (defun prove (goal bindings success)
   "Call SUCCESS with the bindings of each solution of GOAL, in order."
   (let* ((goal (walk goal bindings))
-         (goal (if (and (symbolp goal) goal) (list goal) goal)))
-    (unless (and (consp goal) (symbolp (car goal)))
+         (goal (if (and (plain-symbolp goal) goal) (list goal) goal)))
+    (unless (and (plain-consp goal) (plain-symbolp (car goal)))
       (error "PROLOG: ~s is not a goal (predicate argument...)" goal))
     (let ((rules (sfi-impl::%assoc (car goal) (sfi-impl::rule-index))))
       (if rules
@@ -209,10 +219,10 @@ none of whose properties can unify with the (:type TYPE) the rule's first goal a
 (defun other-property-p (property type)
   "PROPERTY is plainly not (:type TYPE): another key, or another type (symbols only)."
   (let ((key (first property)))
-    (and (symbolp key) (not (variable-p key))
+    (and (plain-symbolp key) (not (variable-p key))
          (or (not (eq key :type))
              (let ((value (second property)))
-               (and (symbolp value) (not (variable-p value)) (not (eq value type))))))))
+               (and (plain-symbolp value) (not (variable-p value)) (not (eq value type))))))))
 
 (defun prove-renamed (goals renaming bindings success)
   (if (null goals)
@@ -322,14 +332,14 @@ fail)."
   "(member x list): X unifies with each element of LIST in turn."
   (destructuring-bind (element list) arguments
     (loop for rest = (walk list bindings) then (walk (cdr rest) bindings)
-          while (consp rest)
+          while (plain-consp rest)
           do (succeed-if-unified element (car rest) bindings success))))
 
 (defun lisp-function (designator)
   "The function a rule names: a symbol, (function name) or a lambda expression."
-  (cond ((symbolp designator) designator)
-        ((and (consp designator) (eq (car designator) 'function)) (second designator))
-        ((and (consp designator) (eq (car designator) 'lambda))
+  (cond ((plain-symbolp designator) designator)
+        ((and (plain-consp designator) (eq (car designator) 'function)) (second designator))
+        ((and (plain-consp designator) (eq (car designator) 'lambda))
          (eval (list 'function designator)))
         (t (error "PROLOG: ~s does not name a function" designator))))
 
@@ -380,7 +390,7 @@ fail)."
 (defun unknown-value-p (value)
   "VALUE is symbolic, or another object the machine cannot look into: TYPE-OF answers T for
 those (and for designators, which are known)."
-  (and (eq (type-of value) t) (not (desig:designator-p value))))
+  (or (sfi:symbolic-p value) (and (eq (type-of value) t) (not (desig:designator-p value)))))
 
 (defun prove-property (arguments bindings success)
   "(spec:property designator (key value)): each property of the designator, in order."
