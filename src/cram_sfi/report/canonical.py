@@ -9,7 +9,7 @@ from __future__ import annotations
 import json
 
 from cram_sfi import __version__
-from cram_sfi.report.findings import Finding, Location, Verdict
+from cram_sfi.report.findings import Finding, Location, Verdict, assumed_predicates
 
 SCHEMA = "cram-sfi/1"
 
@@ -24,6 +24,7 @@ def plan_report(analysis, verdict: Verdict) -> dict:
         "findings": [finding_report(f) for f in verdict.findings],
         "unknown_functions": [{"name": name, "calls": calls}
                               for name, calls in analysis.unknown_calls.items()],
+        "assumed_predicates": assumed_predicates(exploration),
         "stats": {
             "paths": exploration.paths,
             "states": exploration.states,

@@ -9,7 +9,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass, field
 
-from cram_sfi.lisp.data import Span
+from cram_sfi.lisp.data import Span, Symbol
 from cram_sfi.machine.machine import display_name
 from cram_sfi.machine.state import TraceEvent, linked_items
 from cram_sfi.machine.values import ConditionObject
@@ -85,6 +85,10 @@ def classify(analysis, solver) -> Verdict:
     if analysis.unknown_calls and not getattr(analysis, "assume_unknown", False):
         reasons.append("unknown functions assumed to return any value: "
                        + ", ".join(analysis.unknown_calls))
+    predicates = assumed_predicates(exploration)
+    if predicates and not getattr(analysis, "assume_unknown", False):
+        reasons.append("unknown Prolog predicates assumed to fail or succeed with any "
+                       "values: " + ", ".join(predicates))
     if analysis.stopped_at_first:
         reasons.append("stopped at the first finding (--first)")
     ordered = sorted(findings.values(), key=Finding.sort_key)
@@ -98,6 +102,16 @@ def _finding_for(condition: object, histories) -> Finding:
         else "UNKNOWN"
     return Finding(ESCAPED_FAILURE, name, Location.of(origin),
                    tuple(Location.of(span) for span in handlers))
+
+
+def assumed_predicates(exploration) -> list[str]:
+    """The Prolog predicates nobody defines that some explored path assumed, by name."""
+    from cram_sfi.model.groundings import assumed_predicates as on_path
+
+    names = {display_name(predicate) for result in exploration.results
+             if result.state is not None for predicate in on_path(result.state)
+             if isinstance(predicate, Symbol)}
+    return sorted(names)
 
 
 def _cycle_finding(state) -> Finding:
