@@ -162,3 +162,24 @@ def test_inventory_action_types_say_where_the_rule_is():
 def test_inventory_text_lists_the_action_types():
     text = render_text(inventory())
     assert "  looking    -> GROUNDING-PLANS:LOOK-AT (:target, the designator)  " in text
+
+
+def test_check_reports_the_predicates_it_assumed_and_is_incomplete_for_them(tmp_path, capsys):
+    import json
+
+    from cram_sfi.cli import main
+
+    plans = tmp_path / "plans.lisp"
+    plans.write_text("""
+(defpackage :assumed-plans (:use :common-lisp :cram-prolog))
+(in-package :assumed-plans)
+(defun go-there (where) (exe:perform (desig:a motion (type going) (pose where))))
+(def-fact-group assumed-groundings (desig:action-grounding)
+  (<- (desig:action-grounding ?d (go-there ?where))
+    (spec:property ?d (:type :going-somewhere))
+    (reachable-place ?where)))
+""")
+    main(["check", str(plans), "--action", "going-somewhere", "--format", "json", "--quiet"])
+    (plan,) = json.loads(capsys.readouterr().out)["plans"]
+    assert plan["assumed_predicates"] == ["ASSUMED-PLANS:REACHABLE-PLACE"]
+    assert any("REACHABLE-PLACE" in reason for reason in plan["incomplete_reasons"])
