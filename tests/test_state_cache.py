@@ -344,24 +344,11 @@ def test_fig5_the_returning_handler_meets_the_success_path_at_the_plan_return():
     assert {key: stats[key] for key in MET_AT_THE_PLAN_RETURN} == MET_AT_THE_PLAN_RETURN
 
 
-@pytest.mark.xfail(strict=True, reason=(
-    "missed cache hit: the fingerprint includes State.site, the last call written in the "
-    "sources (here the handler's ros-warn on the failure path, the perform on the success "
-    "path), although the next call (exe:perform going) replaces it before anything can be "
-    "signalled (verified: fingerprinting the state with site=None gives the 4 paths); so the "
-    "two paths never meet at GRASP's return"))
 def test_fig5_the_logging_and_returning_handler_meets_the_success_path_at_the_plan_return():
     stats = fig5_report(FIG5_GRASP.format(handler=LOGGING))["stats"]
     assert {key: stats[key] for key in MET_AT_THE_PLAN_RETURN} == MET_AT_THE_PLAN_RETURN
 
 
-@pytest.mark.xfail(strict=True, reason=(
-    "missed cache hit: exe:perform (model/runtime.py) makes a fresh NativeFunction and "
-    "Primitive for every call, the fingerprint takes a Primitive by id() (cache.py "
-    "_BY_IDENTITY), and that perform body stays reachable (the THUNK of call-as-task) in every "
-    "state the perform's outcomes fork into and at its task's return; so two paths never meet "
-    "at the next perform's outcomes, only at a handler exit, a plan return or a checkpoint "
-    "(verified: describing NativeFunction and Primitive by their slots gives the hit)"))
 def test_fig5_the_returning_handler_meets_the_success_path_at_the_next_perform():
     report = fig5_report(FIG5_INLINE)
     assert report["stats"]["cache_hits"] >= 1

@@ -2,7 +2,7 @@
 
 A fingerprint is a canonical form of what the rest of the execution can still reach: the next
 node, the value being delivered, the environment, the continuation, dynamic bindings, handler
-clusters, the current call site, the heap cells reachable from all of these plus the global
+clusters, the heap cells reachable from all of these plus the global
 variables, the histories of reachable conditions (they decide findings), and the path
 condition projected onto the symbolic variables still reachable.
 
@@ -35,7 +35,7 @@ from cram_sfi.solver import _slice
 from cram_sfi.solver.terms import Sym
 
 _VARIABLE = re.compile(r"[^\s()|]+![0-9]+")
-_BY_IDENTITY = frozenset({"NativeFunction", "Primitive", "Builtin", "LambdaInfo",
+_BY_IDENTITY = frozenset({"Builtin", "LambdaInfo",
                           "ConditionClass", "StandardClass", "Scope", "Package", "function",
                           "builtin_function_or_method", "method", "Image", "Halt"})
 _ATOM_TYPES = (int, float, str, bool, type(None), Symbol, Span, Fraction, Char)
@@ -59,8 +59,10 @@ class Fingerprinter:
             if not (key in self.inert_globals and self.baseline.get(key) is value)
             for item in (key, value))
         value_part = (state.value, state.mv) if state.node is None else (state.node,)
-        root = (state.node is None, state.site, state.env, state.kont, state.dyn,
-                state.handlers, value_part, globals_changed)
+        # The call site is left out: the next call of the analysed code replaces it before
+        # anything is signalled there, so states that differ only in it have one future.
+        root = (state.node is None, state.env, state.kont, state.dyn, state.handlers,
+                value_part, globals_changed)
         try:
             shape, free = self.shape_of(root)
             return (shape, *self.describe_free(state, list(free)))
