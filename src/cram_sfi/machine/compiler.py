@@ -274,7 +274,7 @@ class Compiler:
             return call(head, self.compile_args(form, scope), form)
         if isinstance(head, Cons) and head.car is LAMBDA:
             function = self.compile_function_form(head, scope)
-            return n.LambdaCall(function, self.compile_args(form, scope), form)
+            return n.LocalCall(function, self.compile_args(form, scope), form)
         raise CompileError(f"illegal function call {_show(form)}")
 
     def compile_args(self, form: Cons, scope: Scope | None) -> tuple[n.Node, ...]:

@@ -277,28 +277,12 @@ class UserCall(Call):
 
 
 class LocalCall(Node):
-    """(name arg...) for a function bound by flet/labels, found in the environment."""
+    """(name arg...) for a function bound by flet/labels, and ((lambda (params) body...) arg...):
+    a call of the function a simple node (a LexVar or a Lambda) evaluates to."""
 
     __slots__ = ("function", "args")
 
-    def __init__(self, function: LexVar, args: tuple[Node, ...], form: object = None):
-        self.function = function
-        self.args = args
-        self.form = form
-
-    def eval(self, m) -> None:
-        evaluate_arguments(m, self, (), 0)
-
-    def call(self, m, args: tuple) -> None:
-        m.apply(self.function.value_in(m), args, self)
-
-
-class LambdaCall(Node):
-    """((lambda (params) body...) arg...)"""
-
-    __slots__ = ("function", "args")
-
-    def __init__(self, function: Lambda, args: tuple[Node, ...], form: object = None):
+    def __init__(self, function: Node, args: tuple[Node, ...], form: object = None):
         self.function = function
         self.args = args
         self.form = form
