@@ -8,8 +8,8 @@ it and declined, in order.
 The analysis runs on a copy of the example whose retry budgets above 1 are cut to 1: one
 retry of each level reaches every finding there is (more retries repeat the same bodies), the
 lines stay where they are, and the analysis takes seconds instead of the hours the full
-budgets take today (see benchmarks/table1.py). CRAM_SFI_SLOW_TESTS=1 also runs Transporting
-(about a minute) and the example as it is, with its real budgets.
+budgets take today (see benchmarks/table1.py). CRAM_SFI_SLOW_TESTS=1 also analyses the example
+as it is, with its real budgets.
 """
 
 from __future__ import annotations
@@ -119,9 +119,8 @@ EXPECTED = {
     "sealing": CONTAINERS,
     "FDP:TRANSPORT": TRANSPORTING,
 }
-PLANS = ["navigate", "turn-towards", "search-for-object", "fetch", "deliver"]
+PLANS = ["navigate", "turn-towards", "search-for-object", "fetch", "deliver", "transport"]
 ACTIONS = ["accessing", "sealing"]
-FAST = [label for label in EXPECTED if label != "FDP:TRANSPORT"]
 
 
 # -- running the analysis -------------------------------------------------------------------
@@ -167,12 +166,12 @@ def reports(small_example) -> dict:
 
 # -- the findings ---------------------------------------------------------------------------
 
-@pytest.mark.parametrize("label", FAST)
+@pytest.mark.parametrize("label", list(EXPECTED))
 def test_each_plan_has_the_findings_its_readme_predicts(reports, small_example, label):
     assert findings_of(reports[label], small_example) == EXPECTED[label]
 
 
-@pytest.mark.parametrize("label", FAST)
+@pytest.mark.parametrize("label", list(EXPECTED))
 def test_each_analysis_is_complete(reports, label):
     assert reports[label]["verdict"] == "escapes"
     assert reports[label]["incomplete_reasons"] == []
@@ -188,11 +187,10 @@ def test_cache_on_and_off_give_the_same_findings(reports, small_example, plans, 
         assert report["stats"]["paths"] == reports[label]["stats"]["paths_represented"]
 
 
-@slow
-def test_transporting_has_every_finding_of_the_plans_it_performs(small_example):
-    [report] = analyse(small_example, ["transport"]).values()
-    assert report["incomplete_reasons"] == []
-    assert findings_of(report, small_example) == TRANSPORTING
+def test_transporting_has_every_finding_of_the_plans_it_performs(reports, small_example):
+    parts = ["FDP:SEARCH-FOR-OBJECT", "FDP:FETCH", "FDP:DELIVER", "accessing", "sealing"]
+    union = set().union(*(findings_of(reports[label], small_example) for label in parts))
+    assert findings_of(reports["FDP:TRANSPORT"], small_example) == union
 
 
 @slow
