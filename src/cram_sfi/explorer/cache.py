@@ -31,6 +31,7 @@ from cram_sfi.lisp.data import Char, Cons, LispVector, Span, Symbol
 from cram_sfi.machine.nodes import Node, TagbodyFrame
 from cram_sfi.machine.state import State
 from cram_sfi.machine.values import Closure, ConditionObject, Location
+from cram_sfi.model.designators import Links, chain_view
 from cram_sfi.solver import _slice
 from cram_sfi.solver.terms import Sym
 
@@ -79,7 +80,7 @@ class Fingerprinter:
         while position < len(free):
             item = free[position]
             if type(item) is Location:
-                contents = (state.heap.get(item),)
+                contents = _cell_contents(state.heap, item)
             elif type(item) is ConditionObject:
                 contents = (id(item.cls), _sorted_slots(item.slots),
                             state.histories.get(item))
@@ -241,6 +242,15 @@ def _closure_parts(closure: Closure) -> tuple:
     if rib and any(slot is closure for slot in rib[1:]):
         return (closure.info, "labels", rib[0], tuple(getattr(f, "info", f) for f in rib[1:]))
     return (closure.info, rib)
+
+
+def _cell_contents(heap: immutables.Map, location: Location) -> tuple:
+    value = heap.get(location)
+    if type(value) is Links:
+        view = chain_view(heap, location)
+        if view is not None:
+            return view
+    return (value,)
 
 
 def _identity(item: object) -> object:

@@ -113,3 +113,42 @@ def designator_argument(value: object, function: str) -> Designator:
     if not isinstance(value, Designator):
         raise LispError("TYPE-ERROR", f"{function}: not a designator", DATUM=value)
     return value
+
+
+def chain_view(heap, identity) -> tuple | None:
+    """What the rest of a run can still observe of the chain of the designator whose links
+    are at `identity`, or None when the chain is not a simple list (then all links count).
+
+    Plans reach the other members of a chain only through `current-desig` (the newest
+    member), `first-desig` (the oldest) and `newest-effective-designator` (the newest
+    referenced one). A member that none of these return and that nothing else holds is never
+    observed again, so whether and to what it was referenced does not matter; the position of
+    each member keeps the order of those that still can be observed.
+    """
+    own = heap[identity]
+    older = _walk(heap, identity, "predecessor", "successor")
+    newer = _walk(heap, identity, "successor", "predecessor")
+    if older is None or newer is None:
+        return None
+    def referenced(member) -> bool:
+        return heap[member.identity].effective
+
+    newest_referenced = next((m for m in reversed(newer) if referenced(m)), None)
+    if newest_referenced is None:
+        newest_referenced = "self" if own.effective else \
+            next((m for m in older if referenced(m)), None)
+    return ("chain", own.effective, own.data, len(older), older[-1] if older else "self",
+            newer[-1] if newer else "self", newest_referenced)
+
+
+def _walk(heap, identity, forward: str, back: str) -> list | None:
+    """The designators reached from `identity` along `forward` links, nearest first; None
+    if one of them does not link `back` to the one before it."""
+    reached: list = []
+    while (following := getattr(heap[identity], forward)) is not None:
+        linked_back = getattr(heap[following.identity], back)
+        if linked_back is None or linked_back.identity != identity or len(reached) > len(heap):
+            return None
+        reached.append(following)
+        identity = following.identity
+    return reached
