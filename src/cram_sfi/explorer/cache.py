@@ -76,11 +76,12 @@ class Fingerprinter:
         index = {_identity(item): position for position, item in enumerate(free)}
         parts: list = []
         variables: dict[str, int] = {}
+        chains: dict[object, list[tuple[int, int]]] = {}
         position = 0
         while position < len(free):
             item = free[position]
             if type(item) is Location:
-                contents = _cell_contents(state.heap, item)
+                contents = _cell_contents(state.heap, item, position, chains)
             elif type(item) is ConditionObject:
                 contents = (id(item.cls), _sorted_slots(item.slots),
                             state.histories.get(item))
@@ -99,6 +100,7 @@ class Fingerprinter:
                 wiring.append(index[key])
             parts.append((shape, tuple(wiring)))
             position += 1
+        parts.append(_chain_orders(chains))
         parts.append(self.path_part(state, variables))
         return tuple(parts)
 
@@ -244,13 +246,23 @@ def _closure_parts(closure: Closure) -> tuple:
     return (closure.info, rib)
 
 
-def _cell_contents(heap: immutables.Map, location: Location) -> tuple:
+def _cell_contents(heap: immutables.Map, location: Location, number: int,
+                   chains: dict[object, list[tuple[int, int]]]) -> tuple:
+    """What a heap cell holds; for a designator's links, what can still be observed of its
+    chain (the order of the chain's numbered members is added by `_chain_orders`)."""
     value = heap.get(location)
     if type(value) is Links:
         view = chain_view(heap, location)
         if view is not None:
-            return view
+            chains.setdefault(view.chain, []).append((view.position, number))
+            return view.observed
     return (value,)
+
+
+def _chain_orders(chains: dict[object, list[tuple[int, int]]]) -> tuple:
+    """For each chain with several described members, their numbers, oldest first."""
+    return tuple(tuple(number for _, number in sorted(members))
+                 for members in chains.values() if len(members) > 1)
 
 
 def _identity(item: object) -> object:

@@ -1,12 +1,18 @@
 """The search: a worklist of states, each run until its path ends, forks or checkpoints.
 
-With the state cache on (the default) every state taken from the worklist is a checkpoint:
-its fingerprint (cache.py) is looked up first, and a state seen before is not explored again,
-since everything after it was already produced. The search keeps the graph of explored states
-(tree edges to successors, and an alias edge from a cache hit to the state it repeats), so it
-can say exactly how many paths an exploration without the cache would take, and how many of
-them end in each result. A hit on a state's own ancestor is a cycle: under the worst case the
-plan can repeat forever (an unbounded retry), reported instead of looped.
+With the state cache on (the default) the states taken from the worklist at checkpoints
+(after a handler exits, a task returns, ...) are looked up by their fingerprint (cache.py), and
+a state seen before is not explored again, since everything after it was already produced. The
+successors of a fork are looked up only every few forks: they differ from each other by
+the outcome just chosen and almost never meet a state seen before (under 1 % of the hits on
+the example plans), while a fingerprint costs more than running to the next fork; looking up
+one in every few still ends a cycle that passes no checkpoint.
+
+The search keeps the graph of explored states (tree edges to successors, and an alias edge
+from a cache hit to the state it repeats), so it can say exactly how many paths an
+exploration without the cache would take, and how many of them end in each result. A hit on
+a state's own ancestor is a cycle: under the worst case the plan can repeat forever (an
+unbounded retry), reported instead of looped.
 """
 
 from __future__ import annotations
@@ -26,6 +32,7 @@ class Limits:
     time_limit: float | None = None   # seconds
     search: str = "dfs"               # "dfs" | "bfs"
     cache: bool = True                # the state cache (off: the paper's right-hand columns)
+    forks_between_lookups: int = 4    # fork successors not looked up in a row
 
 
 DEFAULT_LIMITS = Limits()
@@ -92,7 +99,8 @@ class _Search:
         from cram_sfi.explorer.cache import Fingerprinter
 
         fingerprint = Fingerprinter(initial.heap).fingerprint
-        worklist: deque[tuple[State, int]] = deque([(initial, self.add_node(None))])
+        # (state, graph node, fork successors since the last lookup on this path)
+        worklist: deque[tuple[State, int, int]] = deque([(initial, self.add_node(None), 0)])
         depth_first = self.limits.search == "dfs"
         exploration = self.exploration
         while worklist:
@@ -100,8 +108,9 @@ class _Search:
                 return
             if self.out_of_budget():
                 return
-            state, node = worklist.pop() if depth_first else worklist.popleft()
-            if self.limits.cache and self.known(fingerprint(state), node, state):
+            state, node, unchecked = worklist.pop() if depth_first else worklist.popleft()
+            if self.limits.cache and unchecked == 0 and \
+                    self.known(fingerprint(state), node, state):
                 continue
             exploration.states += 1
             if self.explorer.on_progress is not None and exploration.states % 500 == 0:
@@ -110,7 +119,7 @@ class _Search:
             machine.checkpoints = self.limits.cache
             result = machine.run(max(1, self.limits.max_steps - exploration.steps))
             exploration.steps += machine.steps
-            successors = self.record(result, node)
+            successors = self.record(result, node, unchecked)
             worklist.extend(reversed(successors) if depth_first else successors)
 
     def add_node(self, parent: int | None) -> int:
@@ -140,12 +149,14 @@ class _Search:
             current = self.graph[current].parent
         return False
 
-    def record(self, result: RunResult, node: int) -> list[tuple[State, int]]:
+    def record(self, result: RunResult, node: int, unchecked: int) -> list[tuple[State, int, int]]:
         kind = result.kind
         if kind == "fork":
-            return [(successor, self.add_node(node)) for successor in result.successors]
+            unchecked = (unchecked + 1) % (self.limits.forks_between_lookups + 1)
+            return [(successor, self.add_node(node), unchecked)
+                    for successor in result.successors]
         if kind == "checkpoint":
-            return [(result.state, self.add_node(node))]
+            return [(result.state, self.add_node(node), 0)]
         if kind == "budget":
             self.exploration.incomplete_reasons.append(
                 f"step limit reached ({self.limits.max_steps} steps)")

@@ -115,21 +115,32 @@ def designator_argument(value: object, function: str) -> Designator:
     return value
 
 
-def chain_view(heap, identity) -> tuple | None:
-    """What the rest of a run can still observe of the chain of the designator whose links
-    are at `identity`, or None when the chain is not a simple list (then all links count).
+@dataclass(frozen=True, slots=True)
+class ChainView:
+    """What can still be observed of a designator and the chain it belongs to."""
+
+    observed: tuple      # its own reference, and the chain's first, newest and newest
+                         # referenced member
+    chain: object        # the identity of the chain's first member
+    position: int        # its place in the chain (only the order of observed members counts)
+
+
+def chain_view(heap, identity) -> ChainView | None:
+    """The view of the designator whose links are at `identity`, or None when its chain is
+    not a simple list (then all of its links count).
 
     Plans reach the other members of a chain only through `current-desig` (the newest
     member), `first-desig` (the oldest) and `newest-effective-designator` (the newest
     referenced one). A member that none of these return and that nothing else holds is never
-    observed again, so whether and to what it was referenced does not matter; the position of
-    each member keeps the order of those that still can be observed.
+    observed again, so whether and to what it was referenced does not matter, nor how many
+    such members there are: only the order of the members that can still be observed.
     """
     own = heap[identity]
     older = _walk(heap, identity, "predecessor", "successor")
     newer = _walk(heap, identity, "successor", "predecessor")
     if older is None or newer is None:
         return None
+
     def referenced(member) -> bool:
         return heap[member.identity].effective
 
@@ -137,8 +148,10 @@ def chain_view(heap, identity) -> tuple | None:
     if newest_referenced is None:
         newest_referenced = "self" if own.effective else \
             next((m for m in older if referenced(m)), None)
-    return ("chain", own.effective, own.data, len(older), older[-1] if older else "self",
-            newer[-1] if newer else "self", newest_referenced)
+    first = older[-1] if older else "self"
+    observed = ("chain", own.effective, own.data, first, newer[-1] if newer else "self",
+                newest_referenced)
+    return ChainView(observed, older[-1].identity if older else identity, len(older))
 
 
 def _walk(heap, identity, forward: str, back: str) -> list | None:
