@@ -208,8 +208,17 @@ def test_spec_property_of_something_that_is_not_a_designator_fails():
 
 
 def test_a_property_of_a_symbolic_value_may_be_missing_or_any_value():
+    # The value read as a designator is assumed to be one: its :type is the value
+    # desig-prop-value reads too, named after the designator and the key.
     assert outcomes("(let ((x (sfi:sym-value))) (prolog:prolog `(spec:property ,x (:type ?t))))") \
-        == ["NIL", "(((?T . #<SYMBOLIC T!2>)))"]
+        == ["NIL", "(((?T . #<SYMBOLIC VALUE.TYPE!2>)))"]
+
+
+def test_a_property_of_a_symbolic_value_is_the_one_desig_prop_value_reads():
+    assert outcomes("(let* ((x (sfi:sym-value)) "
+                    "(found (first (prolog:prolog `(spec:property ,x (:type ?t)))))) "
+                    "(if found (eq (cut:var-value '?t found) (desig:desig-prop-value x :type)) "
+                    ":absent))") == [":ABSENT", "T"]
 
 
 def test_current_designator_follows_the_chain_to_the_newest_designator():

@@ -138,10 +138,18 @@ def make_condition(m, args, node) -> None:
 @primitive("TYPEP", 2, 3)
 def typep(m, args, node) -> None:
     value, type_spec = args[0], args[1]
-    if type(value) is Sym and value.sort == "object" and isinstance(type_spec, Symbol):
+    if type(value) is Sym and value.sort == "object" and isinstance(type_spec, Symbol) \
+            and not _assumed_designator(m, value):
         _return(m, _symbolic_typep(m, value, type_spec))
         return
     _return(m, T if m.image.typep(m, value, type_spec) else NIL)
+
+
+def _assumed_designator(m, value: Sym) -> bool:
+    """The path assumed the opaque value to be a designator (types.py then decides)."""
+    from cram_sfi.model.assumed_designators import known_designator
+
+    return known_designator(m.heap, value) is not None
 
 
 def _symbolic_typep(m, value: Sym, type_spec: Symbol) -> Sym:

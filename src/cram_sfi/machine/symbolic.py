@@ -44,12 +44,37 @@ def call_symbolic(m, builtin: Builtin, args: tuple) -> None:
         m.value = builtin.function(m, *args) if builtin.context else builtin.function(*args)
         m.mv = None
         return
+    if name in _DECIDED_FOR_DESIGNATORS:
+        decided = _decided_for_designator(m, builtin, args)
+        if decided is not None:
+            m.value = decided
+            m.mv = None
+            return
     implementation = SYMBOLIC.get(name)
     if implementation is None:
         raise IncompletePath(f"a symbolic value reached {name}, which only takes concrete "
                              "values")
     m.value = implementation(*args)
     m.mv = None
+
+
+def _decided_for_designator(m, builtin: Builtin, args: tuple) -> object | None:
+    """A type test of an opaque value the path assumed to be a designator is decided (it is
+    a designator: a non-NIL atom of no other built-in type); so is its `eq` with any concrete
+    object (a designator object is never the one it stands for: plans only ever hold the
+    value itself). None: not so."""
+    from cram_sfi.model.assumed_designators import known_designator
+
+    if builtin.symbol_name in ("EQ", "EQL", "EQUAL"):
+        if len(args) == 2:
+            for value, other in (args, args[::-1]):
+                if type(other) is not Sym and known_designator(m.heap, value):
+                    return NIL
+        return None
+    designator = known_designator(m.heap, args[0]) if len(args) == 1 else None
+    if designator is None:
+        return None
+    return builtin.function(m, designator) if builtin.context else builtin.function(designator)
 
 
 def _numeric(value: object) -> tuple[z3.ExprRef, frozenset[str], str]:
@@ -253,5 +278,7 @@ SYMBOLIC = {
     "REALP": lambda x: T if type(x) is Sym and x.sort in ("int", "real") else NIL,
 }
 
-SYMBOLIC.update(_type_tests())
+_TYPE_TESTS = _type_tests()
+SYMBOLIC.update(_TYPE_TESTS)
+_DECIDED_FOR_DESIGNATORS = frozenset({*_TYPE_TESTS, "EQ", "EQL", "EQUAL", "NOT", "NULL"})
 

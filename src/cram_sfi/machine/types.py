@@ -25,7 +25,12 @@ def typep(image, m, value: object, spec: object) -> bool:
     if spec is NIL:
         return False
     if type(value) is Sym:
-        return _symbolic_typep(value, spec)
+        from cram_sfi.model.assumed_designators import known_designator
+
+        designator = known_designator(m.heap, value) if m is not None else None
+        if designator is None:
+            return _symbolic_typep(value, spec)
+        value = designator  # an opaque value the path assumed to be a designator
     cls = image.condition_classes.get(spec)
     if cls is not None:
         return isinstance(value, ConditionObject) and value.cls.is_subclass_of(cls)

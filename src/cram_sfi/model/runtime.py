@@ -16,12 +16,13 @@ from cram_sfi.machine.nodes import Const, Node, UserCall
 from cram_sfi.machine.state import TraceEvent
 from cram_sfi.machine.values import ConditionObject, NativeFunction
 from cram_sfi.model import Model, PlanMapping, WorstCase
+from cram_sfi.model import assumed_designators as assumed
+from cram_sfi.model.assumed_designators import AssumedDesignator, property_value, visible
 from cram_sfi.model.designators import (
     Designator,
     Links,
     copy_designator,
     current,
-    designator_argument,
     equate,
     links,
     make_designator,
@@ -29,6 +30,8 @@ from cram_sfi.model.designators import (
 )
 
 ACTION = keyword("ACTION")
+MOTION = keyword("MOTION")
+TYPE = keyword("TYPE")
 
 
 class SignalFailure(Node):
@@ -81,58 +84,86 @@ def _make(m, args, node) -> None:
     _return(m, make_designator(m, kind, properties, quantifier))
 
 
+def designator_argument(m, value: object, function: str) -> Designator:
+    """The designator `value` is (an opaque value is assumed to be one, see
+    assumed_designators.py), or a TYPE-ERROR."""
+    designator = assumed.designator_of(m, value)
+    if designator is None:
+        raise LispError("TYPE-ERROR", f"{function}: not a designator", DATUM=value)
+    return designator
+
+
 def _prop_value(m, args, node) -> None:
-    designator = designator_argument(args[0], "DESIG-PROP-VALUE")
-    _return(m, designator.property(args[1]))
+    designator = designator_argument(m, args[0], "DESIG-PROP-VALUE")
+    _return(m, property_value(m, designator, args[1]))
 
 
 def _properties(m, args, node) -> None:
-    _return(m, designator_argument(args[0], "PROPERTIES").properties)
+    _return(m, assumed.properties(m, designator_argument(m, args[0], "PROPERTIES")))
 
 
 def _copy(m, args, node) -> None:
-    designator = designator_argument(args[0], "COPY-DESIGNATOR")
+    designator = designator_argument(m, args[0], "COPY-DESIGNATOR")
     options = dict(zip(args[1::2], args[2::2], strict=False))
-    _return(m, copy_designator(m, designator, options.get(keyword("NEW-DESCRIPTION"), NIL)))
+    description = options.get(keyword("NEW-DESCRIPTION"), NIL)
+    if type(designator) is AssumedDesignator:
+        _return(m, assumed.copy(m, designator, description))
+        return
+    _return(m, copy_designator(m, designator, description))
 
 
 def _equate(m, args, node) -> None:
-    parent = designator_argument(args[0], "EQUATE")
-    child = designator_argument(args[1], "EQUATE")
+    parent = designator_argument(m, args[0], "EQUATE")
+    child = designator_argument(m, args[1], "EQUATE")
     equate(m, parent, child)
-    _return(m, child)
+    _return(m, args[1])
 
 
 def _current(m, args, node) -> None:
-    designator = args[0]
-    _return(m, current(m, designator) if isinstance(designator, Designator) else NIL)
+    assumed.nil_or_designator(m, args[0], lambda designator: visible(current(m, designator)))
 
 
 def _first(m, args, node) -> None:
-    designator = designator_argument(args[0], "FIRST-DESIG")
+    designator = designator_argument(m, args[0], "FIRST-DESIG")
     while links(m, designator).predecessor is not None:
         designator = links(m, designator).predecessor
-    _return(m, designator)
+    _return(m, visible(designator))
 
 
 def _newest_effective(m, args, node) -> None:
-    designator = args[0]
-    _return(m, newest_effective(m, designator) if isinstance(designator, Designator) else NIL)
+    def newest(designator: Designator) -> object:
+        found = newest_effective(m, designator)
+        return visible(found) if isinstance(found, Designator) else found
+
+    assumed.nil_or_designator(m, args[0], newest)
 
 
 def _is_designator(m, args, node) -> None:
-    _return(m, T if isinstance(args[0], Designator) else NIL)
+    assumed.designator_p(m, args[0])
 
 
 def _effective(m, args, node) -> None:
-    designator = designator_argument(args[0], "EFFECTIVE")
+    designator = designator_argument(m, args[0], "EFFECTIVE")
     _return(m, T if links(m, designator).effective else NIL)
 
 
 def _desig_equal(m, args, node) -> None:
-    first, second = (designator_argument(a, "DESIG-EQUAL") for a in args)
+    first, second = (designator_argument(m, a, "DESIG-EQUAL") for a in args)
     same_chain = current(m, first) is current(m, second)
     _return(m, T if same_chain else NIL)
+
+
+def _assumed_designator_p(m, args, node) -> None:
+    """For the Prolog engine: is the value a designator nothing is known of (an opaque value
+    is assumed to be one here: the engine asks before it reads it as a designator)?"""
+    designator = assumed.designator_of(m, args[0]) if assumed.is_opaque(args[0]) else args[0]
+    _return(m, T if type(designator) is AssumedDesignator else NIL)
+
+
+def _assumed_property(m, args, node) -> None:
+    """For the Prolog engine: the entries (key value) an assumed designator may have."""
+    designator = designator_argument(m, args[0], "SPEC:PROPERTY")
+    assumed.property_entries(m, designator, args[1])
 
 
 def _special_variable_p(m, args, node) -> None:
@@ -154,6 +185,8 @@ _DESIGNATOR_FUNCTIONS = {
     "DESIG:EFFECTIVE": (_effective, 1, 1),
     "DESIG:DESIG-EQUAL": (_desig_equal, 2, 2),
     "SFI-IMPL:%SPECIAL-VARIABLE-P": (_special_variable_p, 1, 1),
+    "SFI-IMPL:%ASSUMED-DESIGNATOR-P": (_assumed_designator_p, 1, 1),
+    "SFI-IMPL:%ASSUMED-PROPERTY": (_assumed_property, 2, 2),
     "SFI-IMPL:%DEF-FACT-GROUP": (lambda m, args, node: _define_fact_group(m, *args), 3, 3),
 }
 
@@ -177,22 +210,124 @@ def perform(m, args, node) -> None:
 
 def _perform_body(designator: object, call: Node | None, m, args, node) -> None:
     _at_call(m, call)
+    if assumed.is_opaque(designator):
+        designator = assumed.designator_of(m, designator) or designator
     if not isinstance(designator, Designator):
         raise LispError("TYPE-ERROR", "EXE:PERFORM: not a designator", DATUM=designator)
-    model: Model = m.image.model
-    kind, type_name = designator.kind.name, designator.type_name()
-    worst = model.atomic_designator(kind, type_name)
-    if worst is not None:
-        inject(m, worst, designator, call, f"perform {kind.lower()} {_lower(type_name)}")
+    if type(designator) is AssumedDesignator:
+        _perform_assumed(m, designator, call)
         return
-    if designator.kind is ACTION and type_name in model.plans:
+    _perform_as(m, designator, designator.kind, designator.type_name(), call)
+
+
+def _perform_as(m, designator: Designator, kind: Symbol, type_name: str | None,
+                call: Node | None) -> None:
+    """Perform a designator of this kind and type (None: a type no model entry names)."""
+    model: Model = m.image.model
+    worst = model.atomic_designator(kind.name, type_name)
+    if worst is not None:
+        inject(m, worst, designator, call, f"perform {kind.name.lower()} {_lower(type_name)}")
+        return
+    if kind is ACTION and type_name in model.plans:
         _call_plan(m, model.plans[type_name], designator, call)
         return
-    if designator.kind is not ACTION:
+    if kind is not ACTION:
         _reference_failure(m, designator, call)
         return
     grounder = m.image.functions[m.image.symbol_for("SFI-IMPL:ACTION-GROUNDING")]
-    m.call_function(grounder, (designator,), partial(_perform_grounding, designator, call))
+    m.call_function(grounder, (visible(designator),),
+                    partial(_perform_grounding, designator, call))
+
+
+class PerformAs(Node):
+    """Performs a designator as the kind and type a choice gave it."""
+
+    __slots__ = ("designator", "kind", "type_name", "call")
+
+    def __init__(self, designator: Designator, kind: Symbol, type_name: str | None,
+                 call: Node | None):
+        self.designator, self.kind, self.type_name, self.call = \
+            designator, kind, type_name, call
+        self.form = None
+
+    def eval(self, m) -> None:
+        _perform_as(m, self.designator, self.kind, self.type_name, self.call)
+
+
+def _perform_assumed(m, designator: AssumedDesignator, call: Node | None) -> None:
+    """Perform a designator nothing is known of. CRAM's perform is a generic function on the
+    designator's class: an action designator is referenced and its grounding called (R20), a
+    motion designator runs a process module (R21), anything else is no applicable method.
+    The worst case: it is any action or motion the model knows (each type a choice, recorded
+    in the path condition on its :type property), or an action of another type, whose
+    grounding the rules decide (none: designator-reference-failure), or a motion of another
+    type (designator-reference-failure). Once chosen, the kind is kept: performing the same
+    designator (or a copy) again makes the same choice."""
+    model: Model = m.image.model
+    chosen = assumed.kind(m, designator)
+    type_value = property_value(m, designator, TYPE)
+    options: list[tuple[Symbol, str]] = []
+    if chosen in (None, MOTION):
+        options += [(MOTION, name) for name in model.motions]
+    if chosen in (None, ACTION):
+        options += [(ACTION, name) for name in model.actions]
+        options += [(ACTION, name) for name in model.plans if name not in model.actions]
+    possible = []
+    for kind, name in options:
+        condition = _type_is(type_value, name)
+        if condition is True or (condition is not False and m.solver.feasible(m.path,
+                                                                                condition)):
+            possible.append((kind, name, m.path if condition is True
+                             else m.path.add(condition)))
+    other_kind = ACTION if chosen in (None, ACTION) else MOTION
+    others = [name for kind, name in options if kind is other_kind]
+    path = _type_is_none_of(m, type_value, others)
+    if path is not None:
+        possible.append((other_kind, None, path))
+    if not possible:
+        m.stop_infeasible()
+    if len(possible) == 1 and chosen is not None:  # decided before: no new choice
+        kind, name, m.path = possible[0]
+        _perform_as(m, designator, kind, name, call)
+        return
+    m.fork_outcomes([_performed_as(m, designator, kind, name, call, path)
+                     for kind, name, path in possible])
+
+
+def _type_is(type_value: object, name: str):
+    """'The designator's :type is :NAME': True, False, or a condition (a boolean Sym)."""
+    if assumed.is_opaque(type_value):
+        from cram_sfi.machine.symbolic import object_equals
+
+        return object_equals(type_value, keyword(name))
+    return isinstance(type_value, Symbol) and type_value.name == name
+
+
+def _type_is_none_of(m, type_value: object, names: list[str]):
+    """The path with :type none of `names`, or None when that cannot be."""
+    path = m.path
+    for name in names:
+        condition = _type_is(type_value, name)
+        if condition is True:
+            return None
+        if condition is not False:
+            from cram_sfi.machine.symbolic import negate
+
+            negation = negate(condition)
+            if not m.solver.feasible(path, negation):
+                return None
+            path = path.add(negation)
+    return path
+
+
+def _performed_as(m, designator: AssumedDesignator, kind: Symbol, type_name: str | None,
+                  call: Node | None, path):
+    article = "an" if kind is ACTION else "a"
+    what = f"of type {type_name.lower()}" if type_name else "of a type no model entry names"
+    text = f"{_describe(designator)} is performed as {article} {kind.name.lower()} {what}"
+    return m.snapshot(node=PerformAs(designator, kind, type_name, call), mv=None,
+                      heap=assumed.with_kind(m.heap, designator, kind), path=path,
+                      trace=(TraceEvent("assume", text, _span(call)), m.trace))
 
 
 def _perform_grounding(designator: Designator, call: Node | None, m, grounding: object) -> None:
@@ -205,7 +340,9 @@ def _perform_grounding(designator: Designator, call: Node | None, m, grounding: 
     if not (isinstance(grounding, Cons) and isinstance(grounding.car, Symbol)):
         raise LispError("SIMPLE-ERROR", "EXE:PERFORM: an action grounding must be a list "
                         "(function argument...)", DATUM=grounding)
-    m.record(TraceEvent("plan", f"perform action {_lower(designator.type_name())} -> "
+    what = _lower(designator.type_name()) if type(designator) is not AssumedDesignator \
+        else _describe(designator)
+    m.record(TraceEvent("plan", f"perform action {what} -> "
                                 f"{grounding.car.qualified_name()}", _span(call)))
     m.call_global(grounding.car, tuple(iter_list(grounding.cdr)), call)
 
@@ -215,9 +352,9 @@ def _lower(name: str | None) -> str:
 
 
 def _call_plan(m, mapping: PlanMapping, designator: Designator, call) -> None:
-    arguments = [designator.property(key) for key in mapping.arguments]
+    arguments = [property_value(m, designator, key) for key in mapping.arguments]
     for argument, key in mapping.keywords:
-        arguments += [argument, designator.property(key)]
+        arguments += [argument, property_value(m, designator, key)]
     m.record(TraceEvent("plan", f"perform action {mapping.action_type.lower()} -> "
                                 f"{mapping.function.qualified_name()}", _span(call)))
     m.call_global(mapping.function, tuple(arguments), call)
@@ -247,6 +384,9 @@ def _reference_failure(m, designator: Designator, call) -> None:
 
 def call_worst_case(worst: WorstCase, symbol: Symbol, m, args, node) -> None:
     argument = args[0] if args else None
+    if assumed.is_opaque(argument) and (worst.per_designator or worst.result in
+                                        ("designator", "designator-or-nil")):
+        argument = assumed.designator_of(m, argument) or argument  # it is used as one
     inject(m, worst, argument, node, worst.label if not worst.reasoning
            else symbol.qualified_name().lower())
 
@@ -282,6 +422,10 @@ def _success_values(m, worst: WorstCase, argument: object) -> list[object]:
 
 
 def _next_designator(m, argument: object) -> Designator:
+    if type(argument) is AssumedDesignator:
+        successor = assumed.copy(m, argument, NIL)
+        equate(m, argument, successor)
+        return successor
     if isinstance(argument, Designator):
         successor = copy_designator(m, argument, NIL)
         equate(m, argument, successor)

@@ -9,7 +9,13 @@ from __future__ import annotations
 import json
 
 from cram_sfi import __version__
-from cram_sfi.report.findings import Finding, Location, Verdict, assumed_predicates
+from cram_sfi.report.findings import (
+    Finding,
+    Location,
+    Verdict,
+    assumed_designators,
+    assumed_predicates,
+)
 
 SCHEMA = "cram-sfi/1"
 
@@ -25,6 +31,7 @@ def plan_report(analysis, verdict: Verdict) -> dict:
         "unknown_functions": [{"name": name, "calls": calls}
                               for name, calls in analysis.unknown_calls.items()],
         "assumed_predicates": assumed_predicates(exploration),
+        "assumed_designators": assumed_designators(exploration, analysis.arguments),
         "stats": {
             "paths": exploration.paths,
             "states": exploration.states,

@@ -9,7 +9,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass, field
 
-from cram_sfi.lisp.data import Span, Symbol
+from cram_sfi.lisp.data import NIL, Span, Symbol
 from cram_sfi.machine.machine import display_name
 from cram_sfi.machine.state import TraceEvent, linked_items
 from cram_sfi.machine.values import ConditionObject
@@ -78,7 +78,7 @@ def classify(analysis, solver) -> Verdict:
         if known is None or len(events) < len(known.witness):
             finding.paths = known.paths if known else 0
             finding.witness = events
-            finding.arguments = _argument_values(solver, result.state.path, analysis.arguments)
+            finding.arguments = _argument_values(solver, result.state, analysis.arguments)
             findings[finding.key()] = known = finding
         known.paths += max(paths, 1)
     reasons = list(dict.fromkeys(exploration.incomplete_reasons))
@@ -114,6 +114,34 @@ def assumed_predicates(exploration) -> list[str]:
     return sorted(names)
 
 
+def assumed_designators(exploration, arguments: dict[str, str]) -> list[dict]:
+    """The opaque values some explored path assumed to be designators (because the plan
+    used them as designators), by name (a plan argument's parameter name, `?OBJECT`; a
+    property of such a designator, `?OBJECT.LOCATION`; ...), each with where it was first
+    used as one (the earliest such place over all paths), sorted by name."""
+    from cram_sfi.model.assumed_designators import assumed_labels
+
+    first: dict[str, Location | None] = {}
+    for result in exploration.results:
+        if result.state is None:
+            continue
+        for label, span in assumed_labels(result.state):
+            location = Location.of(span)
+            if label not in first or _earlier(location, first[label]):
+                first[label] = location
+    parameters = set(arguments.values())
+    return [{"name": label, "argument": label in parameters,
+             "location": location.as_json() if location is not None else None}
+            for label, location in sorted(first.items())]
+
+
+def _earlier(location: Location | None, than: Location | None) -> bool:
+    if location is None:
+        return False
+    return than is None or (location.file, location.line, location.column) < \
+        (than.file, than.line, than.column)
+
+
 def _cycle_finding(state) -> Finding:
     """A state that repeats one on its own path: the last handler exit closed the loop."""
     chain = state.trace
@@ -126,13 +154,20 @@ def _cycle_finding(state) -> Finding:
     return Finding(UNBOUNDED_RETRY, "UNKNOWN", None, ())
 
 
-def _argument_values(solver, path, names: dict[str, str]) -> dict[str, str]:
-    """Concrete values for the plan's symbolic arguments on the witness path."""
+def _argument_values(solver, state, names: dict[str, str]) -> dict[str, str]:
+    """Concrete values for the plan's symbolic arguments on the witness path ("a designator"
+    for one the path assumed to be a designator)."""
+    from cram_sfi.model.assumed_designators import designator_of_variable
+
     if not names:
         return {}
+    path = state.path
     model = solver.model(path) if path.constraints is not None else {}
     values = {}
     for variable, parameter in names.items():
         value = model.get(variable)
-        values[parameter] = str(value) if value is not None else "any value"
+        if designator_of_variable(state.heap, variable) not in (None, NIL):
+            values[parameter] = "a designator"
+        else:
+            values[parameter] = str(value) if value is not None else "any value"
     return values

@@ -13,7 +13,8 @@ from rich.text import Text
 def render_text(document: dict, colour: bool = False, width: int = 100) -> str:
     buffer = io.StringIO()
     console = Console(file=buffer, force_terminal=colour, color_system="standard" if colour
-                      else None, width=width, highlight=False, soft_wrap=True)
+                      else None, width=width, highlight=False, soft_wrap=True,
+                      emoji=False)  # a plan named P:PICK is not an emoji code
     for plan in document["plans"]:
         for finding in plan["findings"]:
             _print_finding(console, plan, finding)
@@ -25,6 +26,11 @@ def render_text(document: dict, colour: bool = False, width: int = 100) -> str:
             console.print(f"note: {plan['plan']}: unknown function {unknown['name']} "
                           f"({_plural(unknown['calls'], 'call')}) was assumed to return "
                           f"any value")
+        for assumed in plan.get("assumed_designators", ()):
+            what = "argument" if assumed["argument"] else "value"
+            console.print(Text(f"note: {plan['plan']}: {what} {assumed['name']} was assumed "
+                               f"to be a designator (first used as one at "
+                               f"{_where(assumed['location'])})"))
     return buffer.getvalue()
 
 

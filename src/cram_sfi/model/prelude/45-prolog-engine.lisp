@@ -211,7 +211,8 @@ renamed when the search reaches it (most rules fail at their first goals)."
 none of whose properties can unify with the (:type TYPE) the rule's first goal asks for."
   (when type
     (let ((designator (walk (second goal) bindings)))
-      (and (desig:designator-p designator)
+      (and (not (sfi-impl::%assumed-designator-p designator))
+           (desig:designator-p designator)
            (dolist (property (desig:properties designator) t)
              (unless (other-property-p property type)
                (return nil)))))))
@@ -383,9 +384,17 @@ fail)."
   (destructuring-bind (condition action) arguments
     (prove-not (list (list 'and condition (list 'not action))) bindings success)))
 
-;;; Designator predicates. A symbolic value (a plan's argument, a property of a designator
-;;; under `check --action`, what a reasoning subroutine returned) may be any designator:
-;;; what is asked about it has the worst-case answer (PROVE-ANYHOW).
+;;; Designator predicates. An opaque symbolic value (a plan's argument, a property of a
+;;; designator under `check --action`, what a reasoning subroutine returned) that they read is
+;;; assumed to be a designator nothing is known of (ASSUMED-DESIGNATOR-P); what is asked about
+;;; another value the machine cannot look into has the worst-case answer (PROVE-ANYHOW).
+
+(defun assumed-designator-p (value)
+  "VALUE is a designator nothing is known of: an opaque value (a plan's argument, a property
+of such a designator, what a reasoning subroutine returned) that the plan uses as a
+designator is assumed to be one when a designator predicate reads it (see
+cram_sfi/model/assumed_designators.py); its copies and successors too."
+  (sfi-impl::%assumed-designator-p value))
 
 (defun unknown-value-p (value)
   "VALUE is symbolic, or another object the machine cannot look into: TYPE-OF answers T for
@@ -396,17 +405,30 @@ those (and for designators, which are known)."
   "(spec:property designator (key value)): each property of the designator, in order."
   (destructuring-bind (designator pattern) arguments
     (let ((designator (walk designator bindings)))
-      (cond ((desig:designator-p designator)
+      (cond ((assumed-designator-p designator)
+             (prove-assumed-property designator (walk pattern bindings) bindings success))
+            ((desig:designator-p designator)
              (dolist (property (desig:properties designator))
                (succeed-if-unified pattern property bindings success)))
             ((unknown-value-p designator) (prove-anyhow pattern bindings success))))))
+
+(defun prove-assumed-property (designator pattern bindings success)
+  "(spec:property designator (key value)) of a designator nothing is known of: its KEY
+property is any value, the same one DESIG:DESIG-PROP-VALUE reads; one that reads as NIL
+may also be absent. A KEY that is a variable may be any property (PROVE-ANYHOW)."
+  (let ((key (and (plain-consp pattern) (walk (car pattern) bindings))))
+    (if (and (plain-symbolp key) (not (variable-p key))
+             (plain-consp (cdr pattern)) (null (cddr pattern)))
+        (dolist (property (sfi-impl::%assumed-property designator key))
+          (succeed-if-unified pattern property bindings success))
+        (prove-anyhow pattern bindings success))))
 
 (defun prove-current-designator (arguments bindings success)
   "(desig:current-designator designator ?current): the newest designator of its chain (an
 unknown designator stands for its newest one)."
   (destructuring-bind (designator current) arguments
     (let ((designator (walk designator bindings)))
-      (cond ((desig:designator-p designator)
+      (cond ((or (assumed-designator-p designator) (desig:designator-p designator))
              (succeed-if-unified current (desig:current-desig designator) bindings success))
             ((unknown-value-p designator)
              (succeed-if-unified current designator bindings success))))))
@@ -423,6 +445,7 @@ is not compared)."
                                  (desig:make-designator (instantiate kind bindings)
                                                         (instantiate properties bindings))
                                  bindings success))
+            ((assumed-designator-p designator) (prove-anyhow properties bindings success))
             ((desig:designator-p designator)
              (succeed-if-unified properties (desig:properties designator) bindings success))
             ((unknown-value-p designator) (prove-anyhow properties bindings success))))))
