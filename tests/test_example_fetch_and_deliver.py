@@ -5,16 +5,13 @@ before the tool was run on the example. A finding is its failure type, the file:
 signals it (relative to the example's `src/`) and the lines of the handler clauses that took
 it and declined, in order.
 
-The analysis runs on a copy of the example whose retry budgets above 1 are cut to 1: one
-retry of each level reaches every finding there is (more retries repeat the same bodies), the
-lines stay where they are, and the analysis takes seconds instead of the hours the full
-budgets take today (see benchmarks/table1.py). CRAM_SFI_SLOW_TESTS=1 also analyses the example
-as it is, with its real budgets.
+The example is analysed as it is, with its real retry budgets. The comparison with the
+uncached exploration runs on a copy whose retry budgets above 1 are cut to 1 (the lines stay
+where they are): without the cache the full budgets take hours.
 """
 
 from __future__ import annotations
 
-import os
 import re
 import shutil
 import tomllib
@@ -25,8 +22,6 @@ import pytest
 from cram_sfi.explorer.check import CheckOptions, check
 
 EXAMPLE = Path(__file__).parent.parent / "examples" / "fetch_and_deliver"
-SLOW = os.environ.get("CRAM_SFI_SLOW_TESTS") == "1"
-slow = pytest.mark.skipif(not SLOW, reason="slow: set CRAM_SFI_SLOW_TESTS=1")
 
 NAV = "high-level/navigating.lisp"
 PERCEIVE = "high-level/perceiving.lisp"
@@ -137,9 +132,9 @@ def one_retry_copy(destination: Path) -> Path:
     return destination
 
 
-def analyse(example: Path, plans=(), actions=(), cache=True, time_limit=None) -> dict:
+def analyse(example: Path, plans=(), actions=(), cache=True) -> dict:
     options = CheckOptions(paths=[str(example)], plans=list(plans), actions=list(actions),
-                           cache=cache, time_limit=time_limit)
+                           cache=cache)
     document, _warnings = check(options)
     return {plan["plan"]: plan for plan in document["plans"]}
 
@@ -160,15 +155,15 @@ def small_example(tmp_path_factory) -> Path:
 
 
 @pytest.fixture(scope="module")
-def reports(small_example) -> dict:
-    return analyse(small_example, PLANS, ACTIONS)
+def reports() -> dict:
+    return analyse(EXAMPLE, PLANS, ACTIONS)
 
 
 # -- the findings ---------------------------------------------------------------------------
 
 @pytest.mark.parametrize("label", list(EXPECTED))
-def test_each_plan_has_the_findings_its_readme_predicts(reports, small_example, label):
-    assert findings_of(reports[label], small_example) == EXPECTED[label]
+def test_each_plan_has_the_findings_its_readme_predicts(reports, label):
+    assert findings_of(reports[label], EXAMPLE) == EXPECTED[label]
 
 
 @pytest.mark.parametrize("label", list(EXPECTED))
@@ -180,26 +175,18 @@ def test_each_analysis_is_complete(reports, label):
 
 @pytest.mark.parametrize(("plans", "actions"), [(["navigate"], []), (["turn-towards"], []),
                                                 ([], ["accessing"]), ([], ["sealing"])])
-def test_cache_on_and_off_give_the_same_findings(reports, small_example, plans, actions):
+def test_cache_on_and_off_give_the_same_findings(small_example, plans, actions):
+    cached = analyse(small_example, plans, actions)
     uncached = analyse(small_example, plans, actions, cache=False)
     for label, report in uncached.items():
-        assert findings_of(report, small_example) == findings_of(reports[label], small_example)
-        assert report["stats"]["paths"] == reports[label]["stats"]["paths_represented"]
+        assert findings_of(report, small_example) == findings_of(cached[label], small_example)
+        assert report["stats"]["paths"] == cached[label]["stats"]["paths_represented"]
 
 
-def test_transporting_has_every_finding_of_the_plans_it_performs(reports, small_example):
+def test_transporting_has_every_finding_of_the_plans_it_performs(reports):
     parts = ["FDP:SEARCH-FOR-OBJECT", "FDP:FETCH", "FDP:DELIVER", "accessing", "sealing"]
-    union = set().union(*(findings_of(reports[label], small_example) for label in parts))
-    assert findings_of(reports["FDP:TRANSPORT"], small_example) == union
-
-
-@slow
-@pytest.mark.parametrize("label", list(EXPECTED))
-def test_the_full_example_has_the_same_findings(label):
-    kind = {"actions": [label]} if label in ACTIONS else {"plans": [label.split(":")[1]]}
-    [report] = analyse(EXAMPLE, time_limit=3600, **kind).values()
-    assert report["incomplete_reasons"] == []
-    assert findings_of(report, EXAMPLE) == EXPECTED[label]
+    union = set().union(*(findings_of(reports[label], EXAMPLE) for label in parts))
+    assert findings_of(reports["FDP:TRANSPORT"], EXAMPLE) == union
 
 
 # -- the shape of the plan system (BENCHMARK.md) --------------------------------------------

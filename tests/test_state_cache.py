@@ -270,6 +270,42 @@ def test_a_retry_under_a_retry_counter_is_no_cycle():
     assert kinds(report) == {"escaped-failure"}
 
 
+# -- (c') designator chains ------------------------------------------------------------------------
+
+# Each retry moves on to the next solution; whether the first location was ever resolved is
+# only visible through first-desig, which the plan asks only when it has run out of retries
+# (so that, breadth first, states of later retries are merged before any path asks).
+OLDER_CHAIN_MEMBER_ASKED = """
+(defpackage :relocating (:use :cl))
+(in-package :relocating)
+(cpl:def-cram-function go-somewhere ()
+  (let ((?location (desig:a location (reachable-for robot))))
+    (cpl:with-retry-counters ((relocations 2))
+      (cpl:with-failure-handling
+          ((cpl:plan-failure (e)
+             (declare (ignore e))
+             (cpl:do-retry relocations
+               (let ((next (desig:next-solution ?location)))
+                 (if next
+                     (progn (setf ?location next) (cpl:retry))
+                     (return-from go-somewhere nil))))
+             (when (desig:effective (desig:first-desig ?location))
+               (cpl:fail 'common-fail:object-unfetchable))))
+        (ignore-errors (desig:reference ?location))
+        (exe:perform (desig:a motion (type going) (target ?location)))))))
+"""
+
+
+def test_a_plan_asking_for_older_chain_members_gets_the_same_findings_as_without_the_cache():
+    with written(OLDER_CHAIN_MEMBER_ASKED) as path:
+        (uncached,) = analyse(path, False, UNCACHED_STATES).values()
+        options = CheckOptions(paths=[path], all_plans=True, search="bfs")
+        (cached,) = check(options)[0]["plans"]
+    assert finished(uncached)
+    assert "COMMON-FAIL:OBJECT-UNFETCHABLE" in {f["failure"] for f in cached["findings"]}
+    assert_same_findings(cached, uncached)
+
+
 # -- (d) user checkpoints -------------------------------------------------------------------------
 
 @settings(GENERATED, max_examples=max(EXAMPLES // 5, 10))

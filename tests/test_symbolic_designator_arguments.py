@@ -10,8 +10,6 @@ from __future__ import annotations
 
 import json
 
-import pytest
-
 from cram_sfi.cli import main
 from cram_sfi.explorer import evaluate_source
 
@@ -259,9 +257,6 @@ FOREVER = """
 """
 
 
-@pytest.mark.xfail(strict=True, reason="the state cache describes the DesignatorOf cells as "
-                   "global variables, so a dead value's designator stays live; it needs to "
-                   "describe them from their variables (designator_of_variable)")
 def test_a_retry_that_uses_a_new_value_as_a_designator_each_time_is_unbounded(tmp_path,
                                                                                capsys):
     plan = report(tmp_path, capsys, FOREVER, "forever", "--max-states", "3000")

@@ -31,25 +31,35 @@ from cram_sfi.lisp.data import Char, Cons, LispVector, Span, Symbol
 from cram_sfi.machine.nodes import Node, TagbodyFrame
 from cram_sfi.machine.state import State
 from cram_sfi.machine.values import Closure, ConditionObject, Location
+from cram_sfi.model.assumed_designators import DesignatorOf, designator_of_variable
 from cram_sfi.model.designators import Links, chain_view
 from cram_sfi.solver import _slice
 from cram_sfi.solver.terms import Sym
 
 _VARIABLE = re.compile(r"[^\s()|]+![0-9]+")
+_VARIABLE_SPLIT = re.compile(r"([^\s()|]+![0-9]+)")
 _BY_IDENTITY = frozenset({"Builtin", "LambdaInfo",
                           "ConditionClass", "StandardClass", "Scope", "Package", "function",
                           "builtin_function_or_method", "method", "Image", "Halt"})
 _ATOM_TYPES = (int, float, str, bool, type(None), Symbol, Span, Fraction, Char)
+# Leaves worth remembering by identity: symbolic values (printing their term is costly) and
+# objects as lasting as the program (memoising passing numbers and strings would keep them all)
+_LASTING_LEAVES = frozenset({Sym, Symbol, bool, type(None)})
 
 
 class Fingerprinter:
     """Makes fingerprints for the states of one exploration (it keeps its memo across them)."""
 
-    def __init__(self, baseline_heap: immutables.Map):
+    def __init__(self, baseline_heap: immutables.Map, image=None):
         self.shapes: dict[tuple, int] = {}          # structure -> its number
         self.memo: dict[int, tuple] = {}            # id(object) -> (object, shape, free)
         self.fields: dict[type, tuple[str, ...]] = {}
+        # (id(condition), id(history)) -> (condition, history, contents): keeps both alive
+        self.conditions: dict[tuple[int, int], tuple] = {}
+        self.constraint_texts: dict[int, tuple] = {}  # id(constraint) -> (it, its segments)
+        self.tuples: dict[tuple, tuple] = {}  # ids of the parts -> the tuple (see `lasting`)
         self.baseline = baseline_heap
+        self.image = image
         self.inert_globals = self._inert_globals(baseline_heap)
 
     # -- the fingerprint of a state ------------------------------------------------------------
@@ -81,15 +91,17 @@ class Fingerprinter:
         while position < len(free):
             item = free[position]
             if type(item) is Location:
-                contents = _cell_contents(state.heap, item, position, chains)
+                contents = self.cell_contents(state.heap, item, position, chains)
             elif type(item) is ConditionObject:
-                contents = (id(item.cls), _sorted_slots(item.slots),
-                            state.histories.get(item))
+                contents = self.condition_contents(item, state.histories.get(item))
             else:  # a symbolic variable: its number is its name
                 variables[item[1]] = position
-                parts.append(("var", position))
-                position += 1
-                continue
+                known = designator_of_variable(state.heap, item[1])
+                if known is None:
+                    parts.append(("var", position))
+                    position += 1
+                    continue
+                contents = known  # live exactly as long as the variable
             shape, inner = self.shape_of(contents)
             wiring = []
             for other in inner:
@@ -112,9 +124,53 @@ class Fingerprinter:
             if atom is not None:
                 rendered.append((atom.op, _renamed(atom.variable, variables), atom.constant))
             else:
-                rendered.append(_VARIABLE.sub(lambda found: _renamed(found.group(0), variables),
-                                              constraint.term.sexpr()))
+                segments = self.segments_of(constraint)
+                rendered.append("".join(
+                    _renamed(segment, variables) if index % 2 else segment
+                    for index, segment in enumerate(segments)))
         return tuple(rendered)
+
+    def segments_of(self, constraint: object) -> list[str]:
+        """A constraint's text split into text and variable names (text first, then
+        alternating): printing z3 terms is costly and the same constraints recur."""
+        known = self.constraint_texts.get(id(constraint))
+        if known is None:
+            segments = _VARIABLE_SPLIT.split(constraint.term.sexpr())
+            known = self.constraint_texts[id(constraint)] = (constraint, segments)
+        return known[1]
+
+    def cell_contents(self, heap: immutables.Map, location: Location, number: int,
+                      chains: dict[object, list[tuple[int, int]]]) -> object:
+        """What a heap cell holds; for a designator's links, what can still be observed of
+        its chain (the order of the chain's numbered members is added by `_chain_orders`)."""
+        value = heap.get(location)
+        if type(value) is Links:
+            observed = self.image is None or self.image.chain_history_observed
+            view = chain_view(heap, location, observed)
+            if view is not None:
+                if view.chain is not None:
+                    chains.setdefault(view.chain, []).append((view.position, number))
+                return self.lasting(view.observed)
+        return value
+
+    def lasting(self, parts: tuple) -> tuple:
+        """One tuple for all equal tuples of these parts (compared by identity), so that its
+        shape is made once."""
+        key = tuple(map(id, parts))
+        known = self.tuples.get(key)
+        if known is None:
+            known = self.tuples[key] = parts
+        return known
+
+    def condition_contents(self, condition: ConditionObject, history: object) -> tuple:
+        """A condition's class, slots and history, as one tuple per condition and history
+        (conditions do not change, so their description is made once)."""
+        key = (id(condition), id(history))
+        known = self.conditions.get(key)
+        if known is None:
+            contents = (id(condition.cls), _sorted_slots(condition.slots), history)
+            known = self.conditions[key] = (condition, history, contents)
+        return known[2]
 
     # -- shapes ---------------------------------------------------------------------------------
 
@@ -132,8 +188,8 @@ class Fingerprinter:
             leaf = self.leaf(item)
             if leaf is not None:
                 results[key] = leaf
-                if type(item) is Sym:  # printing its term is the costly part: keep it
-                    memo[key] = (item, *leaf)
+                if type(item) in _LASTING_LEAVES or isinstance(item, Node):
+                    memo[key] = (item, *leaf)  # objects that live as long as the program
                 continue
             children = self.children(item)
             if not children_done:
@@ -246,19 +302,6 @@ def _closure_parts(closure: Closure) -> tuple:
     return (closure.info, rib)
 
 
-def _cell_contents(heap: immutables.Map, location: Location, number: int,
-                   chains: dict[object, list[tuple[int, int]]]) -> tuple:
-    """What a heap cell holds; for a designator's links, what can still be observed of its
-    chain (the order of the chain's numbered members is added by `_chain_orders`)."""
-    value = heap.get(location)
-    if type(value) is Links:
-        view = chain_view(heap, location)
-        if view is not None:
-            chains.setdefault(view.chain, []).append((view.position, number))
-            return view.observed
-    return (value,)
-
-
 def _chain_orders(chains: dict[object, list[tuple[int, int]]]) -> tuple:
     """For each chain with several described members, their numbers, oldest first."""
     return tuple(tuple(number for _, number in sorted(members))
@@ -298,7 +341,8 @@ def _cell_order(cell: tuple) -> tuple:
 
 def _global_cells(heap: immutables.Map) -> list[tuple]:
     """Global variable values and symbol plists: any code may read them."""
-    return [(key, value) for key, value in heap.items() if type(key) is not Location]
+    return [(key, value) for key, value in heap.items()
+            if type(key) is not Location and type(key) is not DesignatorOf]
 
 
 def fingerprint(state: State) -> tuple:

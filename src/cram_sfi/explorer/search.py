@@ -73,9 +73,19 @@ class Explorer:
         self.on_progress = on_progress
 
     def explore(self, initial: State, stop_at_first_escape: bool = False) -> Exploration:
+        started = time.monotonic()
+        history_observed = self.image.chain_history_observed
+        exploration = self._explore(initial, stop_at_first_escape, started)
+        if self.limits.cache and not history_observed and self.image.chain_history_observed:
+            # States were merged on the understanding that no code looks at older members
+            # of designator chains; some does, so explore again telling them apart.
+            exploration = self._explore(initial, stop_at_first_escape, started)
+        return exploration
+
+    def _explore(self, initial: State, stop_at_first: bool, started: float) -> Exploration:
         exploration = Exploration()
         queries, z3_calls = self.solver.stats.queries, self.solver.stats.z3_calls
-        search = _Search(self, exploration, stop_at_first_escape)
+        search = _Search(self, exploration, stop_at_first, started)
         try:
             search.run(initial)
         finally:
@@ -86,19 +96,20 @@ class Explorer:
 
 
 class _Search:
-    def __init__(self, explorer: Explorer, exploration: Exploration, stop_at_first: bool):
+    def __init__(self, explorer: Explorer, exploration: Exploration, stop_at_first: bool,
+                 started: float):
         self.explorer = explorer
         self.limits = explorer.limits
         self.exploration = exploration
         self.stop_at_first = stop_at_first
         self.graph: list[_GraphNode] = []
         self.seen: dict[tuple, int] = {}
-        self.started = time.monotonic()
+        self.started = started
 
     def run(self, initial: State) -> None:
         from cram_sfi.explorer.cache import Fingerprinter
 
-        fingerprint = Fingerprinter(initial.heap).fingerprint
+        fingerprint = Fingerprinter(initial.heap, self.explorer.image).fingerprint
         # (state, graph node, fork successors since the last lookup on this path)
         worklist: deque[tuple[State, int, int]] = deque([(initial, self.add_node(None), 0)])
         depth_first = self.limits.search == "dfs"

@@ -57,6 +57,10 @@ class Image:
         self.fact_groups: dict[Symbol, tuple] = {}
         # Calls of functions nobody defined, by name, over everything explored.
         self.unknown_calls: dict[object, int] = {}
+        # Whether code has asked a designator for an older member of its chain (first-desig,
+        # newest-effective-designator): until then the state cache need not tell apart what
+        # only those could show (cram_sfi.model.designators.chain_view).
+        self.chain_history_observed = False
 
     # -- names ----------------------------------------------------------------------------------
 

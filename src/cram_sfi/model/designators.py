@@ -91,6 +91,7 @@ def current(m, designator: Designator) -> Designator:
 
 def newest_effective(m, designator: Designator) -> object:
     """The newest designator of the chain that was referenced, or NIL."""
+    m.image.chain_history_observed = True
     candidate: Designator | None = current(m, designator)
     while candidate is not None:
         if links(m, candidate).effective:
@@ -121,11 +122,11 @@ class ChainView:
 
     observed: tuple      # its own reference, and the chain's first, newest and newest
                          # referenced member
-    chain: object        # the identity of the chain's first member
+    chain: object        # the identity of the chain's first member (None: order unobserved)
     position: int        # its place in the chain (only the order of observed members counts)
 
 
-def chain_view(heap, identity) -> ChainView | None:
+def chain_view(heap, identity, history_observed: bool = True) -> ChainView | None:
     """The view of the designator whose links are at `identity`, or None when its chain is
     not a simple list (then all of its links count).
 
@@ -133,13 +134,18 @@ def chain_view(heap, identity) -> ChainView | None:
     member), `first-desig` (the oldest) and `newest-effective-designator` (the newest
     referenced one). A member that none of these return and that nothing else holds is never
     observed again, so whether and to what it was referenced does not matter, nor how many
-    such members there are: only the order of the members that can still be observed.
+    such members there are: only the order of the members that can still be observed. While
+    no code has called the last two (`history_observed` false), the older members and the
+    order do not matter either.
     """
     own = heap[identity]
-    older = _walk(heap, identity, "predecessor", "successor")
     newer = _walk(heap, identity, "successor", "predecessor")
+    older = _walk(heap, identity, "predecessor", "successor") if history_observed else []
     if older is None or newer is None:
         return None
+    newest = newer[-1] if newer else "self"
+    if not history_observed:
+        return ChainView(("chain", own.effective, own.data, newest), None, 0)
 
     def referenced(member) -> bool:
         return heap[member.identity].effective
@@ -149,8 +155,7 @@ def chain_view(heap, identity) -> ChainView | None:
         newest_referenced = "self" if own.effective else \
             next((m for m in older if referenced(m)), None)
     first = older[-1] if older else "self"
-    observed = ("chain", own.effective, own.data, first, newer[-1] if newer else "self",
-                newest_referenced)
+    observed = ("chain", own.effective, own.data, first, newest, newest_referenced)
     return ChainView(observed, older[-1].identity if older else identity, len(older))
 
 

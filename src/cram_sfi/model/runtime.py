@@ -125,6 +125,7 @@ def _current(m, args, node) -> None:
 
 def _first(m, args, node) -> None:
     designator = designator_argument(m, args[0], "FIRST-DESIG")
+    m.image.chain_history_observed = True
     while links(m, designator).predecessor is not None:
         designator = links(m, designator).predecessor
     _return(m, visible(designator))

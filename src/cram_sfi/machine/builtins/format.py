@@ -10,6 +10,7 @@ Not supported: ~<...~:> logical blocks and ~/function/ (they raise a SIMPLE-ERRO
 
 from __future__ import annotations
 
+import functools
 import math
 import unicodedata
 from collections.abc import Callable
@@ -355,6 +356,13 @@ def _is_alphanumeric(ch: str) -> bool:
     return category[0] == "L" or category == "Nd"
 
 
+@functools.lru_cache(maxsize=4096)
+def _parsed(control: str) -> list[object]:
+    """The directives of a control string (plans log with the same few strings over and
+    over; the interpreter does not change what the parser made)."""
+    return _Parser(control).parse()
+
+
 class _Interpreter:
     def __init__(self, package: Package | None, output: _Output, pretty: bool = True):
         self.package = package
@@ -367,7 +375,7 @@ class _Interpreter:
         """Interpret a control string; a ~^ at its top level ends it."""
         saved, self.control = self.control, control
         try:
-            self.run(_Parser(control).parse(), args)
+            self.run(_parsed(control), args)
         except _UpAndOut:
             pass
         finally:
