@@ -220,6 +220,8 @@ class Fingerprinter:
         return None
 
     def symbolic_leaf(self, value: Sym) -> tuple[int, tuple]:
+        if value.fresh:  # a lone variable: no need to print its term
+            return self.intern(("sym", value.sort, "variable")), (("var", value.name),)
         names: list[str] = []
 
         def placeholder(found) -> str:

@@ -70,7 +70,7 @@ class Sym:
     for simple comparisons `x OP k`, so the solver's fast paths can decide them without z3.
     """
 
-    term: z3.ExprRef
+    made_term: z3.ExprRef | None       # None: a fresh variable, made in z3 when first needed
     sort: str                          # "int" | "real" | "bool" | "object"
     variables: frozenset[str]
     name: str = ""
@@ -78,6 +78,18 @@ class Sym:
     # A lone boolean variable (or its negation, or truthy(o) of a lone object variable):
     # satisfiable either way on its own, which the solver's fast path needs to know.
     literal: bool = False
+    fresh: bool = False                # a variable of its own (made by fresh_symbol)
+
+    @property
+    def term(self) -> z3.ExprRef:
+        """The z3 term (most fresh values, the slots of injected failures among them, are
+        never compared or constrained: their z3 constants are made only when asked for)."""
+        term = self.made_term
+        if term is None:
+            maker = _VARIABLE_MAKERS.get(self.sort)
+            term = maker(self.name) if maker else z3.Const(self.name, OBJECT_SORT)
+            object.__setattr__(self, "made_term", term)
+        return term
 
     def lisp_print(self, escape: bool) -> str:
         return f"#<SYMBOLIC {self.name or self.term}>"
@@ -91,7 +103,9 @@ class Sym:
         return True  # a number is never NIL
 
 
+_VARIABLE_MAKERS = {"int": z3.Int, "real": z3.Real, "bool": z3.Bool}
+
+
 def fresh_symbol(sort: str, name: str) -> Sym:
-    maker = {"int": z3.Int, "real": z3.Real, "bool": z3.Bool}.get(sort)
-    term = maker(name) if maker else z3.Const(name, OBJECT_SORT)
-    return Sym(term, sort, frozenset([name]), name, literal=sort in ("bool", "object"))
+    return Sym(None, sort, frozenset([name]), name, literal=sort in ("bool", "object"),
+               fresh=True)
