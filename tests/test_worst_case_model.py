@@ -128,6 +128,19 @@ def test_r19_next_solution_gives_a_new_designator_or_nil():
         "T", ":NO-MORE", "CRAM-DESIGNATORS:DESIGNATOR-ERROR"]
 
 
+def test_r19_a_next_solution_that_finds_none_leaves_the_chain_as_it_was():
+    assert outcomes("(let ((d (desig:a location (pose 1)))) "
+                    "(ignore-errors (desig:next-solution d)) "
+                    "(eq (desig:current-desig d) d))") == ["NIL", "T"]  # found one / none
+
+
+def test_r19_equating_designators_of_one_chain_is_an_error():
+    assert outcomes("(let* ((a (desig:a location (pose 1))) (b (desig:a location (pose 2)))) "
+                    "(desig:equate a b) "
+                    "(handler-case (desig:equate b a) (simple-error () :refused)))") \
+        == [":REFUSED"]
+
+
 def test_r19_newest_effective_designator_is_the_newest_referenced_one():
     assert outcomes("(let* ((d (desig:a location (pose 1)))) "
                     "(desig:reference d) "

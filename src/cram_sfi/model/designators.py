@@ -72,10 +72,11 @@ def set_links(m, designator: Designator, **changes: object) -> None:
 
 
 def equate(m, parent: Designator, child: Designator) -> None:
-    """Make `child` the newest designator of `parent`'s chain."""
+    """Make `child` the newest designator of `parent`'s chain. Like CRAM's, designators of one
+    chain cannot be equated (that would close the chain into a cycle)."""
     newest = current(m, parent)
-    if newest is child:
-        return
+    if newest is current(m, child):
+        raise LispError("SIMPLE-ERROR", "Cannot equate designators that are already equal.")
     set_links(m, newest, successor=child)
     set_links(m, child, predecessor=newest)
 

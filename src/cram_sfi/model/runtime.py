@@ -400,8 +400,14 @@ def inject(m, worst: WorstCase, argument: object, call: Node | None, label: str)
         if known is not None:
             _return(m, known)
             return
-    outcomes = [_success_state(m, worst, argument, value, label, span)
-                for value in _success_values(m, worst, argument)]
+    before = m.heap
+    values = _success_values(m, worst, argument)
+    with_successor = m.heap  # a new successor joins the chain only where it is the result
+    outcomes = []
+    for value in values:
+        m.heap = with_successor if isinstance(value, Designator) else before
+        outcomes.append(_success_state(m, worst, argument, value, label, span))
+    m.heap = before
     for failure in worst.failures:
         condition = _failure_instance(m, failure)
         outcomes.append(m.snapshot(
