@@ -92,7 +92,6 @@ def current(m, designator: Designator) -> Designator:
 
 def newest_effective(m, designator: Designator) -> object:
     """The newest designator of the chain that was referenced, or NIL."""
-    m.image.chain_history_observed = True
     candidate: Designator | None = current(m, designator)
     while candidate is not None:
         if links(m, candidate).effective:

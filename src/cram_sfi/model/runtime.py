@@ -132,6 +132,8 @@ def _first(m, args, node) -> None:
 
 
 def _newest_effective(m, args, node) -> None:
+    m.image.chain_history_observed = True
+
     def newest(designator: Designator) -> object:
         found = newest_effective(m, designator)
         return visible(found) if isinstance(found, Designator) else found
