@@ -21,7 +21,7 @@ from cram_sfi.solver.terms import TRUTHY, Atom, Sym, literal, type_predicate
 STRUCTURAL = frozenset({
     "CONS", "LIST", "LIST*", "VECTOR", "IDENTITY", "FORMAT", "PRINC-TO-STRING",
     "PRIN1-TO-STRING", "WRITE-TO-STRING", "PRINT", "PRINC", "PRIN1", "ACONS", "VALUES",
-    "SFI-IMPL:PUTHASH",
+    "SFI-IMPL:PUTHASH", "SFI-IMPL:LOG-MESSAGE",
 })
 
 

@@ -44,6 +44,12 @@ def format_to_string(control: str, args: list, package: Package | None = None, *
     return output.text()
 
 
+def check_format(control: str, args: list, package: Package | None = None) -> None:
+    """Signal what `(format nil control . args)` would signal, without printing the
+    arguments (for text nobody reads: printing is most of FORMAT's cost, and cannot fail)."""
+    _Interpreter(package, _Output(0), printing=False).run_control(control, _Args(list(args)))
+
+
 @builtin("FORMAT", context=True)
 def lisp_format(ctx: BuiltinContext, destination: object, control: object, *args: object):
     """(format destination control &rest args): destination NIL returns the string, T writes."""
@@ -56,6 +62,18 @@ def lisp_format(ctx: BuiltinContext, destination: object, control: object, *args
         raise type_error(destination, "STREAM")
     ctx.write_output(format_to_string(control, list(args), ctx.current_package(),
                                       column=output_column(ctx), pretty=print_pretty(ctx)))
+    return NIL
+
+
+@builtin("SFI-IMPL:LOG-MESSAGE", context=True)
+def log_message(ctx: BuiltinContext, level: object, logger: object, control: object,
+                *args: object):
+    """roslisp's ros-info & co.: the message goes to the ROS log, not to the program's output,
+    and nothing reads it back; it is checked as FORMAT would read it (a bad control string or a
+    missing argument is an error, as on the robot), not printed."""
+    if not isinstance(control, str):
+        raise type_error(control, "STRING")
+    check_format(control, list(args), ctx.current_package())
     return NIL
 
 
@@ -364,10 +382,12 @@ def _parsed(control: str) -> list[object]:
 
 
 class _Interpreter:
-    def __init__(self, package: Package | None, output: _Output, pretty: bool = True):
+    def __init__(self, package: Package | None, output: _Output, pretty: bool = True,
+                 printing: bool = True):
         self.package = package
         self.output = output
         self.pretty = pretty
+        self.printing = printing  # False: ~A and ~S print nothing (see `check_format`)
         self.control = ""
         self.outside_args: list[_Args | None] = []  # the sublists left, in each ~:{
 
@@ -427,6 +447,8 @@ class _Interpreter:
 
     def print_object(self, obj: object, escape: bool) -> None:
         """PRINC or PRIN1 to the output, breaking lines relative to its column."""
+        if not self.printing:
+            return
         self.write(write_to_string(obj, escape=escape, package=self.package,
                                    column=self.output.column, pretty=self.pretty))
 

@@ -1,15 +1,12 @@
 ;;;; Logging as plans do it: roslisp's ros-info & co. are macros whose first argument is a
-;;;; logger name (not evaluated). Messages go to the program's output and cannot fail.
+;;;; logger name (not evaluated). The message goes to the ROS log, which nothing in the plan
+;;;; reads: sfi-impl::log-message (a builtin) only checks it as FORMAT would.
 
 (defpackage :roslisp
   (:use :common-lisp)
   (:export #:ros-info #:ros-warn #:ros-error #:ros-debug #:ros-fatal))
 
 (in-package :roslisp)
-
-(defun sfi-impl::log-message (level logger control &rest arguments)
-  (format t "[~a] ~(~a~): ~?~%" level logger control arguments)
-  nil)
 
 (defmacro ros-info (logger control &rest arguments)
   `(sfi-impl::log-message "INFO" ',logger ,control ,@arguments))
