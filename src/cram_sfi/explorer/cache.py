@@ -177,12 +177,21 @@ class Fingerprinter:
     def shape_of(self, root: object) -> tuple[int, tuple]:
         """(shape number, numbered objects in order of first occurrence) of `root`."""
         memo = self.memo
-        stack = [(root, False)]
+        cached = memo.get(id(root))
+        if cached is not None:
+            return cached[1], cached[2]
+        # (item, its children once they are on the stack, or None on the first visit)
+        stack: list[tuple[object, tuple | None]] = [(root, None)]
         results: dict[int, tuple[int, tuple]] = {}
         in_progress: set[int] = set()
         while stack:
-            item, children_done = stack.pop()
+            item, children = stack.pop()
             key = id(item)
+            if children is not None:
+                in_progress.discard(key)
+                described = results[key] = self.compose(item, children, memo, results)
+                memo[key] = (item, *described)
+                continue
             if key in memo or key in results:
                 continue
             leaf = self.leaf(item)
@@ -191,19 +200,13 @@ class Fingerprinter:
                 if type(item) in _LASTING_LEAVES or isinstance(item, Node):
                     memo[key] = (item, *leaf)  # objects that live as long as the program
                 continue
+            if key in in_progress:
+                raise _Cycle
+            in_progress.add(key)
             children = self.children(item)
-            if not children_done:
-                if key in in_progress:
-                    raise _Cycle
-                in_progress.add(key)
-                stack.append((item, True))
-                stack.extend((child, False) for child in reversed(children)
-                             if id(child) not in memo and id(child) not in results)
-                continue
-            in_progress.discard(key)
-            described = self.compose(item, children, memo, results)
-            results[key] = described
-            memo[key] = (item, *described)
+            stack.append((item, children))
+            stack.extend((child, None) for child in reversed(children)
+                         if id(child) not in memo and id(child) not in results)
         cached = memo.get(id(root))
         return (cached[1], cached[2]) if cached is not None else results[id(root)]
 
@@ -265,14 +268,18 @@ class Fingerprinter:
             known = memo.get(id(child))
             shape, child_free = (known[1], known[2]) if known is not None \
                 else results[id(child)]
+            if not child_free:
+                parts.append(shape)
+                continue
             wiring = []
             for numbered in child_free:
-                key = _identity(numbered)
-                if key not in seen:
-                    seen[key] = len(free)
+                key = numbered if type(numbered) is tuple else id(numbered)  # `_identity`
+                number = seen.get(key)
+                if number is None:
+                    number = seen[key] = len(free)
                     free.append(numbered)
-                wiring.append(seen[key])
-            parts.append((shape, tuple(wiring)) if wiring else shape)
+                wiring.append(number)
+            parts.append((shape, tuple(wiring)))
         return self.intern(tuple(parts)), tuple(free)
 
     def intern(self, structure: tuple) -> int:

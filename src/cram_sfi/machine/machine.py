@@ -6,6 +6,7 @@ The registers are plain attributes that change step by step; what they point to 
 
 from __future__ import annotations
 
+import operator
 from dataclasses import dataclass
 
 from cram_sfi.lisp.data import NIL, Symbol, cl_symbol
@@ -100,10 +101,13 @@ class Machine:
 
     def snapshot(self, **changes: object) -> State:
         """The registers as a State, with `changes` for some of its fields."""
+        registers = _STATE_REGISTERS(self)
         if not changes:
-            return State(*[getattr(self, name) for name in _STATE_FIELDS])
-        return State(*[changes[name] if name in changes else getattr(self, name)
-                       for name in _STATE_FIELDS])
+            return State(*registers)
+        registers = list(registers)
+        for name, value in changes.items():
+            registers[_STATE_INDEX[name]] = value
+        return State(*registers)
 
     # -- the step loop --------------------------------------------------------------------------
 
@@ -485,6 +489,8 @@ class Machine:
 
 _PRINT_PRETTY = cl_symbol("*PRINT-PRETTY*")
 _STATE_FIELDS = tuple(State.__dataclass_fields__)  # each is also a register of the machine
+_STATE_REGISTERS = operator.attrgetter(*_STATE_FIELDS)
+_STATE_INDEX = {name: index for index, name in enumerate(_STATE_FIELDS)}
 
 
 def user_function_span(function: object):
