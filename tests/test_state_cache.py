@@ -306,6 +306,44 @@ def test_a_plan_asking_for_older_chain_members_gets_the_same_findings_as_without
     assert_same_findings(cached, uncached)
 
 
+# -- (c'') global state ---------------------------------------------------------------------------
+
+# A handled failure leaves a mark in global state that decides, after a checkpoint where the
+# success path meets it, whether the plan fails: the two states must not be merged.
+REMEMBERED_FAILURE = """
+(defpackage :remembering (:use :cl))
+(in-package :remembering)
+(defvar *slipped* nil)
+(defvar *slipped-unbound*)
+(cpl:def-cram-function grasp-and-check ()
+  ({around}
+    (handler-case (exe:perform (desig:a motion (type going)))
+      (cpl:plan-failure () {remember}))
+    (sfi:checkpoint)
+    (when {recalled} (cpl:fail 'common-fail:object-unfetchable))))
+"""
+
+GLOBAL_MARKS = {
+    "a global variable": ("progn", "(setf *slipped* t)", "*slipped*"),
+    "a symbol's plist": ("progn", "(setf (get 'robot :slipped) t)", "(get 'robot :slipped)"),
+    "a special bound by progv without a value": (
+        "progv '(*slipped-unbound*) '()", "(setf *slipped-unbound* t)",
+        "(boundp '*slipped-unbound*)"),
+}
+
+
+@pytest.mark.parametrize("mark", list(GLOBAL_MARKS))
+def test_states_that_differ_in_global_state_are_not_merged(mark):
+    around, remember, recalled = GLOBAL_MARKS[mark]
+    source = REMEMBERED_FAILURE.format(around=around, remember=remember, recalled=recalled)
+    with written(source) as path:
+        (uncached,) = analyse(path, False, UNCACHED_STATES).values()
+        (cached,) = analyse(path, True, UNCACHED_STATES).values()
+    assert finished(uncached)
+    assert "COMMON-FAIL:OBJECT-UNFETCHABLE" in {f["failure"] for f in cached["findings"]}
+    assert_same_findings(cached, uncached)
+
+
 # -- (d) user checkpoints -------------------------------------------------------------------------
 
 @settings(GENERATED, max_examples=max(EXAMPLES // 5, 10))

@@ -109,7 +109,7 @@ class _Search:
     def run(self, initial: State) -> None:
         from cram_sfi.explorer.cache import Fingerprinter
 
-        fingerprint = Fingerprinter(initial.heap, self.explorer.image).fingerprint
+        fingerprint = Fingerprinter(initial.globals, self.explorer.image).fingerprint
         # (state, graph node, fork successors since the last lookup on this path)
         worklist: deque[tuple[State, int, int]] = deque([(initial, self.add_node(None), 0)])
         depth_first = self.limits.search == "dfs"

@@ -155,7 +155,7 @@ class Compiler:
         self.machine = m
         self.position = None
         if package is not None:
-            m.heap = m.heap.set(_sym("*PACKAGE*"), package)
+            m.globals = m.globals.set(_sym("*PACKAGE*"), package)
         return self.compile(form, None)
 
     def compile(self, form: object, scope: Scope | None) -> n.Node:

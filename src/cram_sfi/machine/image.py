@@ -2,7 +2,7 @@
 
 Definitions are made while loading source (on one concrete path), before any exploration forks,
 so these tables are shared by every state of the analysis. Values of global variables are not
-here: they live in each state's heap, keyed by their symbol.
+here: they live in each state's `globals` map, keyed by their symbol.
 """
 
 from __future__ import annotations
@@ -84,7 +84,7 @@ class Image:
         return self.gensym_counter
 
     def current_package(self, m):
-        package = m.heap.get(cl_symbol("*PACKAGE*"))
+        package = m.globals.get(cl_symbol("*PACKAGE*"))
         return package if package is not None else self.registry.cl_user
 
     # -- functions ------------------------------------------------------------------------------
@@ -184,6 +184,7 @@ class Image:
         result = Machine(self, m.solver, state).run(EXPANSION_STEP_LIMIT)
         if result.kind == "value":
             m.heap = result.state.heap
+            m.globals = result.state.globals
             m.next_location = result.state.next_location
             return result.value
         if result.kind == "escaped":

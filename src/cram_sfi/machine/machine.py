@@ -90,6 +90,7 @@ class Machine:
         self.dyn = state.dyn
         self.handlers = state.handlers
         self.heap = state.heap
+        self.globals = state.globals
         self.next_location = state.next_location
         self.next_symbol = state.next_symbol
         self.path = state.path
@@ -199,8 +200,9 @@ class Machine:
     # -- variables ------------------------------------------------------------------------------
 
     def special_value(self, symbol: Symbol) -> object:
+        location = self.dyn.get(symbol)
         try:
-            return self.heap[self.dyn.get(symbol, symbol)]
+            return self.heap[location] if location is not None else self.globals[symbol]
         except KeyError:
             constant = self.image.constant_value(symbol)
             if constant is not None:
@@ -209,15 +211,32 @@ class Machine:
                             NAME=symbol) from None
 
     def set_special(self, symbol: Symbol, value: object) -> None:
-        self.heap = self.heap.set(self.dyn.get(symbol, symbol), value)
+        location = self.dyn.get(symbol)
+        if location is not None:
+            self.heap = self.heap.set(location, value)
+        else:
+            self.globals = self.globals.set(symbol, value)
+
+    def special_is_bound(self, symbol: Symbol) -> bool:
+        location = self.dyn.get(symbol)
+        return location in self.heap if location is not None else symbol in self.globals
+
+    def make_special_unbound(self, symbol: Symbol) -> None:
+        location = self.dyn.get(symbol)
+        if location is not None:
+            self.heap = self.heap.delete(location) if location in self.heap else self.heap
+        else:
+            self.globals = self.globals.delete(symbol) if symbol in self.globals \
+                else self.globals
 
     def bind_special(self, symbol: Symbol, value: object) -> None:
         location = self.allocate(value)
         self.dyn = self.dyn.set(symbol, location)
 
     def unbind_special(self, symbol: Symbol) -> None:
+        """Bind `symbol` dynamically to a cell with no value (PROGV with too few values)."""
         self.next_location += 1
-        self.dyn = self.dyn.set(symbol, ("unbound", self.next_location))
+        self.dyn = self.dyn.set(symbol, Location(self.next_location))
 
     def bind_slot(self, binding, value: object) -> object:
         """What a new rib slot holds for `binding` (binding specials dynamically)."""
@@ -258,7 +277,7 @@ class Machine:
 
     def print_pretty(self) -> bool:
         """*print-pretty*: NIL unless the program sets it (standard I/O syntax, one line)."""
-        return self.heap.get(_PRINT_PRETTY, NIL) is not NIL
+        return self.globals.get(_PRINT_PRETTY, NIL) is not NIL
 
     def output_text(self) -> str:
         from cram_sfi.machine.state import linked_items

@@ -269,7 +269,7 @@ def set_(m, args, node) -> None:
 @primitive("BOUNDP", 1, 1)
 def boundp(m, args, node) -> None:
     symbol = _symbol(args[0])
-    bound = m.dyn.get(symbol, symbol) in m.heap or symbol in m.image.constants \
+    bound = m.special_is_bound(symbol) or symbol in m.image.constants \
         or symbol is NIL or symbol is T or symbol.is_keyword
     _return(m, T if bound else NIL)
 
@@ -277,8 +277,7 @@ def boundp(m, args, node) -> None:
 @primitive("MAKUNBOUND", 1, 1)
 def makunbound(m, args, node) -> None:
     symbol = _symbol(args[0])
-    m.heap = m.heap.delete(m.dyn.get(symbol, symbol)) if m.dyn.get(symbol, symbol) in m.heap \
-        else m.heap
+    m.make_special_unbound(symbol)
     _return(m, symbol)
 
 
@@ -358,7 +357,7 @@ def _symbol(value: object) -> Symbol:
 
 @primitive("GET", 2, 3)
 def get(m, args, node) -> None:
-    plist = m.heap.get(("plist", _symbol(args[0])), NIL)
+    plist = m.globals.get(("plist", _symbol(args[0])), NIL)
     items = list(iter_list(plist))
     for key, value in zip(items[0::2], items[1::2], strict=False):
         if key is args[1]:
@@ -369,19 +368,19 @@ def get(m, args, node) -> None:
 
 @primitive("SYMBOL-PLIST", 1, 1)
 def symbol_plist(m, args, node) -> None:
-    _return(m, m.heap.get(("plist", _symbol(args[0])), NIL))
+    _return(m, m.globals.get(("plist", _symbol(args[0])), NIL))
 
 
 def _set_get(m, args, node) -> None:
     value, symbol, indicator = args[0], _symbol(args[1]), args[2]
-    items = list(iter_list(m.heap.get(("plist", symbol), NIL)))
+    items = list(iter_list(m.globals.get(("plist", symbol), NIL)))
     for index in range(0, len(items) - 1, 2):
         if items[index] is indicator:
             items[index + 1] = value
             break
     else:
         items = [indicator, value, *items]
-    m.heap = m.heap.set(("plist", symbol), lisp_list(items))
+    m.globals = m.globals.set(("plist", symbol), lisp_list(items))
     _return(m, value)
 
 
@@ -412,14 +411,14 @@ def define_macro(m, args, node) -> None:
 def define_variable(m, args, node) -> None:
     symbol, initial, always = args
     m.image.specials.add(symbol)
-    if always is NIL and symbol in m.heap:
+    if always is NIL and symbol in m.globals:
         _return(m, symbol)
         return
     m.call_function(initial, (), partial(_store_global, symbol))
 
 
 def _store_global(symbol: Symbol, m, value: object) -> None:
-    m.heap = m.heap.set(symbol, value)
+    m.globals = m.globals.set(symbol, value)
     _return(m, symbol)
 
 
@@ -427,7 +426,7 @@ def _store_global(symbol: Symbol, m, value: object) -> None:
 def define_constant(m, args, node) -> None:
     symbol, value = args
     m.image.constants[symbol] = value
-    m.heap = m.heap.set(symbol, value)
+    m.globals = m.globals.set(symbol, value)
     _return(m, symbol)
 
 
@@ -444,7 +443,7 @@ def in_package(m, args, node) -> None:
 
     package = apply_in_package(lisp_list([cl_symbol("IN-PACKAGE"), args[0]]),
                                m.image.registry, None)
-    m.heap = m.heap.set(cl_symbol("*PACKAGE*"), package)
+    m.globals = m.globals.set(cl_symbol("*PACKAGE*"), package)
     _return(m, package)
 
 

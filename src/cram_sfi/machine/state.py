@@ -32,7 +32,10 @@ class State:
     kont: object            # the continuation: a linked chain of frames
     dyn: immutables.Map     # special variable -> heap key of its current binding
     handlers: object        # the active handler clusters (linked), or None
-    heap: immutables.Map    # heap key -> value (global values are keyed by their symbol)
+    heap: immutables.Map    # heap key (a Location, mostly) -> value
+    # global variable -> value, ("plist", symbol) -> plist: apart from the heap, so that
+    # fingerprints need not scan the heap for them
+    globals: immutables.Map
     next_location: int
     next_symbol: int
     path: PathCondition
@@ -51,8 +54,9 @@ def empty_state() -> State:
     from cram_sfi.machine.nodes import HALT
 
     return State(node=None, value=None, mv=None, env=(), kont=HALT, dyn=immutables.Map(),
-                 handlers=None, heap=immutables.Map(), next_location=0, next_symbol=0,
-                 path=PathCondition(), trace=None, output=None, unknown_functions=frozenset())
+                 handlers=None, heap=immutables.Map(), globals=immutables.Map(),
+                 next_location=0, next_symbol=0, path=PathCondition(), trace=None, output=None,
+                 unknown_functions=frozenset())
 
 
 def linked_items(chain: object) -> list:

@@ -211,9 +211,9 @@ def _assume(m, value: Sym, condition: Sym) -> AssumedDesignator:
     m.heap = m.heap.set(DesignatorOf(value), designator)
     span = _site_span(m)
     label = base_name(value.name)
-    recorded = m.heap.get(ASSUMED, ())
+    recorded = m.globals.get(ASSUMED, ())
     if all(known != label for known, _ in recorded):
-        m.heap = m.heap.set(ASSUMED, tuple(sorted((*recorded, (label, span)),
+        m.globals = m.globals.set(ASSUMED, tuple(sorted((*recorded, (label, span)),
                                                   key=lambda entry: entry[0])))
     m.record(TraceEvent("assume", f"{value.name} is assumed to be a designator", span))
     return designator
@@ -374,7 +374,7 @@ def _describe(m, designator: AssumedDesignator, **changes: object) -> None:
 def assumed_labels(state) -> tuple:
     """((label, span), ...): the values the path assumed to be designators, by label (the
     variable's name without its number: `?OBJECT`), with where each was first used as one."""
-    return state.heap.get(ASSUMED, ())
+    return state.globals.get(ASSUMED, ())
 
 
 def base_name(name: str) -> str:
@@ -403,11 +403,11 @@ def _deliver(m, value: object) -> None:
 
 
 def _registers(m) -> tuple:
-    return (m.heap, m.path, m.trace, m.next_location, m.next_symbol)
+    return (m.heap, m.globals, m.path, m.trace, m.next_location, m.next_symbol)
 
 
 def _restore(m, saved: tuple) -> None:
-    m.heap, m.path, m.trace, m.next_location, m.next_symbol = saved
+    m.heap, m.globals, m.path, m.trace, m.next_location, m.next_symbol = saved
 
 
 def _snapshot(m, value: object):

@@ -197,5 +197,5 @@ def assumed_predicates(state) -> list[Symbol]:
     path in `sfi-impl::*assumed-predicates*` (45-prolog-engine.lisp)."""
     from cram_sfi.lisp.data import NIL, impl_symbol
 
-    recorded = state.heap.get(impl_symbol("*ASSUMED-PREDICATES*"), NIL)
+    recorded = state.globals.get(impl_symbol("*ASSUMED-PREDICATES*"), NIL)
     return list(reversed(list_items(recorded)))
