@@ -31,7 +31,7 @@ from cram_sfi.lisp.data import Char, Cons, LispVector, Span, Symbol
 from cram_sfi.machine.nodes import Node, TagbodyFrame
 from cram_sfi.machine.state import State
 from cram_sfi.machine.values import Closure, ConditionObject, Location
-from cram_sfi.model.assumed_designators import DesignatorOf, designator_of_variable
+from cram_sfi.model.assumed_designators import designator_of_variable
 from cram_sfi.model.designators import Links, chain_view
 from cram_sfi.solver import _slice
 from cram_sfi.solver.terms import Sym
@@ -50,7 +50,7 @@ _LASTING_LEAVES = frozenset({Sym, Symbol, bool, type(None)})
 class Fingerprinter:
     """Makes fingerprints for the states of one exploration (it keeps its memo across them)."""
 
-    def __init__(self, baseline_heap: immutables.Map, image=None):
+    def __init__(self, baseline_globals: immutables.Map, image=None):
         self.shapes: dict[tuple, int] = {}          # structure -> its number
         self.memo: dict[int, tuple] = {}            # id(object) -> (object, shape, free)
         self.fields: dict[type, tuple[str, ...]] = {}
@@ -58,27 +58,38 @@ class Fingerprinter:
         self.conditions: dict[tuple[int, int], tuple] = {}
         self.constraint_texts: dict[int, tuple] = {}  # id(constraint) -> (it, its segments)
         self.tuples: dict[tuple, tuple] = {}  # ids of the parts -> the tuple (see `lasting`)
-        self.baseline = baseline_heap
+        self.atoms: dict[type, dict] = {}  # type -> atom -> its leaf description
+        self.globals_parts: dict[int, tuple] = {}  # id(globals) -> (them, `globals_changed`)
+        self.free_shape = self.intern(("free",))
+        self.baseline = baseline_globals
         self.image = image
-        self.inert_globals = self._inert_globals(baseline_heap)
+        self.inert_globals = self._inert_globals(baseline_globals)
 
     # -- the fingerprint of a state ------------------------------------------------------------
 
     def fingerprint(self, state: State) -> tuple:
-        globals_changed = tuple(
-            item for key, value in sorted(_global_cells(state.heap), key=_cell_order)
-            if not (key in self.inert_globals and self.baseline.get(key) is value)
-            for item in (key, value))
         value_part = (state.value, state.mv) if state.node is None else (state.node,)
         # The call site is left out: the next call of the analysed code replaces it before
         # anything is signalled there, so states that differ only in it have one future.
         root = (state.node is None, state.env, state.kont, state.dyn, state.handlers,
-                value_part, globals_changed)
+                value_part, self.globals_changed(state.globals))
         try:
             shape, free = self.shape_of(root)
             return (shape, *self.describe_free(state, list(free)))
         except _Cycle:
             return ("not cached", id(state), state)  # unique: this state is explored
+
+    def globals_changed(self, globals_: immutables.Map) -> tuple:
+        """The global cells that may differ from the baseline, as one tuple per map (states
+        share their globals for long stretches, so its shape is made once)."""
+        known = self.globals_parts.get(id(globals_))
+        if known is None:
+            changed = tuple(
+                item for key, value in sorted(globals_.items(), key=_cell_order)
+                if not (key in self.inert_globals and self.baseline.get(key) is value)
+                for item in (key, value))
+            known = self.globals_parts[id(globals_)] = (globals_, changed)
+        return known[1]
 
     def describe_free(self, state: State, free: list) -> tuple:
         """What the numbered objects are: cell contents, conditions' histories, variables;
@@ -213,9 +224,15 @@ class Fingerprinter:
     def leaf(self, item: object) -> tuple[int, tuple] | None:
         kind = type(item)
         if kind is Location or kind is ConditionObject:  # before atoms: a Location is an int
-            return self.intern(("free",)), (item,)
+            return self.free_shape, (item,)
         if kind in _ATOM_TYPES or isinstance(item, int | float):
-            return self.intern(("atom", kind.__name__, item)), ()
+            of_kind = self.atoms.get(kind)
+            if of_kind is None:
+                of_kind = self.atoms[kind] = {}  # per type: 1, 1.0 and True are equal keys
+            known = of_kind.get(item)
+            if known is None:
+                known = of_kind[item] = (self.intern(("atom", kind.__name__, item)), ())
+            return known
         if kind is Sym:
             return self.symbolic_leaf(item)
         if isinstance(item, Node) or kind.__name__ in _BY_IDENTITY:
@@ -288,10 +305,10 @@ class Fingerprinter:
             number = self.shapes[structure] = len(self.shapes)
         return number
 
-    def _inert_globals(self, heap: immutables.Map) -> set:
+    def _inert_globals(self, globals_: immutables.Map) -> set:
         """Global variables whose baseline value reaches nothing that can change."""
         inert = set()
-        for key, value in _global_cells(heap):
+        for key, value in globals_.items():
             _, free = self.shape_of(value)
             if not free:
                 inert.add(key)
@@ -348,12 +365,6 @@ def _cell_order(cell: tuple) -> tuple:
     return _sort_key(cell[0])
 
 
-def _global_cells(heap: immutables.Map) -> list[tuple]:
-    """Global variable values and symbol plists: any code may read them."""
-    return [(key, value) for key, value in heap.items()
-            if type(key) is not Location and type(key) is not DesignatorOf]
-
-
 def fingerprint(state: State) -> tuple:
     """A one-off fingerprint (tests); explorations keep one Fingerprinter for all states."""
-    return Fingerprinter(state.heap).fingerprint(state)
+    return Fingerprinter(state.globals).fingerprint(state)
