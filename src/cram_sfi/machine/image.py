@@ -16,6 +16,7 @@ from cram_sfi.lisp.data import (
     impl_symbol,
 )
 from cram_sfi.machine.builtins.registry import BUILTINS, LispError
+from cram_sfi.machine.types import typep
 from cram_sfi.machine.values import (
     Closure,
     ConditionClass,
@@ -208,8 +209,6 @@ class Image:
         return isinstance(value, Instance) and cls in value.cls.precedence
 
     def typep(self, m, value: object, spec: object) -> bool:
-        from cram_sfi.machine.types import typep
-
         return typep(self, m, value, spec)
 
 

@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from typing import TYPE_CHECKING
 
 from cram_sfi.lisp.data import Symbol
@@ -66,17 +66,22 @@ class ConditionClass:
     precedence: tuple[ConditionClass, ...] = ()
     report: object = None  # a string, a function, or None
     default_initargs: tuple[tuple[Symbol, object], ...] = ()
+    slots_in_order: tuple[SlotSpec, ...] | None = field(default=None, repr=False)
 
     def is_subclass_of(self, other: ConditionClass) -> bool:
         return other in self.precedence
 
-    def all_slots(self) -> list[SlotSpec]:
-        """Slots of this class and its superclasses, most specific first, one per name."""
-        seen: dict[Symbol, SlotSpec] = {}
-        for cls in self.precedence:
-            for slot in cls.slots:
-                seen.setdefault(slot.name, slot)
-        return list(seen.values())
+    def all_slots(self) -> tuple[SlotSpec, ...]:
+        """Slots of this class and its superclasses, most specific first, one per name
+        (made once: a class and its precedence list do not change, redefining makes a new
+        class)."""
+        if self.slots_in_order is None:
+            seen: dict[Symbol, SlotSpec] = {}
+            for cls in self.precedence:
+                for slot in cls.slots:
+                    seen.setdefault(slot.name, slot)
+            self.slots_in_order = tuple(seen.values())
+        return self.slots_in_order
 
 
 @dataclass(frozen=True, slots=True)
