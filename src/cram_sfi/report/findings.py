@@ -65,6 +65,7 @@ def classify(analysis, solver) -> Verdict:
     """The findings and the verdict of one plan's exploration."""
     exploration = analysis.exploration
     findings: dict[tuple, Finding] = {}
+    witness_states: dict[tuple, object] = {}  # the path of each finding's shortest witness
     multiplicities = exploration.multiplicities or [1] * len(exploration.results)
     for result, paths in zip(exploration.results, multiplicities, strict=True):
         if result.kind == "escaped":
@@ -78,9 +79,11 @@ def classify(analysis, solver) -> Verdict:
         if known is None or len(events) < len(known.witness):
             finding.paths = known.paths if known else 0
             finding.witness = events
-            finding.arguments = _argument_values(solver, result.state, analysis.arguments)
             findings[finding.key()] = known = finding
+            witness_states[finding.key()] = result.state
         known.paths += max(paths, 1)
+    for key, state in witness_states.items():  # one model per finding, not per witness tried
+        findings[key].arguments = _argument_values(solver, state, analysis.arguments)
     reasons = list(dict.fromkeys(exploration.incomplete_reasons))
     if analysis.unknown_calls and not getattr(analysis, "assume_unknown", False):
         reasons.append("unknown functions assumed to return any value: "
