@@ -20,7 +20,8 @@ class TraceEvent:
     kind: str            # "inject" "plan" "signal" "handler" "declines" "retries" ...
     text: str
     span: object = None  # data.Span of the source form, when known
-    subject: object = None  # the condition a signal or handler event is about
+    # the condition a signal or handler event is about; the symbolic value an inject returned
+    subject: object = None
 
 
 @dataclass(frozen=True, slots=True)

@@ -28,6 +28,7 @@ from cram_sfi.model.designators import (
     make_designator,
     newest_effective,
 )
+from cram_sfi.solver.terms import Sym
 
 ACTION = keyword("ACTION")
 MOTION = keyword("MOTION")
@@ -450,8 +451,9 @@ def _success_state(m, worst: WorstCase, argument, value, label: str, span):
     path = _bounded(path, worst, value)
     text = f"{label} succeeds" if not worst.reasoning or value is NIL else \
         f"{label} returns {_describe(value)}"
+    subject = value if type(value) is Sym else None  # the report shows its witness value
     return m.snapshot(node=Const(value), mv=None, heap=heap, path=path,
-                      trace=(TraceEvent("inject", text, span), m.trace))
+                      trace=(TraceEvent("inject", text, span, subject), m.trace))
 
 
 def _links_fields(m, designator: Designator) -> dict:
@@ -461,7 +463,6 @@ def _links_fields(m, designator: Designator) -> dict:
 
 def _bounded(path, worst: WorstCase, value: object):
     from cram_sfi.machine.symbolic import SYMBOLIC
-    from cram_sfi.solver.terms import Sym
 
     if type(value) is not Sym or value.sort not in ("int", "real"):
         return path

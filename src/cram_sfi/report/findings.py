@@ -2,12 +2,15 @@
 
 A finding is a class of top-level failures: (failure type, where it was signalled, the handlers
 it passed through). Its witness is the shortest path found that produces it: the chronological
-trace of that path, with concrete values for the symbolic arguments from a solver model.
+trace of that path, with concrete values from one solver model of it for the symbolic
+arguments and for what the worst case returned.
 """
 
 from __future__ import annotations
 
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
+
+import z3
 
 from cram_sfi.lisp.data import NIL, Span, Symbol
 from cram_sfi.machine.machine import display_name
@@ -83,7 +86,10 @@ def classify(analysis, solver) -> Verdict:
             witness_states[finding.key()] = result.state
         known.paths += max(paths, 1)
     for key, state in witness_states.items():  # one model per finding, not per witness tried
-        findings[key].arguments = _argument_values(solver, state, analysis.arguments)
+        model = solver.z3_model(state.path)
+        findings[key].arguments = _argument_values(model, state, analysis.arguments)
+        findings[key].witness = [_with_values(event, model, state.heap)
+                                 for event in findings[key].witness]
     reasons = list(dict.fromkeys(exploration.incomplete_reasons))
     if analysis.unknown_calls and not getattr(analysis, "assume_unknown", False):
         reasons.append("unknown functions assumed to return any value: "
@@ -157,20 +163,45 @@ def _cycle_finding(state) -> Finding:
     return Finding(UNBOUNDED_RETRY, "UNKNOWN", None, ())
 
 
-def _argument_values(solver, state, names: dict[str, str]) -> dict[str, str]:
+def _argument_values(model: z3.ModelRef | None, state, names: dict[str, str]
+                     ) -> dict[str, str]:
     """Concrete values for the plan's symbolic arguments on the witness path ("a designator"
     for one the path assumed to be a designator)."""
     from cram_sfi.model.assumed_designators import designator_of_variable
 
-    if not names:
-        return {}
-    path = state.path
-    model = solver.model(path) if path.constraints is not None else {}
     values = {}
+    assigned = {decl.name(): model[decl] for decl in model.decls()} if model is not None else {}
     for variable, parameter in names.items():
-        value = model.get(variable)
+        value = assigned.get(variable)
         if designator_of_variable(state.heap, variable) not in (None, NIL):
             values[parameter] = "a designator"
         else:
             values[parameter] = str(value) if value is not None else "any value"
     return values
+
+
+def _with_values(event: TraceEvent, model: z3.ModelRef | None, heap) -> TraceEvent:
+    """An inject step that returned a symbolic value, with that value on the witness path
+    ("returns 3", "returns NIL", "returns a non-NIL value (VALUE!2)", "returns any value
+    (VALUE!4)" where the path does not care) in place of the value's name; other steps as
+    they are."""
+    from cram_sfi.lisp.printer import prin1_to_string
+    from cram_sfi.model.assumed_designators import designator_of_variable
+    from cram_sfi.solver.terms import TRUTHY, Sym
+
+    value = event.subject
+    if event.kind != "inject" or type(value) is not Sym or model is None:
+        return event
+    if designator_of_variable(heap, value.name) not in (None, NIL):
+        shown = f"a designator ({value.name})"
+    elif value.fresh and all(decl.name() != value.name for decl in model.decls()):
+        shown = f"any value ({value.name})"
+    elif value.sort in ("int", "real"):
+        shown = str(model.eval(value.term, model_completion=True))
+    elif value.sort == "bool":
+        shown = "T" if z3.is_true(model.eval(value.term, model_completion=True)) else "NIL"
+    elif z3.is_true(model.eval(TRUTHY(value.term), model_completion=True)):
+        shown = f"a non-NIL value ({value.name})"
+    else:
+        shown = "NIL"
+    return replace(event, text=event.text.replace(prin1_to_string(value, pretty=False), shown))

@@ -115,13 +115,15 @@ class Solver:
 
     def model(self, path: PathCondition) -> dict[str, object]:
         """Concrete values for the path's variables (for witnesses); {} when unconstrained."""
+        model = self.z3_model(path)
+        return {} if model is None else {decl.name(): model[decl] for decl in model.decls()}
+
+    def z3_model(self, path: PathCondition) -> z3.ModelRef | None:
+        """One model of the path (a concrete execution), None if it has none."""
         solver = z3.Solver()
         solver.add(*path.terms(), *axioms())
         self.stats.z3_calls += 1
-        if solver.check() != z3.sat:
-            return {}
-        model = solver.model()
-        return {decl.name(): model[decl] for decl in model.decls()}
+        return solver.model() if solver.check() == z3.sat else None
 
     def _z3_satisfiable(self, terms: list[z3.BoolRef]) -> bool:
         key = tuple(sorted(term.get_id() for term in terms))
