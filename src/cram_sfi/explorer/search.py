@@ -17,8 +17,10 @@ unbounded retry), reported instead of looped.
 
 from __future__ import annotations
 
+import gc
 import time
 from collections import deque
+from contextlib import contextmanager
 from dataclasses import dataclass, field
 
 from cram_sfi.machine.machine import Machine, RunResult
@@ -75,11 +77,12 @@ class Explorer:
     def explore(self, initial: State, stop_at_first_escape: bool = False) -> Exploration:
         started = time.monotonic()
         history_observed = self.image.chain_history_observed
-        exploration = self._explore(initial, stop_at_first_escape, started)
-        if self.limits.cache and not history_observed and self.image.chain_history_observed:
-            # States were merged on the understanding that no code looks at older members
-            # of designator chains; some does, so explore again telling them apart.
+        with _fewer_collections():
             exploration = self._explore(initial, stop_at_first_escape, started)
+            if self.limits.cache and not history_observed and self.image.chain_history_observed:
+                # States were merged on the understanding that no code looks at older members
+                # of designator chains; some does, so explore again telling them apart.
+                exploration = self._explore(initial, stop_at_first_escape, started)
         return exploration
 
     def _explore(self, initial: State, stop_at_first: bool, started: float) -> Exploration:
@@ -93,6 +96,20 @@ class Explorer:
             exploration.solver_z3_calls = self.solver.stats.z3_calls - z3_calls
             search.count_paths()
         return exploration
+
+
+@contextmanager
+def _fewer_collections():
+    """Run the cyclic garbage collector less often: an exploration makes many small objects
+    that live long (states, frames, the cache's memo) and almost no cycles, and with CPython's
+    default thresholds collecting took a fifth of the analysis time (Transporting: 29.0 s ->
+    23.0 s, the same peak memory)."""
+    thresholds = gc.get_threshold()
+    gc.set_threshold(50_000, 20, 100)
+    try:
+        yield
+    finally:
+        gc.set_threshold(*thresholds)
 
 
 class _Search:
