@@ -7,6 +7,7 @@ from dataclasses import dataclass, field
 from cram_sfi.diagnostics import InputError
 from cram_sfi.explorer import Limits, LoadError, Session
 from cram_sfi.explorer.plans import Target, action_target, all_plans, analyse, resolve_plan
+from cram_sfi.explorer.search import fewer_collections
 from cram_sfi.report.canonical import plan_report, report
 from cram_sfi.report.findings import classify
 from cram_sfi.report.progress import Progress
@@ -32,6 +33,11 @@ class CheckOptions:
 
 def check(options: CheckOptions) -> tuple[dict, list]:
     """The canonical report of every target, and the loader's warnings."""
+    with fewer_collections():
+        return _check(options)
+
+
+def _check(options: CheckOptions) -> tuple[dict, list]:
     session = load_session(options)
     chosen = targets(session, options)
     progress = Progress(enabled=options.progress)

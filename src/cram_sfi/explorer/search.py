@@ -77,7 +77,7 @@ class Explorer:
     def explore(self, initial: State, stop_at_first_escape: bool = False) -> Exploration:
         started = time.monotonic()
         history_observed = self.image.chain_history_observed
-        with _fewer_collections():
+        with fewer_collections():
             exploration = self._explore(initial, stop_at_first_escape, started)
             if self.limits.cache and not history_observed and self.image.chain_history_observed:
                 # States were merged on the understanding that no code looks at older members
@@ -99,11 +99,11 @@ class Explorer:
 
 
 @contextmanager
-def _fewer_collections():
-    """Run the cyclic garbage collector less often: an exploration makes many small objects
-    that live long (states, frames, the cache's memo) and almost no cycles, and with CPython's
-    default thresholds collecting took a fifth of the analysis time (Transporting: 29.0 s ->
-    23.0 s, the same peak memory)."""
+def fewer_collections():
+    """Run the cyclic garbage collector less often: loading and exploring make many small
+    objects that live long (nodes, states, frames, the cache's memo) and almost no cycles, and
+    with CPython's default thresholds collecting took a fifth of the analysis time
+    (Transporting: 29.0 s -> 23.0 s, the same peak memory)."""
     thresholds = gc.get_threshold()
     gc.set_threshold(50_000, 20, 100)
     try:
