@@ -437,8 +437,7 @@ class Machine:
             return
         span = _site_span(self.site)
         self.histories = self.histories.set(condition, (span, ()))
-        self.record(TraceEvent("signal", f"{_condition_label(condition)} is signalled", span,
-                               condition))
+        self.record(TraceEvent("signal", (_signalled_text, condition), span, condition))
 
     def note_handler(self, condition: object, type_spec: object, handler: object) -> None:
         span = user_function_span(handler)
@@ -447,8 +446,8 @@ class Machine:
         origin, handlers = self.histories.get(condition, (None, ()))
         if not handlers or handlers[-1] != span:
             self.histories = self.histories.set(condition, (origin, (*handlers, span)))
-        self.record(TraceEvent("handler", f"a handler for {_type_label(type_spec)} takes "
-                               f"{_condition_label(condition)}", span, condition))
+        self.record(TraceEvent("handler", (_handler_text, type_spec, condition), span,
+                               condition))
 
     def note_handler_exit(self, frame: SignalResume, how: str) -> bool:
         """Record how a handler of the analysed code ended; False for other handlers."""
@@ -528,6 +527,14 @@ def _condition_label(condition: object) -> str:
     if isinstance(condition, ConditionObject):
         return display_name(condition.cls.name)
     return "a condition"
+
+
+def _signalled_text(condition: object) -> str:
+    return f"{_condition_label(condition)} is signalled"
+
+
+def _handler_text(type_spec: object, condition: object) -> str:
+    return f"a handler for {_type_label(type_spec)} takes {_condition_label(condition)}"
 
 
 def _type_label(type_spec: object) -> str:

@@ -18,10 +18,17 @@ class TraceEvent:
     """One step of a witness: an injected outcome, a handler decision, a failure."""
 
     kind: str            # "inject" "plan" "signal" "handler" "declines" "retries" ...
-    text: str
+    # the text, or (function, *arguments) that makes it: most events never reach a witness,
+    # so the frequent ones are only worded when a report asks
+    message: object
     span: object = None  # data.Span of the source form, when known
     # the condition a signal or handler event is about; the symbolic value an inject returned
     subject: object = None
+
+    @property
+    def text(self) -> str:
+        message = self.message
+        return message if type(message) is str else message[0](*message[1:])
 
 
 @dataclass(frozen=True, slots=True)

@@ -415,8 +415,7 @@ def inject(m, worst: WorstCase, argument: object, call: Node | None, label: str)
         condition = _failure_instance(m, failure)
         outcomes.append(m.snapshot(
             node=SignalFailure(condition), mv=None,
-            trace=(TraceEvent("inject", f"{label} fails with {display_name(failure)}",
-                              span), m.trace)))
+            trace=(TraceEvent("inject", (_fails_text, label, failure), span), m.trace)))
     m.fork_outcomes(outcomes)
 
 
@@ -450,10 +449,18 @@ def _success_state(m, worst: WorstCase, argument, value, label: str, span):
                                                      "data": value, "effective": True}))
     path = _bounded(path, worst, value)
     text = f"{label} succeeds" if not worst.reasoning or value is NIL else \
-        f"{label} returns {_describe(value)}"
+        (_returns_text, label, value)
     subject = value if type(value) is Sym else None  # the report shows its witness value
     return m.snapshot(node=Const(value), mv=None, heap=heap, path=path,
                       trace=(TraceEvent("inject", text, span, subject), m.trace))
+
+
+def _fails_text(label: str, failure: Symbol) -> str:
+    return f"{label} fails with {display_name(failure)}"
+
+
+def _returns_text(label: str, value: object) -> str:
+    return f"{label} returns {_describe(value)}"
 
 
 def _links_fields(m, designator: Designator) -> dict:

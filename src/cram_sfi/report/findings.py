@@ -204,4 +204,5 @@ def _with_values(event: TraceEvent, model: z3.ModelRef | None, heap) -> TraceEve
         shown = f"a non-NIL value ({value.name})"
     else:
         shown = "NIL"
-    return replace(event, text=event.text.replace(prin1_to_string(value, pretty=False), shown))
+    return replace(event,
+                   message=event.text.replace(prin1_to_string(value, pretty=False), shown))
