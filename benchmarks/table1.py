@@ -1,7 +1,8 @@
 """Table 1 of "Symbolic Fault Injection for Plan-based Robotics", on our fetch-and-deliver example.
 
     python benchmarks/table1.py [--time-limit SECONDS] [--plan NAME]... [--memory-limit GIB]
-                                [--no-cache-only | --cache-only] [--out DIR] [--no-plot]
+                                [--no-cache-only | --cache-only] [--repeat N] [--out DIR]
+                                [--no-plot]
 
 Each of the eight high-level plans of examples/fetch_and_deliver is analysed twice in one run,
 with the state cache and without it, under the same time limit (default 3,600 s, the paper's
@@ -15,6 +16,10 @@ seconds, total seconds (loading and compiling the plans included, as in the pape
 peak memory. Prints the table laid out like the paper's, with the paper's values beside ours,
 then the ratios; writes benchmarks/out/table1.json and draws benchmarks/out/table1.png (our
 times and paths against the paper's, log scale; needs matplotlib: `pip install matplotlib`).
+
+`--repeat N` runs each cached analysis N times (each in its own process) and keeps the run
+with the median total time: the cached times are short, and on a shared machine one run can
+be a fifth slower than the next. The uncached runs (they hit the time limit) run once.
 
 `--plan` (repeatable) limits the run to some plans, by the paper's name (Fetching) or ours
 (fetch). The paper's times are from an Intel Core i5-7200U; they indicate, they do not compare.
@@ -140,11 +145,20 @@ def measure(targets: list[Target], caches: list[bool], options) -> list[dict]:
                     "memory_limit": options.memory_limit}
             print(f"  {target.name:<13} {'cache' if cache else 'no cache':<9}",
                   end="", flush=True, file=sys.stderr)
-            result = run_in_subprocess(spec)
+            result = median_run([run_in_subprocess(spec)
+                                 for _ in range(options.repeat if cache else 1)])
             print(f" {describe(result)}", file=sys.stderr)
             runs.append({"plan": target.name, "target": target.target, "cache": cache,
                          **result})
     return runs
+
+
+def median_run(results: list[dict]) -> dict:
+    """The run with the median total time (the first, if some did not finish)."""
+    if not all("total_seconds" in result for result in results):
+        return results[0]
+    ordered = sorted(results, key=lambda result: result["total_seconds"])
+    return ordered[(len(ordered) - 1) // 2]
 
 
 def describe(result: dict) -> str:
@@ -367,6 +381,8 @@ def parse(argv: list[str] | None) -> argparse.Namespace:
     which = parser.add_mutually_exclusive_group()
     which.add_argument("--cache-only", action="store_true", help="only the cached runs")
     which.add_argument("--no-cache-only", action="store_true", help="only the uncached runs")
+    parser.add_argument("--repeat", type=int, default=1, metavar="N",
+                        help="cached runs per plan; the median is kept (default 1)")
     parser.add_argument("--out", type=Path, default=OUT, metavar="DIR")
     parser.add_argument("--no-plot", action="store_true")
     parser.add_argument("--from-json", type=Path, metavar="FILE",
