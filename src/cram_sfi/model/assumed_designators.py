@@ -31,6 +31,7 @@ like the worst case of an unknown Prolog predicate, recorded per path and report
 
 from __future__ import annotations
 
+import functools
 import re
 from dataclasses import dataclass, replace
 
@@ -128,7 +129,13 @@ def designator_of_variable(heap, name: str) -> object | None:
     AssumedDesignator, NIL (decided to be none), or None (nothing yet). For the state cache:
     this is part of what a live variable is, and nothing else reaches it (the DesignatorOf
     cells are no global variables: a dead variable's designator is dead too)."""
-    return heap.get(DesignatorOf(_Named(name)))
+    return heap.get(_designator_key(name))
+
+
+@functools.lru_cache(maxsize=65536)
+def _designator_key(name: str) -> DesignatorOf:
+    """The DesignatorOf key of a variable, by name (fingerprints ask for every live one)."""
+    return DesignatorOf(_Named(name))
 
 
 def visible(designator: Designator) -> object:
