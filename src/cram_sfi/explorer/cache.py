@@ -193,13 +193,14 @@ class Fingerprinter:
             return cached[1], cached[2]
         # (item, its children once they are on the stack, or None on the first visit)
         stack: list[tuple[object, tuple | None]] = [(root, None)]
-        results: dict[int, tuple[int, tuple]] = {}
-        in_progress: set[int] = set()
+        # id -> (shape, numbered objects); _PENDING while its children are being described
+        # (met again then, it is its own descendant: compose raises _Cycle)
+        results: dict[int, tuple] = {}
+        pop, push = stack.pop, stack.append
         while stack:
-            item, children = stack.pop()
+            item, children = pop()
             key = id(item)
             if children is not None:
-                in_progress.discard(key)
                 described = results[key] = self.compose(item, children, memo, results)
                 memo[key] = (item, *described)
                 continue
@@ -211,13 +212,13 @@ class Fingerprinter:
                 if type(item) in _LASTING_LEAVES or isinstance(item, Node):
                     memo[key] = (item, *leaf)  # objects that live as long as the program
                 continue
-            if key in in_progress:
-                raise _Cycle
-            in_progress.add(key)
+            results[key] = _PENDING
             children = self.children(item)
-            stack.append((item, children))
-            stack.extend((child, None) for child in reversed(children)
-                         if id(child) not in memo and id(child) not in results)
+            push((item, children))
+            for child in reversed(children):
+                child_key = id(child)
+                if child_key not in memo and child_key not in results:
+                    push((child, None))
         cached = memo.get(id(root))
         return (cached[1], cached[2]) if cached is not None else results[id(root)]
 
@@ -283,8 +284,13 @@ class Fingerprinter:
         parts = [type(item).__name__]
         for child in children:
             known = memo.get(id(child))
-            shape, child_free = (known[1], known[2]) if known is not None \
-                else results[id(child)]
+            if known is not None:
+                shape, child_free = known[1], known[2]
+            else:
+                described = results[id(child)]
+                if described is _PENDING:
+                    raise _Cycle
+                shape, child_free = described
             if not child_free:
                 parts.append(shape)
                 continue
@@ -317,6 +323,9 @@ class Fingerprinter:
 
 class _Cycle(Exception):
     """The state's graph has a cycle these descriptions do not cover (it is not cached)."""
+
+
+_PENDING = (-1, ())
 
 
 def _closure_parts(closure: Closure) -> tuple:
@@ -363,8 +372,3 @@ def _sort_key(key: object) -> tuple:
 
 def _cell_order(cell: tuple) -> tuple:
     return _sort_key(cell[0])
-
-
-def fingerprint(state: State) -> tuple:
-    """A one-off fingerprint (tests); explorations keep one Fingerprinter for all states."""
-    return Fingerprinter(state.globals).fingerprint(state)
