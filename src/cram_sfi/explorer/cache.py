@@ -279,8 +279,11 @@ class Fingerprinter:
         return tuple(getattr(item, name) for name in names)
 
     def compose(self, item: object, children: tuple, memo: dict, results: dict) -> tuple:
-        free: list = []
-        seen: dict[object, int] = {}
+        """A structure's (shape, numbered objects) from its children's. The first child with
+        numbered objects passes them on in its order, so it needs no wiring (its shape says
+        how many it has) and no index of them unless a later child has some too."""
+        free: tuple | list = ()
+        seen: dict[object, int] | None = None
         parts = [type(item).__name__]
         for child in children:
             known = memo.get(id(child))
@@ -294,6 +297,13 @@ class Fingerprinter:
             if not child_free:
                 parts.append(shape)
                 continue
+            if not free:
+                free = child_free
+                parts.append(shape)
+                continue
+            if seen is None:
+                free = list(free)
+                seen = {_identity(numbered): number for number, numbered in enumerate(free)}
             wiring = []
             for numbered in child_free:
                 key = numbered if type(numbered) is tuple else id(numbered)  # `_identity`
