@@ -506,7 +506,7 @@ class Machine:
 
 
 _PRINT_PRETTY = cl_symbol("*PRINT-PRETTY*")
-_STATE_FIELDS = tuple(State.__dataclass_fields__)  # each is also a register of the machine
+_STATE_FIELDS = State._fields  # each is also a register of the machine
 _STATE_REGISTERS = operator.attrgetter(*_STATE_FIELDS)
 _STATE_INDEX = {name: index for index, name in enumerate(_STATE_FIELDS)}
 

@@ -6,7 +6,8 @@ Every field is an immutable value or a persistent structure (tuples, linked fram
 
 from __future__ import annotations
 
-from dataclasses import dataclass, replace
+from dataclasses import dataclass
+from typing import NamedTuple
 
 import immutables
 
@@ -31,8 +32,10 @@ class TraceEvent:
         return message if type(message) is str else message[0](*message[1:])
 
 
-@dataclass(frozen=True, slots=True)
-class State:
+class State(NamedTuple):
+    """A named tuple, not a frozen dataclass: the machine makes one at every fork, outcome
+    and checkpoint, and a tuple is made four times faster."""
+
     node: object            # the node to evaluate next, or None: deliver `value` to `kont`
     value: object
     mv: tuple | None        # all values when the last form returned several, else None
@@ -55,7 +58,7 @@ class State:
     histories: immutables.Map = immutables.Map()
 
     def with_changes(self, **changes: object) -> State:
-        return replace(self, **changes)
+        return self._replace(**changes)
 
 
 def empty_state() -> State:
