@@ -23,6 +23,7 @@ from cram_sfi.machine.nodes import (
     UnwindResume,
 )
 from cram_sfi.machine.state import State, TraceEvent
+from cram_sfi.machine.symbolic import call_symbolic, negate, truth_of
 from cram_sfi.machine.values import (
     Closure,
     ConditionObject,
@@ -167,8 +168,6 @@ class Machine:
         if truth is True:
             self.node = then
             return
-        from cram_sfi.machine.symbolic import negate, truth_of
-
         condition = truth_of(value)
         negation = negate(condition)
         can_be_true = self.solver.feasible(self.path, condition)
@@ -334,8 +333,6 @@ class Machine:
             raise _arity_error(builtin.symbol_name, count)
         for arg in args:
             if type(arg) is Sym:
-                from cram_sfi.machine.symbolic import call_symbolic
-
                 call_symbolic(self, builtin, args)
                 return
         result = builtin.function(self, *args) if builtin.context else builtin.function(*args)
