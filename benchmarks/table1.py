@@ -17,6 +17,10 @@ peak memory. Prints the table laid out like the paper's, with the paper's values
 then the ratios; writes benchmarks/out/table1.json and draws benchmarks/out/table1.png (our
 times and paths against the paper's, log scale; needs matplotlib: `pip install matplotlib`).
 
+The analysis processes may cache Python bytecode (PYTHONDONTWRITEBYTECODE is left out of their
+environment), as an installed package has its modules compiled: the times are cram-sfi's, not
+those of compiling its sources.
+
 `--repeat N` runs each cached analysis N times (each in its own process) and keeps the run
 with the median total time: the cached times are short, and on a shared machine one run can
 be a fifth slower than the next. The uncached runs (they hit the time limit) run once.
@@ -123,9 +127,13 @@ def run_in_subprocess(spec: dict, script: Path | None = None) -> dict:
         spec_file.write_text(json.dumps({**spec, "result_file": str(result_file)}))
         command = [sys.executable, str(script or Path(__file__)), "--child", str(spec_file)]
         hard_limit = spec["time_limit"] * 1.5 + 300 if spec.get("time_limit") else None
+        # Python may cache the modules' bytecode, as an installed package has it (with
+        # PYTHONDONTWRITEBYTECODE set, each process would compile cram-sfi's sources again)
+        environment = {name: value for name, value in os.environ.items()
+                       if name != "PYTHONDONTWRITEBYTECODE"}
         try:
             completed = subprocess.run(command, capture_output=True, text=True,
-                                       timeout=hard_limit, cwd=ROOT)
+                                       timeout=hard_limit, cwd=ROOT, env=environment)
         except subprocess.TimeoutExpired:
             return {"verdict": "killed", "error": f"no result after {hard_limit:.0f} s"}
         if not result_file.exists():

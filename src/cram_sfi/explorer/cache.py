@@ -21,7 +21,9 @@ fingerprint, so a hash collision can never prune a path.
 
 from __future__ import annotations
 
+import operator
 import re
+from collections.abc import Callable
 from fractions import Fraction
 from functools import partial
 
@@ -53,7 +55,7 @@ class Fingerprinter:
     def __init__(self, baseline_globals: immutables.Map, image=None):
         self.shapes: dict[tuple, int] = {}          # structure -> its number
         self.memo: dict[int, tuple] = {}            # id(object) -> (object, shape, free)
-        self.fields: dict[type, tuple[str, ...]] = {}
+        self.fields: dict[type, Callable[[object], tuple]] = {}  # type -> its slots' reader
         # (id(condition), id(history)) -> (condition, history, contents): keeps both alive
         self.conditions: dict[tuple[int, int], tuple] = {}
         self.constraint_texts: dict[int, tuple] = {}  # id(constraint) -> (it, its segments)
@@ -273,10 +275,10 @@ class Fingerprinter:
             return item.items
         if kind.__name__ == "HashContents":
             return tuple(sorted(item.entries.values(), key=lambda entry: entry[0]))
-        names = self.fields.get(kind)
-        if names is None:
-            names = self.fields[kind] = _slot_names(kind)
-        return tuple(getattr(item, name) for name in names)
+        read = self.fields.get(kind)
+        if read is None:
+            read = self.fields[kind] = _slot_reader(kind)
+        return read(item)
 
     def compose(self, item: object, children: tuple, memo: dict, results: dict) -> tuple:
         """A structure's (shape, numbered objects) from its children's. The first child with
@@ -359,6 +361,17 @@ def _identity(item: object) -> object:
 
 def _renamed(name: str, variables: dict[str, int]) -> str:
     return f"v{variables[name]}" if name in variables else f"dead:{name}"
+
+
+def _slot_reader(kind: type) -> Callable[[object], tuple]:
+    """A function from an object of `kind` to the tuple of its slots' values."""
+    names = _slot_names(kind)
+    if len(names) >= 2:
+        return operator.attrgetter(*names)
+    if names:
+        read_one = operator.attrgetter(names[0])
+        return lambda item: (read_one(item),)
+    return lambda item: ()
 
 
 def _slot_names(kind: type) -> tuple[str, ...]:
