@@ -87,8 +87,10 @@ def classify(analysis, solver) -> Verdict:
         known.paths += max(paths, 1)
     for key, state in witness_states.items():  # one model per finding, not per witness tried
         model = solver.z3_model(state.path)
-        findings[key].arguments = _argument_values(model, state, analysis.arguments)
-        findings[key].witness = [_with_values(event, model, state.heap)
+        assigned = {decl.name(): model[decl] for decl in model.decls()} if model is not None \
+            else {}
+        findings[key].arguments = _argument_values(assigned, state, analysis.arguments)
+        findings[key].witness = [_with_values(event, model, assigned, state.heap)
                                  for event in findings[key].witness]
     reasons = list(dict.fromkeys(exploration.incomplete_reasons))
     if analysis.unknown_calls and not getattr(analysis, "assume_unknown", False):
@@ -163,14 +165,14 @@ def _cycle_finding(state) -> Finding:
     return Finding(UNBOUNDED_RETRY, "UNKNOWN", None, ())
 
 
-def _argument_values(model: z3.ModelRef | None, state, names: dict[str, str]
+def _argument_values(assigned: dict[str, object], state, names: dict[str, str]
                      ) -> dict[str, str]:
-    """Concrete values for the plan's symbolic arguments on the witness path ("a designator"
-    for one the path assumed to be a designator)."""
+    """Concrete values for the plan's symbolic arguments on the witness path (`assigned`: the
+    variables its model gives a value; "a designator" for one the path assumed to be a
+    designator)."""
     from cram_sfi.model.assumed_designators import designator_of_variable
 
     values = {}
-    assigned = {decl.name(): model[decl] for decl in model.decls()} if model is not None else {}
     for variable, parameter in names.items():
         value = assigned.get(variable)
         if designator_of_variable(state.heap, variable) not in (None, NIL):
@@ -180,7 +182,8 @@ def _argument_values(model: z3.ModelRef | None, state, names: dict[str, str]
     return values
 
 
-def _with_values(event: TraceEvent, model: z3.ModelRef | None, heap) -> TraceEvent:
+def _with_values(event: TraceEvent, model: z3.ModelRef | None, assigned: dict[str, object],
+                 heap) -> TraceEvent:
     """An inject step that returned a symbolic value, with that value on the witness path
     ("returns 3", "returns NIL", "returns a non-NIL value (VALUE!2)", "returns any value
     (VALUE!4)" where the path does not care) in place of the value's name; other steps as
@@ -194,7 +197,7 @@ def _with_values(event: TraceEvent, model: z3.ModelRef | None, heap) -> TraceEve
         return event
     if designator_of_variable(heap, value.name) not in (None, NIL):
         shown = f"a designator ({value.name})"
-    elif value.fresh and all(decl.name() != value.name for decl in model.decls()):
+    elif value.fresh and value.name not in assigned:
         shown = f"any value ({value.name})"
     elif value.sort in ("int", "real"):
         shown = str(model.eval(value.term, model_completion=True))

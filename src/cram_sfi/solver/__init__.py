@@ -113,11 +113,6 @@ class Solver:
         sliced = _slice(path, condition.variables)
         return self._z3_satisfiable([c.term for c in sliced] + [condition.term] + axioms())
 
-    def model(self, path: PathCondition) -> dict[str, object]:
-        """Concrete values for the path's variables (for witnesses); {} when unconstrained."""
-        model = self.z3_model(path)
-        return {} if model is None else {decl.name(): model[decl] for decl in model.decls()}
-
     def z3_model(self, path: PathCondition) -> z3.ModelRef | None:
         """One model of the path (a concrete execution), None if it has none."""
         solver = z3.Solver()
