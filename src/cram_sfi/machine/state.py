@@ -44,8 +44,9 @@ class State(NamedTuple):
     dyn: immutables.Map     # special variable -> heap key of its current binding
     handlers: object        # the active handler clusters (linked), or None
     heap: immutables.Map    # heap key (a Location, mostly) -> value
-    # global variable -> value, ("plist", symbol) -> plist: apart from the heap, so that
-    # fingerprints need not scan the heap for them
+    # global variable -> value, ("plist", symbol) -> plist (the model's per-path records,
+    # such as the assumed designators, are global variables too): apart from the heap, so
+    # that fingerprints need not scan the heap for them
     globals: immutables.Map
     next_location: int
     next_symbol: int
