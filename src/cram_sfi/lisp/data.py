@@ -248,6 +248,59 @@ class LispVector:
         return f"<LispVector {self.items!r}>"
 
 
+@dataclass(frozen=True, slots=True)
+class Complex:
+    """A complex number (`#C(real imag)`): both parts rationals or both floats of one format.
+    Build one with the arithmetic's canonicalising constructor, not directly: a rational
+    complex with a zero imaginary part is that rational."""
+
+    real: object
+    imag: object
+
+
+class LispArray:
+    """An array of rank other than 1 (`#2A((1 2) (3 4))`, `#0A x`): the dimensions and the
+    items in row-major order, both immutable tuples. Rank-1 arrays are LispVector, BitVector
+    or strings."""
+
+    __slots__ = ("dimensions", "items", "element_type")
+
+    def __init__(self, dimensions: Iterable[int], items: Iterable[object],
+                 element_type: object = None):
+        self.dimensions = tuple(dimensions)
+        self.items = tuple(items)
+        self.element_type = element_type if element_type is not None else T
+
+    def __repr__(self) -> str:
+        return f"<LispArray {self.dimensions!r} {self.items!r}>"
+
+
+class BitVector:
+    """A simple bit vector (`#*1011`); its bits are an immutable tuple of 0 and 1."""
+
+    __slots__ = ("items",)
+
+    def __init__(self, items: Iterable[int]):
+        self.items = tuple(items)
+
+    def __repr__(self) -> str:
+        return f"<BitVector {''.join(map(str, self.items))}>"
+
+
+@dataclass(frozen=True, slots=True)
+class Pathname:
+    """A pathname (`#P"/a/b/c.lisp"`), its components as Common Lisp has them: NIL for a
+    missing one, `directory` a list such as (:ABSOLUTE "a" "b") or NIL, `version` NIL or
+    :NEWEST / an integer (components are Lisp values)."""
+
+    host: object
+    device: object
+    directory: object
+    name: object
+    type: object
+    version: object
+
+
 def make_ratio(numerator: int, denominator: int) -> int | Fraction:
     """A rational in canonical form: an int when the denominator divides the numerator."""
     value = Fraction(numerator, denominator)
