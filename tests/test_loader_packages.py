@@ -163,3 +163,31 @@ def test_malformed_in_package(text):
     with pytest.raises(InputError) as caught:
         apply_in_package(form, registry, form.pos)
     assert codes(caught.value.diagnostics) == ["bad-package-form"]
+
+
+def test_a_defpackage_takes_over_a_package_made_by_an_earlier_qualified_symbol():
+    registry = PackageRegistry()
+    early = read_all("'pr2-proj:drive", "early.lisp", registry)[0].cdr.car
+    package, _ = define("(defpackage :pr2-proj (:use) (:export #:drive))", registry)
+    assert package.use_list == [] and not package.placeholder
+    assert early.package is package and package.external["DRIVE"] is early
+
+
+def test_a_nickname_of_a_later_defpackage_takes_over_a_placeholder_of_that_name():
+    registry = PackageRegistry()
+    early = read_all("'pr2-proj-reasoning:check", "early.lisp", registry)[0].cdr.car
+    diagnostics = []
+    package, _ = define("(defpackage :cram-pr2-projection-reasoning "
+                        "(:nicknames :pr2-proj-reasoning) (:export #:check))", registry,
+                        diagnostics)
+    assert "nickname-conflict" not in codes(diagnostics)
+    assert registry.find("PR2-PROJ-REASONING") is package
+    assert early.package is package and package.find_symbol("CHECK") is early
+
+
+def test_a_nickname_already_owned_by_a_defined_package_is_still_a_conflict():
+    registry = PackageRegistry()
+    define("(defpackage :first (:nicknames :shared))", registry)
+    diagnostics = []
+    define("(defpackage :second (:nicknames :shared))", registry, diagnostics)
+    assert codes(diagnostics) == ["nickname-conflict"]

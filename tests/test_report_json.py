@@ -14,7 +14,8 @@ DATA = Path(__file__).parent / "data" / "check"
 DOCS = ROOT / "docs" / "report.md"
 
 PLAN_FIELDS = {"plan", "kind", "verdict", "incomplete_reasons", "findings",
-               "unknown_functions", "assumed_predicates", "assumed_designators", "stats"}
+               "unknown_functions", "assumed_globals", "assumed_predicates",
+               "assumed_designators", "stats"}
 FINDING_FIELDS = {"kind", "failure", "origin", "handlers", "paths", "arguments", "witness"}
 STATS_FIELDS = {"paths", "states", "cache_hits", "paths_represented", "solver_calls",
                 "z3_calls", "steps", "seconds"}

@@ -14,7 +14,6 @@ from collections.abc import Callable, Iterable
 
 from cram_sfi import __version__
 from cram_sfi.diagnostics import Diagnostic, InputError
-from cram_sfi.loader import load_paths
 from cram_sfi.loader.inventory import inventory_report, render_json, render_text
 from cram_sfi.reader import DEFAULT_FEATURES, feature_name
 
@@ -52,11 +51,17 @@ def add_inventory_command(subcommands: argparse._SubParsersAction) -> None:
     add_input_arguments(parser)
     parser.add_argument("--format", choices=("text", "json"), default="text",
                         help="text (default) or JSON (deterministic)")
+    parser.add_argument("--load", action="store_true",
+                        help="load everything exactly as check does (same order, same image) "
+                             "and exit 2 on any load error; without it, only what compiling "
+                             "the files runs is run (packages, macros, #., eval-when)")
     parser.set_defaults(run=run_inventory)
 
 
 def run_inventory(options: argparse.Namespace) -> int:
-    result = load_paths(options.paths, features_of(options))
+    from cram_sfi.explorer import Session
+
+    result = Session().load(options.paths, features_of(options), compile_only=not options.load)
     report = inventory_report(result)
     print(render_json(report) if options.format == "json" else render_text(report))
     print_diagnostics(result.diagnostics)

@@ -9,7 +9,7 @@ from dataclasses import dataclass, field
 from pathlib import Path
 
 from cram_sfi.explorer.search import DEFAULT_LIMITS, Exploration, Explorer, Limits
-from cram_sfi.lisp.data import Cons, PackageRegistry, Symbol, cl_symbol
+from cram_sfi.lisp.data import Cons, PackageRegistry, Symbol, cl_symbol, list_items
 from cram_sfi.machine.image import Image
 from cram_sfi.machine.machine import RunResult
 from cram_sfi.machine.nodes import TopLevelForms
@@ -79,25 +79,52 @@ class Session:
         install_model(self.image, load_model(self.image, path))
 
     def load_text(self, text: str, filename: str) -> None:
-        self.load_forms(read_toplevel(text, filename, self.registry))
+        """Load the forms of a text (a prelude file) as `load` would; errors raise."""
+        from cram_sfi.diagnostics import InputError
+        from cram_sfi.loader import LoadResult, load_file
+        from cram_sfi.reader import DEFAULT_FEATURES
+
+        loaded = LoadResult(self.registry)
+        load_file(filename, DEFAULT_FEATURES, loaded, SessionEvaluator(self), text)
+        if loaded.has_errors:
+            raise InputError(*[d for d in loaded.diagnostics if d.severity == "error"])
 
     def load_paths(self, paths: list[str], features: frozenset[str] | None = None) -> None:
         """Load plan sources as ASDF would build them; bad input raises InputError."""
         from cram_sfi.diagnostics import InputError
+
+        loaded = self.load(paths, features)
+        if loaded.has_errors:
+            raise InputError(*[d for d in loaded.diagnostics if d.severity == "error"])
+
+    def load(self, paths: list[str], features: frozenset[str] | None = None,
+             compile_only: bool = False):
+        """Load plan sources as ASDF would build them, each form run as it is read, up to the
+        first that cannot be loaded; the loader's result (files, definitions, diagnostics).
+        With `compile_only`, only what compiling the files runs is run (packages, macros,
+        `eval-when (:compile-toplevel)`), and what fails there is a warning."""
         from cram_sfi.loader import load_paths
         from cram_sfi.reader import DEFAULT_FEATURES
 
-        loaded = load_paths(paths, features or DEFAULT_FEATURES, self.registry)
-        self.warnings = [d for d in loaded.diagnostics if d.severity != "error"]
-        self.plan_names = [d.name for d in loaded.definitions if d.kind == "plan"]
-        if loaded.has_errors:
-            raise InputError(*[d for d in loaded.diagnostics if d.severity == "error"])
+        preloaded = frozenset(self.registry.all())
         self.image.compiler_options(file_compilation=True, user_code=True)
         try:
-            for source in loaded.files:
-                self.load_forms([(top.form, top.package) for top in source.forms])
+            loaded = load_paths(paths, features or DEFAULT_FEATURES, self.registry,
+                                SessionEvaluator(self, compile_only))
         finally:
             self.image.compiler_options(file_compilation=False, user_code=False)
+        loaded.preloaded_packages = preloaded
+        self.warnings = [d for d in loaded.diagnostics if d.severity != "error"]
+        self.plan_names = [d.name for d in loaded.definitions if d.kind == "plan"]
+        return loaded
+
+    def current_package(self):
+        return self.state.globals.get(cl_symbol("*PACKAGE*")) or self.registry.cl_user
+
+    def begin_file(self) -> None:
+        """What `load` binds for a file: the current package starts as COMMON-LISP-USER."""
+        self.state = self.state.with_changes(
+            globals=self.state.globals.set(cl_symbol("*PACKAGE*"), self.registry.cl_user))
 
     def cram_functions(self) -> list:
         """The def-cram-functions of the loaded sources, in the order they were defined."""
@@ -126,6 +153,62 @@ class Session:
             outcome = to_outcome(result, self.registry)
             seen.setdefault((outcome.kind, outcome.printed), outcome)
         return list(seen.values())
+
+
+class SessionEvaluator:
+    """Runs the forms of the files a session loads as they are read (the loader's
+    TopLevelEvaluator)."""
+
+    def __init__(self, session: Session, compile_only: bool = False):
+        self.session = session
+        self.compile_only = compile_only
+        self.diagnostics: list = []
+
+    def reader_options(self) -> dict:
+        return {}
+
+    def begin_file(self, path: str) -> None:
+        self.session.begin_file()
+
+    def evaluate(self, form: object, span, package):
+        from cram_sfi.diagnostics import InputError, error, warning
+
+        try:
+            if self.compile_only:
+                self._run_at_compile_time(form, package)
+            else:
+                self.session.load_forms([(form, package)])
+        except LoadError as failure:
+            if not self.compile_only:
+                raise InputError(error("load-error", failure.message, span)) from None
+            self.diagnostics.append(warning(
+                "compile-time-error", f"{failure.message} (while running what compiling this "
+                f"form runs; `inventory --load` loads everything)", span))
+        return self.session.current_package()
+
+    def _run_at_compile_time(self, form: object, package) -> None:
+        """What compile-file runs of a top-level form (CLHS 3.2.3.1): package forms, macro
+        definitions and `eval-when (:compile-toplevel)` bodies; progn and locally are looked
+        into. Macro calls are not expanded (their expanders may need what only loading
+        defines)."""
+        operator = form.car if isinstance(form, Cons) else None
+        if operator in _COMPILE_TIME_WRAPPERS:
+            for subform in list_items(form.cdr):
+                self._run_at_compile_time(subform, package)
+        elif operator is cl_symbol("EVAL-WHEN"):
+            situations = list_items(form.cdr.car) if isinstance(form.cdr, Cons) else []
+            if any(situation.name in ("COMPILE-TOPLEVEL", "COMPILE")
+                   for situation in situations if isinstance(situation, Symbol)):
+                self.session.load_forms([(Cons(cl_symbol("PROGN"), form.cdr.cdr, form.pos),
+                                          package)])
+        elif operator in _COMPILE_TIME_DEFINERS:
+            self.session.load_forms([(form, package)])
+
+
+_COMPILE_TIME_WRAPPERS = (cl_symbol("PROGN"), cl_symbol("LOCALLY"))
+_COMPILE_TIME_DEFINERS = tuple(cl_symbol(name) for name in (
+    "DEFPACKAGE", "IN-PACKAGE", "DEFMACRO", "DEFINE-SYMBOL-MACRO", "DEFINE-COMPILER-MACRO",
+    "DEFSETF", "DEFINE-SETF-EXPANDER", "DEFINE-MODIFY-MACRO", "DEFTYPE"))
 
 
 def describe_failure(exploration: Exploration) -> str:
@@ -196,27 +279,32 @@ class EvalResult:
 def evaluate_source(source: str, filename: str = "<eval>", limits: Limits = DEFAULT_LIMITS,
                     assume_unknown: bool = False) -> EvalResult:
     """Every possible outcome of evaluating the forms of `source` in order (the last one's)."""
-    session = Session(limits)
-    forms = read_toplevel(source, filename, session.registry)
-    exploration = session.run(TopLevelForms(tuple(forms)))
-    return evaluation_result(session, exploration, assume_unknown)
+    return evaluate_in_session(Session(limits), source, assume_unknown, filename)
 
 
-def evaluate_in_session(session: Session, expression: str,
-                        assume_unknown: bool = False) -> EvalResult:
+def evaluate_in_session(session: Session, expression: str, assume_unknown: bool = False,
+                        filename: str = "<expr>") -> EvalResult:
     """Every possible outcome of the forms in `expression`, after what the session loaded."""
-    forms = read_toplevel(expression, "<expr>", session.registry)
-    return evaluation_result(session, session.run(TopLevelForms(tuple(forms))), assume_unknown)
+    forms = read_toplevel(expression, filename, session.registry)
+    globals_before = dict(session.image.assumed_globals)
+    exploration = session.run(TopLevelForms(tuple(forms)))
+    assumed = sorted(symbol.qualified_name() for symbol, count in
+                     session.image.assumed_globals.items()
+                     if count > globals_before.get(symbol, 0))
+    return evaluation_result(session, exploration, assume_unknown, assumed)
 
 
-def evaluation_result(session: Session, exploration: Exploration,
-                      assume_unknown: bool) -> EvalResult:
+def evaluation_result(session: Session, exploration: Exploration, assume_unknown: bool,
+                      assumed_globals: list[str]) -> EvalResult:
     unknown = sorted({_function_label(name) for result in exploration.results
                       if result.state is not None
                       for name in result.state.unknown_functions})
     reasons = list(dict.fromkeys(exploration.incomplete_reasons))
     if unknown and not assume_unknown:
         reasons.append("unknown functions assumed to return any value: " + ", ".join(unknown))
+    if assumed_globals and not assume_unknown:
+        reasons.append("unknown global variables assumed to have any value: "
+                       + ", ".join(assumed_globals))
     return EvalResult(session.outcomes(exploration), not reasons, reasons, unknown, exploration)
 
 

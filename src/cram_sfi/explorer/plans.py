@@ -34,6 +34,7 @@ class PlanAnalysis:
     arguments: dict[str, str]    # symbolic variable name -> parameter name
     seconds: float
     unknown_calls: dict[str, int] = field(default_factory=dict)
+    assumed_globals: list[str] = field(default_factory=list)
     stopped_at_first: bool = False
 
 
@@ -147,6 +148,7 @@ def analyse(session, target: Target, first: bool = False, on_progress=None) -> P
     else:
         node = PerformSymbolicAction(target.action_type, names)
     unknown_before = dict(session.image.unknown_calls)
+    globals_before = dict(session.image.assumed_globals)
     started = time.monotonic()
     explorer = Explorer(session.image, session.solver, session.limits, on_progress)
     exploration = explorer.explore(session.state.with_changes(node=node, env=()),
@@ -155,8 +157,11 @@ def analyse(session, target: Target, first: bool = False, on_progress=None) -> P
     unknown = {display_name_of(name): count - unknown_before.get(name, 0)
                for name, count in session.image.unknown_calls.items()
                if count > unknown_before.get(name, 0)}
+    assumed = sorted(display_name(symbol) for symbol, count in
+                     session.image.assumed_globals.items()
+                     if count > globals_before.get(symbol, 0))
     return PlanAnalysis(target, exploration, names, seconds, dict(sorted(unknown.items())),
-                        first and any(r.kind == "escaped" for r in exploration.results))
+                        assumed, first and any(r.kind == "escaped" for r in exploration.results))
 
 
 def display_name_of(name: object) -> str:

@@ -64,7 +64,8 @@ class Symbol:
 class Package:
     """A Common Lisp package: internal and external symbols, used packages, nicknames."""
 
-    __slots__ = ("name", "nicknames", "use_list", "internal", "external", "shadowed")
+    __slots__ = ("name", "nicknames", "use_list", "internal", "external", "shadowed",
+                 "placeholder")
 
     def __init__(self, name: str, nicknames: Iterable[str] = ()):
         self.name = name
@@ -73,6 +74,9 @@ class Package:
         self.internal: dict[str, Symbol] = {}
         self.external: dict[str, Symbol] = {}
         self.shadowed: set[str] = set()
+        # Made by the reader for a `pkg:sym` read before any defpackage of `pkg`: the first
+        # defpackage that names it (by name or nickname) takes it over.
+        self.placeholder = False
 
     def find_symbol(self, name: str) -> Symbol | None:
         """The symbol accessible here under `name`: own, then inherited from used packages."""
@@ -152,6 +156,24 @@ class PackageRegistry:
                 package.nicknames.append(nickname)
             self._by_name.setdefault(nickname, package)
         return package
+
+    def absorb(self, placeholder: Package, package: Package) -> None:
+        """Merge a placeholder package into `package`, which a defpackage defines under one of
+        the placeholder's names: its symbols move home, its names now find `package`."""
+        for table in ("internal", "external"):
+            for name, symbol in getattr(placeholder, table).items():
+                if package.find_symbol(name) is None:
+                    getattr(package, table)[name] = symbol
+                    if symbol.package is placeholder:
+                        symbol.package = package
+        for name in (placeholder.name, *placeholder.nicknames):
+            if self._by_name.get(name) is placeholder:
+                self._by_name[name] = package
+                if name != package.name and name not in package.nicknames:
+                    package.nicknames.append(name)
+        for other in self._by_name.values():
+            if placeholder in other.use_list:
+                other.use_list[other.use_list.index(placeholder)] = package
 
     def all(self) -> list[Package]:
         """Every package once, in definition order."""

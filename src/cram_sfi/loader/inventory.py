@@ -76,7 +76,8 @@ def _argument_entry(argument, package: Package) -> dict:
 
 
 def _standard(package: Package, result: LoadResult) -> bool:
-    return package in (COMMON_LISP, KEYWORD, SFI_IMPL, result.registry.cl_user)
+    return package in (COMMON_LISP, KEYWORD, SFI_IMPL, result.registry.cl_user) \
+        or package in result.preloaded_packages
 
 
 def _summary(result: LoadResult) -> dict:

@@ -48,6 +48,8 @@ class LoadResult:
     files: list[SourceFile] = field(default_factory=list)
     definitions: list[Definition] = field(default_factory=list)
     diagnostics: list[Diagnostic] = field(default_factory=list)
+    # Packages that existed before loading (cram-sfi's own: CPL, DESIG, ...): not "undefined".
+    preloaded_packages: frozenset[Package] = frozenset()
 
     @property
     def has_errors(self) -> bool:

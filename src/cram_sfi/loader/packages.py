@@ -51,7 +51,7 @@ def apply_defpackage(form: object, registry: PackageRegistry, span: Span,
     if registry.find(name) in _STANDARD_PACKAGES:
         raise InputError(error("bad-package-form",
                                f"the standard package {name} cannot be redefined", span))
-    package = registry.define(name)
+    package = _defined_package(registry, name)
     options = [_option(option, option_span) for option, option_span in elements[1:]]
     for keyword_name, arguments, option_span in sorted(options, key=_option_rank):
         apply_option = _OPTIONS.get(keyword_name)
@@ -61,6 +61,16 @@ def apply_defpackage(form: object, registry: PackageRegistry, span: Span,
             sink.append(warning("ignored-package-option",
                                 f"defpackage option :{keyword_name} is ignored by cram-sfi",
                                 option_span))
+    return package
+
+
+def _defined_package(registry: PackageRegistry, name: str) -> Package:
+    """The package a defpackage of `name` defines: a placeholder of that name (made for a
+    `name:sym` read earlier) is taken over, its use list being the defpackage's alone."""
+    package = registry.define(name)
+    if package.placeholder:
+        package.placeholder = False
+        package.use_list.clear()
     return package
 
 
@@ -90,7 +100,9 @@ def _add_nicknames(package: Package, arguments: list[object], registry: PackageR
                    span: Span, sink: list[Diagnostic]) -> None:
     for nickname in _names(arguments, "nicknames", span):
         owner = registry.find(nickname)
-        if owner is not None and owner is not package:
+        if owner is not None and owner.placeholder:
+            registry.absorb(owner, package)
+        elif owner is not None and owner is not package:
             sink.append(warning("nickname-conflict", f"nickname {nickname} of {package.name} "
                                 f"already names the package {owner.name}: ignored it", span))
         else:

@@ -58,6 +58,8 @@ class Image:
         self.fact_groups: dict[Symbol, tuple] = {}
         # Calls of functions nobody defined, by name, over everything explored.
         self.unknown_calls: dict[object, int] = {}
+        # Global variables nobody defines, read unbound (each got an assumed value), by name.
+        self.assumed_globals: dict[Symbol, int] = {}
         # Whether code has asked a designator for an older member of its chain (first-desig,
         # newest-effective-designator): until then the state cache need not tell apart what
         # only those could show (cram_sfi.model.designators.chain_view).

@@ -206,8 +206,20 @@ class Machine:
             constant = self.image.constant_value(symbol)
             if constant is not None:
                 return constant
+            if symbol not in self.image.specials:
+                return self.assume_global(symbol)
             raise LispError("UNBOUND-VARIABLE", f"The variable {symbol.name} is unbound.",
                             NAME=symbol) from None
+
+    def assume_global(self, symbol: Symbol) -> Sym:
+        """A global variable nobody defines (a system not loaded): the worst case is any
+        value, the same at every read of the path until it is assigned (listed in the
+        result, like unknown functions)."""
+        assumed = self.image.assumed_globals
+        assumed[symbol] = assumed.get(symbol, 0) + 1
+        value = self.fresh("object", symbol.name)
+        self.globals = self.globals.set(symbol, value)
+        return value
 
     def set_special(self, symbol: Symbol, value: object) -> None:
         location = self.dyn.get(symbol)

@@ -35,10 +35,11 @@ def find_or_create_package(registry: PackageRegistry, name: str, span: Span | No
     if package is None:
         package = registry.define(name)
         package.use_list.append(registry.common_lisp)
+        package.placeholder = True
         diagnostics.append(warning(
             "unknown-package",
             f"package {name} is not defined in the files read so far: "
-            f"created it (using COMMON-LISP)", span))
+            f"created it (using COMMON-LISP); a later defpackage of it takes it over", span))
     return package
 
 

@@ -30,6 +30,7 @@ def plan_report(analysis, verdict: Verdict) -> dict:
         "findings": [finding_report(f) for f in verdict.findings],
         "unknown_functions": [{"name": name, "calls": calls}
                               for name, calls in analysis.unknown_calls.items()],
+        "assumed_globals": analysis.assumed_globals,
         "assumed_predicates": assumed_predicates(exploration),
         "assumed_designators": assumed_designators(exploration, analysis.arguments),
         "stats": {

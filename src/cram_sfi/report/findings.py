@@ -96,6 +96,9 @@ def classify(analysis, solver) -> Verdict:
     if analysis.unknown_calls and not getattr(analysis, "assume_unknown", False):
         reasons.append("unknown functions assumed to return any value: "
                        + ", ".join(analysis.unknown_calls))
+    if analysis.assumed_globals and not getattr(analysis, "assume_unknown", False):
+        reasons.append("unknown global variables assumed to have any value: "
+                       + ", ".join(analysis.assumed_globals))
     predicates = assumed_predicates(exploration)
     if predicates and not getattr(analysis, "assume_unknown", False):
         reasons.append("unknown Prolog predicates assumed to fail or succeed with any "
