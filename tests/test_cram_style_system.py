@@ -19,6 +19,7 @@ import pytest
 from cram_sfi.cli import main
 from cram_sfi.loader import load_paths
 from cram_sfi.loader.inventory import inventory_report
+from cram_sfi.loader.model import Resolution
 
 SYSTEM = Path(__file__).parent / "data" / "cram_style_system"
 TOP = SYSTEM / "tidy-up.asd"
@@ -204,7 +205,13 @@ def test_inventory_maps_every_action_type_to_its_plan_with_its_arguments():
 def test_inventory_has_no_errors_and_no_unknown_top_level_forms():
     report = inventory(SYSTEMS)
     assert (report["summary"]["errors"], definitions(report).get("other", [])) == (0, [])
-    assert {d["code"] for d in report["diagnostics"]} == {"unknown-package"}
+    assert {d["code"] for d in report["diagnostics"]} == {"unknown-package", "missing-system"}
+
+
+def test_only_the_cram_systems_outside_the_example_and_the_prelude_are_missing():
+    missing = [system.name for system in load_paths([str(TOP)]).systems
+               if system.resolution is Resolution.MISSING]
+    assert missing == ["cram-occasions-events", "cram-plan-occasions-events"]
 
 
 def test_inventory_of_the_top_asd_loads_the_systems_it_depends_on():

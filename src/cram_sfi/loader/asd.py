@@ -1,9 +1,11 @@
-"""The Lisp files an ASDF `.asd` file lists, found by reading it (never by evaluating it).
+"""ASDF `.asd` files, read (never evaluated): the systems they define, each system's
+dependencies, and the Lisp files of its `:components` in load order.
 
-`(defsystem name :pathname "dir" :components (...))`: components are `(:file "name")` (the file
-name.lisp), `(:module "name" :components (...))` (a sub-directory, or `:pathname`), and static
-files (ignored), taken in written order; a component's `:depends-on` siblings come before it, and
-`:if-feature` is tested against the feature set.
+`(defsystem name :pathname "dir" :depends-on (...) :components (...))`: components are
+`(:file "name")` (the file name.lisp), `(:module "name" :components (...))` (a sub-directory, or
+`:pathname`), and static files (ignored); a component's `:depends-on` siblings come before it,
+under `:serial t` each component comes after the one written before it, and `:if-feature` is
+tested against the feature set. A `:pathname` is a string or a pathname (`#p"..."`).
 """
 
 from __future__ import annotations
@@ -13,7 +15,7 @@ from dataclasses import dataclass
 from pathlib import Path
 
 from cram_sfi.diagnostics import Diagnostic, InputError, error
-from cram_sfi.lisp.data import PackageRegistry, Span, Symbol, is_list
+from cram_sfi.lisp.data import NIL, PackageRegistry, Pathname, Span, Symbol, is_list, list_items
 from cram_sfi.loader.packages import apply_defpackage, apply_in_package, elements_with_spans
 from cram_sfi.loader.text import read_source_text
 from cram_sfi.reader import Reader
@@ -22,6 +24,8 @@ from cram_sfi.reader.packages import operator_name
 
 _FILE_TYPES = ("FILE", "CL-SOURCE-FILE")
 _IGNORED_TYPES = ("STATIC-FILE", "DOC-FILE", "HTML-FILE")
+# System options that name other systems, in the order ASDF needs them.
+_DEPENDENCY_OPTIONS = ("DEFSYSTEM-DEPENDS-ON", "DEPENDS-ON", "WEAKLY-DEPENDS-ON")
 
 
 class _AsdError(Exception):
@@ -43,50 +47,105 @@ class _Component:
         return None if value is None else value[0]
 
 
-def asd_files(asd: Path, features: frozenset[str], diagnostics: list[Diagnostic],
-              loading: set[Path] | None = None) -> list[str]:
-    """The .lisp files of every system defined in `asd`, in load order, after those of the
-    systems they `:depends-on` that are defined by an .asd file nearby (see `_find_system`).
-    Other dependencies (CRAM's own systems, libraries) are not loaded."""
-    loading = set() if loading is None else loading
-    loading.add(asd.resolve())
+@dataclass(frozen=True, slots=True)
+class SystemDefinition:
+    """One `defsystem` form of an .asd file, as read."""
+
+    name: str
+    asd: Path
+    component: _Component
+
+    @property
+    def span(self) -> Span:
+        return self.component.span
+
+
+@dataclass(frozen=True, slots=True)
+class Dependency:
+    """A system named by a system's `:depends-on` (or `:defsystem-depends-on`, or
+    `:weakly-depends-on`: `weak`, loaded only when found)."""
+
+    name: str
+    weak: bool
+    span: Span
+
+
+def read_asd(asd: Path, features: frozenset[str],
+             diagnostics: list[Diagnostic]) -> list[SystemDefinition]:
+    """The systems `asd` defines, in written order (those before a reader error, if any)."""
     text = read_source_text(str(asd), diagnostics)
     if text is None:
         return []
-    systems, complete = _systems(text, str(asd), features, diagnostics)
-    if not systems and complete:
+    forms, complete = _systems(text, str(asd), features, diagnostics)
+    if not forms and complete:
         diagnostics.append(error("asd-error", "no defsystem form found: expected "
                                  "(defsystem \"name\" :components (...))", file=str(asd)))
-    files: list[str] = []
-    for form, span in systems:
-        for dependency in _system_dependencies(form, span, asd):
-            if dependency.resolve() not in loading:
-                files.extend(asd_files(dependency, features, diagnostics, loading))
-        files.extend(_system_files(form, span, asd.parent, features, diagnostics))
-    return files
+    definitions = []
+    for form, span in forms:
+        try:
+            system = _component("SYSTEM", elements_with_spans(form, span)[1:], span)
+        except _AsdError as problem:
+            diagnostics.append(error("asd-error", problem.message, problem.span))
+            continue
+        definitions.append(SystemDefinition(system.name, asd, system))
+    return definitions
 
 
-def _system_dependencies(form: object, span: Span, asd: Path) -> list[Path]:
+def system_files(definition: SystemDefinition, features: frozenset[str],
+                 diagnostics: list[Diagnostic]) -> list[str]:
+    """The .lisp files of the system's components, in load order."""
+    system = definition.component
     try:
-        system = _component("SYSTEM", elements_with_spans(form, span)[1:], span)
-    except _AsdError:
-        return []  # reported when its files are listed
-    found = (_find_system(name, asd) for name in _dependency_names(system))
-    return [path for path in found if path is not None]
+        pathname = _directory_option(system)
+        return _components_files(system, definition.asd.parent / (pathname or ""), features,
+                                 diagnostics)
+    except _AsdError as problem:
+        diagnostics.append(error("asd-error", problem.message, problem.span))
+        return []
 
 
-def _find_system(name: str, asd: Path) -> Path | None:
-    """`name.asd` beside `asd`, up to three folders below its folder, or below the folder
-    above it (sibling systems of one repository); the first in sorted order."""
-    file_name = f"{name.split('/')[0].lower()}.asd"
-    for root in (asd.parent, asd.parent.parent):
-        for depth in range(4):
-            pattern = "/".join(["*"] * depth + [file_name])
-            candidates = sorted(path for path in root.glob(pattern)
-                                if not any(part.startswith(".") for part in path.parts))
-            if candidates:
-                return candidates[0]
+def system_dependencies(definition: SystemDefinition,
+                        features: frozenset[str]) -> list[Dependency]:
+    """The systems this one needs, in the order ASDF loads them: `:defsystem-depends-on`,
+    `:depends-on`, then `:weakly-depends-on`. A dependency is a name, `(:version name
+    version)`, `(:feature expression name)` (only when the expression holds) or
+    `(:require name)`."""
+    dependencies = []
+    for option in _DEPENDENCY_OPTIONS:
+        entry = definition.component.options.get(option)
+        if entry is None or not is_list(entry[0]):
+            continue
+        for element, span in elements_with_spans(entry[0], entry[1]):
+            name = _dependency_name(element, features)
+            if name is not None:
+                dependencies.append(Dependency(name, option == "WEAKLY-DEPENDS-ON", span))
+    return dependencies
+
+
+def _dependency_name(element: object, features: frozenset[str]) -> str | None:
+    if isinstance(element, str | Symbol):
+        return _name_of(element)
+    items = list_items(element) if is_list(element) else []
+    head = items[0] if items else None
+    if not (isinstance(head, Symbol) and head.is_keyword):
+        return None
+    if head.name in ("VERSION", "REQUIRE") and len(items) >= 2:
+        return _name_of(items[1])
+    if head.name == "FEATURE" and len(items) == 3:
+        try:
+            holds = feature_matches(items[1], features)
+            return _dependency_name(items[2], features) if holds else None
+        except FeatureError:
+            return None
     return None
+
+
+def _name_of(designator: object) -> str | None:
+    """A system or component name as ASDF takes it: a string, or a symbol's name in lower
+    case."""
+    if isinstance(designator, Symbol):
+        return designator.name.lower()
+    return designator if isinstance(designator, str) else None
 
 
 def _systems(text: str, file: str, features: frozenset[str],
@@ -113,17 +172,6 @@ def _systems(text: str, file: str, features: frozenset[str],
     return systems, True
 
 
-def _system_files(form: object, span: Span, directory: Path, features: frozenset[str],
-                  diagnostics: list[Diagnostic]) -> list[str]:
-    try:
-        system = _component("SYSTEM", elements_with_spans(form, span)[1:], span)
-        pathname = _string_option(system, "PATHNAME")
-        return _components_files(system, directory / (pathname or ""), features, diagnostics)
-    except _AsdError as problem:
-        diagnostics.append(error("asd-error", problem.message, problem.span))
-        return []
-
-
 def _components_files(parent: _Component, directory: Path, features: frozenset[str],
                       diagnostics: list[Diagnostic]) -> list[str]:
     """The files of `parent`'s `:components`, in load order."""
@@ -134,7 +182,8 @@ def _components_files(parent: _Component, directory: Path, features: frozenset[s
         except _AsdError as problem:
             diagnostics.append(error("asd-error", problem.message, problem.span))
     files: list[str] = []
-    for component in _dependency_order(components, diagnostics):
+    serial = parent.option("SERIAL") not in (None, NIL)
+    for component in _dependency_order(components, serial, diagnostics):
         try:
             if _included(component, features):
                 files.extend(_component_files(component, directory, features, diagnostics))
@@ -156,19 +205,58 @@ def _component_elements(parent: _Component) -> list[tuple[object, Span]]:
 
 def _component_files(component: _Component, directory: Path, features: frozenset[str],
                      diagnostics: list[Diagnostic]) -> list[str]:
-    pathname = _string_option(component, "PATHNAME")
     if component.type in _FILE_TYPES:
-        path = directory / (pathname or component.name)
-        if not path.suffix or pathname is None:
-            path = path.with_name(path.name + ".lisp")
+        path = _file_path(component, directory)
         if not path.is_file():
             raise _AsdError(f"the component file {os.path.normpath(path)} does not exist",
                             component.span)
         return [os.path.normpath(path)]
     if component.type == "MODULE":
+        pathname = _directory_option(component)
         subdirectory = directory / (component.name if pathname is None else pathname)
         return _components_files(component, subdirectory, features, diagnostics)
     return []
+
+
+def _file_path(component: _Component, directory: Path) -> Path:
+    """name.lisp, or the `:pathname` (.lisp added to a string without a type)."""
+    given = component.option("PATHNAME")
+    if isinstance(given, Pathname):
+        return directory / _pathname_text(given, component, "lisp")
+    pathname = _string_option(component, "PATHNAME")
+    path = directory / (pathname or component.name)
+    if not path.suffix or pathname is None:
+        path = path.with_name(path.name + ".lisp")
+    return path
+
+
+def _directory_option(component: _Component) -> str | None:
+    """The directory a system's or module's `:pathname` names (a pathname's name and type, if
+    any, do not count: ASDF merges the children's names over them)."""
+    given = component.option("PATHNAME")
+    if isinstance(given, Pathname):
+        return _pathname_text(Pathname(given.host, given.device, given.directory, NIL, NIL,
+                                       NIL), component, None)
+    return _string_option(component, "PATHNAME")
+
+
+def _pathname_text(pathname: Pathname, component: _Component, default_type: str | None) -> str:
+    parts = []
+    directory = list_items(pathname.directory) if is_list(pathname.directory) else []
+    for part in directory[1:]:
+        if isinstance(part, str):
+            parts.append(part)
+        elif isinstance(part, Symbol) and part.name in ("UP", "BACK"):
+            parts.append("..")
+        else:
+            raise _AsdError(f":pathname of {component.name}: a wild or unknown directory part",
+                            component.options["PATHNAME"][1])
+    absolute = bool(directory) and isinstance(directory[0], Symbol) \
+        and directory[0].name == "ABSOLUTE"
+    if isinstance(pathname.name, str):
+        file_type = pathname.type if isinstance(pathname.type, str) else default_type
+        parts.append(pathname.name if file_type is None else f"{pathname.name}.{file_type}")
+    return ("/" if absolute else "") + "/".join(parts)
 
 
 def _parse_component(element: object, span: Span) -> _Component:
@@ -186,12 +274,8 @@ def _parse_component(element: object, span: Span) -> _Component:
 def _component(component_type: str, elements: list[tuple[object, Span]],
                span: Span) -> _Component:
     """A component (or system) from its name and its `:key value` options."""
-    given = elements[0][0] if elements else None
-    if isinstance(given, Symbol):
-        name = given.name.lower()
-    elif isinstance(given, str):
-        name = given
-    else:
+    name = _name_of(elements[0][0]) if elements else None
+    if name is None:
         raise _AsdError(f"a {component_type.lower()} needs a name (a string or a symbol)", span)
     options = elements[1:]
     if len(options) % 2:
@@ -209,7 +293,7 @@ def _component(component_type: str, elements: list[tuple[object, Span]],
 def _string_option(component: _Component, key: str) -> str | None:
     value = component.option(key)
     if value is not None and not isinstance(value, str):
-        raise _AsdError(f":{key.lower()} of {component.name} must be a string",
+        raise _AsdError(f":{key.lower()} of {component.name} must be a string or a pathname",
                         component.options[key][1])
     return value
 
@@ -225,10 +309,13 @@ def _included(component: _Component, features: frozenset[str]) -> bool:
                         component.options["IF-FEATURE"][1]) from None
 
 
-def _dependency_order(components: list[_Component],
+def _dependency_order(components: list[_Component], serial: bool,
                       diagnostics: list[Diagnostic]) -> list[_Component]:
-    """Written order, except that a component's `:depends-on` siblings come first."""
+    """Written order, except that a component's `:depends-on` siblings (and under `:serial t`
+    the sibling written before it) come first."""
     by_name = {component.name: component for component in components}
+    previous = {later.name: earlier.name for earlier, later
+                in zip(components, components[1:], strict=False)}
     ordered: list[_Component] = []
     done: set[str] = set()
 
@@ -239,7 +326,10 @@ def _dependency_order(components: list[_Component],
             diagnostics.append(error("asd-error", f"circular :depends-on: "
                                      f"{' -> '.join((*chain, component.name))}", component.span))
             return
-        for dependency in _dependency_names(component):
+        dependencies = _component_dependencies(component)
+        if serial and component.name in previous:
+            dependencies.insert(0, previous[component.name])
+        for dependency in dependencies:
             if dependency in by_name:
                 visit(by_name[dependency], (*chain, component.name))
         done.add(component.name)
@@ -250,14 +340,10 @@ def _dependency_order(components: list[_Component],
     return ordered
 
 
-def _dependency_names(component: _Component) -> list[str]:
+def _component_dependencies(component: _Component) -> list[str]:
     depends_on = component.option("DEPENDS-ON")
     if not is_list(depends_on):
         return []
-    names = []
-    for dependency, _span in elements_with_spans(depends_on, component.span):
-        if isinstance(dependency, str):
-            names.append(dependency)
-        elif isinstance(dependency, Symbol):
-            names.append(dependency.name.lower())
-    return names
+    names = (_name_of(dependency) for dependency, _span
+             in elements_with_spans(depends_on, component.span))
+    return [name for name in names if name is not None]

@@ -12,7 +12,8 @@ from cram_sfi.lisp.data import Package, PackageRegistry, Span, Symbol
 from cram_sfi.loader.definitions import definition_of
 from cram_sfi.loader.model import Definition, LoadResult, SourceFile, TopLevelForm
 from cram_sfi.loader.packages import apply_defpackage, apply_in_package, elements_with_spans
-from cram_sfi.loader.paths import source_files
+from cram_sfi.loader.paths import sources
+from cram_sfi.loader.systems import NO_SEARCH, SystemSearch
 from cram_sfi.loader.text import read_source_text
 from cram_sfi.reader import DEFAULT_FEATURES, Reader, ReaderError
 from cram_sfi.reader.packages import operator_name
@@ -22,10 +23,14 @@ _WRAPPERS = {"PROGN": 1, "EVAL-WHEN": 2, "LOCALLY": 1}
 
 
 def load_paths(paths: list[str], features: frozenset[str] = DEFAULT_FEATURES,
-               registry: PackageRegistry | None = None) -> LoadResult:
-    """Read the files, directories and .asd files in `paths` (in that order) into `registry`."""
+               registry: PackageRegistry | None = None,
+               systems: SystemSearch = NO_SEARCH) -> LoadResult:
+    """Read the systems `systems` names, then the files, directories and .asd files in `paths`
+    (in that order), with the systems they depend on, into `registry`."""
     result = LoadResult(registry if registry is not None else PackageRegistry())
-    for file in source_files(paths, features, result.diagnostics):
+    found = sources(paths, features, result.diagnostics, systems)
+    result.systems = found.systems
+    for file in found.files:
         _load_file(file, features, result)
     return result
 

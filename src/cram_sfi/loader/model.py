@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 from dataclasses import dataclass, field
+from enum import Enum
 
 from cram_sfi.diagnostics import Diagnostic
 from cram_sfi.lisp.data import Package, PackageRegistry, Span, Symbol
@@ -42,12 +43,34 @@ class Definition:
     details: dict
 
 
+class Resolution(Enum):
+    """How a system that was needed was resolved; the values never change."""
+
+    SOURCE = "source"          # its files were loaded, from its .asd
+    SUBSTITUTE = "substitute"  # cram-sfi's own version stands in (loader/substitutes.py)
+    MISSING = "missing"        # found nowhere: what it defines is unknown to the analysis
+
+
+@dataclass(frozen=True, slots=True)
+class ResolvedSystem:
+    """A system in load order: how it was resolved, the .asd it was read from (if found), the
+    systems that needed it (none for one given on the command line) and its files (those of a
+    system loaded from source)."""
+
+    name: str
+    resolution: Resolution
+    asd: str | None = None
+    needed_by: tuple[str, ...] = ()
+    files: tuple[str, ...] = ()
+
+
 @dataclass(slots=True)
 class LoadResult:
     registry: PackageRegistry
     files: list[SourceFile] = field(default_factory=list)
     definitions: list[Definition] = field(default_factory=list)
     diagnostics: list[Diagnostic] = field(default_factory=list)
+    systems: list[ResolvedSystem] = field(default_factory=list)
 
     @property
     def has_errors(self) -> bool:

@@ -1,50 +1,134 @@
-"""From the paths a user gives (files, directories, .asd files) to .lisp files in load order."""
+"""From the paths a user gives (files, directories, .asd files) and the systems named to load,
+to .lisp files in load order and the systems they belong to.
+
+An .asd file stands for its systems, a directory holding .asd files for the systems defined
+below it (then for its .lisp files of no system, with a warning), each resolved with its
+dependencies (loader/systems.py). The registry searches the paths given first, then the
+directories of the `SystemSearch`, then, for a given .asd, its folder and the folder above (up
+to three folders below each: the sibling systems of one repository).
+"""
 
 from __future__ import annotations
 
 import os
+from dataclasses import dataclass
 from pathlib import Path
 
 from cram_sfi.diagnostics import Diagnostic, error, warning
-from cram_sfi.loader.asd import asd_files
+from cram_sfi.loader.asd import system_files
+from cram_sfi.loader.model import ResolvedSystem
+from cram_sfi.loader.systems import (
+    NO_SEARCH,
+    SearchDirectory,
+    SystemRegistry,
+    SystemResolver,
+    SystemSearch,
+    asd_files_below,
+)
 
 _PACKAGE_FILES = ("package.lisp", "packages.lisp")
+_NEARBY_DEPTH = 3
+
+
+@dataclass(frozen=True, slots=True)
+class Sources:
+    """The .lisp files to load, in order, and the systems resolved, in load order."""
+
+    files: list[str]
+    systems: list[ResolvedSystem]
 
 
 def source_files(paths: list[str], features: frozenset[str],
                  diagnostics: list[Diagnostic]) -> list[str]:
     """The .lisp files the paths stand for, each once (first occurrence), in load order."""
+    return sources(paths, features, diagnostics).files
+
+
+def sources(paths: list[str], features: frozenset[str], diagnostics: list[Diagnostic],
+            search: SystemSearch = NO_SEARCH) -> Sources:
+    """The files of the systems `search` names (first), then those the paths stand for, each
+    once (first occurrence), in load order."""
+    registry = _registry(paths, features, diagnostics, search)
+    resolver = SystemResolver(registry, features, diagnostics)
     files: list[str] = []
-    seen: set[str] = set()
+    for name in search.names:
+        files += resolver.require(name)
     for given in paths:
-        for file in _files_for(given, features, diagnostics):
-            identity = os.path.realpath(file)
-            if identity not in seen:
-                seen.add(identity)
-                files.append(file)
-    return files
+        files += _files_for(given, registry, resolver, diagnostics)
+    return Sources(_first_occurrences(files), resolver.systems())
 
 
-def _files_for(given: str, features: frozenset[str], diagnostics: list[Diagnostic]) -> list[str]:
+def _registry(paths: list[str], features: frozenset[str], diagnostics: list[Diagnostic],
+              search: SystemSearch) -> SystemRegistry:
+    registry = SystemRegistry(features, diagnostics)
+    given = [Path(path) for path in paths]
+    for path in given:
+        if path.suffix == ".asd" and path.is_file():
+            registry.read(path)
+        elif path.is_dir():
+            registry.add_directory(SearchDirectory(path))
+    for entry in search.directories:
+        registry.add_directory(entry)
+    for path in given:
+        if path.suffix == ".asd" and path.is_file():
+            for folder in dict.fromkeys((path.parent, path.parent.parent)):
+                registry.add_directory(SearchDirectory(folder, _NEARBY_DEPTH))
+    return registry
+
+
+def _first_occurrences(files: list[str]) -> list[str]:
+    unique: dict[str, str] = {}
+    for file in files:
+        unique.setdefault(os.path.realpath(file), file)
+    return list(unique.values())
+
+
+def _files_for(given: str, registry: SystemRegistry, resolver: SystemResolver,
+               diagnostics: list[Diagnostic]) -> list[str]:
     path = Path(given)
     if not path.exists():
         diagnostics.append(error("missing-path", "no such file or directory: expected a .lisp "
                                  "file, a directory or an .asd file", file=given))
         return []
     if path.is_dir():
-        try:
-            files = [os.path.normpath(file) for file in lisp_files_below(path)]
-        except OSError as problem:
-            diagnostics.append(error("unreadable-file", f"cannot list the directory "
-                                     f"{problem.filename}: {problem.strerror}", file=given))
-            return []
-        if not files:
-            diagnostics.append(warning("no-lisp-files", "no .lisp files in this directory",
-                                       file=given))
-        return files
+        return _directory_files(path, registry, resolver, diagnostics)
     if path.suffix == ".asd":
-        return asd_files(path, features, diagnostics)
+        files: list[str] = []
+        for definition in registry.read(path):
+            files += resolver.require(definition.name, span=definition.span)
+        return files
     return [os.path.normpath(path)]
+
+
+def _directory_files(directory: Path, registry: SystemRegistry, resolver: SystemResolver,
+                     diagnostics: list[Diagnostic]) -> list[str]:
+    """The files of the systems defined below `directory` (in dependency order), then its
+    other .lisp files (today's order, with a warning each)."""
+    try:
+        below = [os.path.normpath(file) for file in lisp_files_below(directory)]
+    except OSError as problem:
+        diagnostics.append(error("unreadable-file", f"cannot list the directory "
+                                 f"{problem.filename}: {problem.strerror}", file=str(directory)))
+        return []
+    if not below:
+        diagnostics.append(warning("no-lisp-files", "no .lisp files in this directory",
+                                   file=str(directory)))
+    definitions = [definition for asd in asd_files_below(directory)
+                   for definition in registry.read(asd, given=False)]
+    files: list[str] = []
+    for definition in definitions:
+        files += resolver.require(definition.name, span=definition.span)
+    if not definitions:
+        return below
+    owned = {os.path.realpath(file) for definition in definitions
+             for file in system_files(definition, registry.features, [])}
+    for file in below:
+        if os.path.realpath(file) not in owned:
+            diagnostics.append(warning("file-outside-systems", "no system of this directory's "
+                                       ".asd files lists this file: it is loaded after their "
+                                       "files", file=file))
+            files.append(file)
+    return files
 
 
 def lisp_files_below(directory: Path) -> list[Path]:
