@@ -16,6 +16,7 @@ from cram_sfi import __version__
 from cram_sfi.diagnostics import Diagnostic, InputError
 from cram_sfi.loader import load_paths
 from cram_sfi.loader.inventory import inventory_report, render_json, render_text
+from cram_sfi.loader.systems import SystemSearch, system_search
 from cram_sfi.reader import DEFAULT_FEATURES, feature_name
 
 EXIT_OK = 0
@@ -23,9 +24,21 @@ EXIT_INPUT_ERROR = 2
 
 
 def add_input_arguments(parser: argparse.ArgumentParser) -> None:
-    """PATH... and --feature: what every command that reads plans accepts."""
-    parser.add_argument("paths", nargs="+", metavar="PATH",
-                        help="a .lisp file, a directory (every *.lisp below it) or an .asd file")
+    """PATH..., --system, --systems and --feature: what every command that reads plans
+    accepts."""
+    parser.add_argument("paths", nargs="*", metavar="PATH",
+                        help="a .lisp file, a directory (its systems, or every *.lisp below "
+                             "it) or an .asd file (its systems)")
+    add_system_arguments(parser)
+
+
+def add_system_arguments(parser: argparse.ArgumentParser) -> None:
+    parser.add_argument("--system", action="append", default=[], metavar="NAME",
+                        help="an ASDF system to load (before the paths), with its "
+                             "dependencies; repeatable")
+    parser.add_argument("--systems", action="append", default=[], metavar="DIR",
+                        help="look for systems in every .asd below DIR (before those of "
+                             "CL_SOURCE_REGISTRY); repeatable")
     default = " ".join(":" + name.lower() for name in sorted(DEFAULT_FEATURES))
     parser.add_argument("--feature", action="append", metavar="NAME",
                         help=f"a feature that #+/#- test for; repeat it for several. Replaces "
@@ -36,6 +49,21 @@ def features_of(options: argparse.Namespace) -> frozenset[str]:
     if not options.feature:
         return DEFAULT_FEATURES
     return frozenset(feature_name(name) for name in options.feature)
+
+
+def systems_of(options: argparse.Namespace) -> SystemSearch:
+    """Where systems are looked for: --systems, then the CL_SOURCE_REGISTRY variable."""
+    return system_search(options.systems, options.system,
+                         os.environ.get("CL_SOURCE_REGISTRY"))
+
+
+def no_inputs(options: argparse.Namespace, command: str) -> bool:
+    """Whether neither a path nor a --system was given (said on stderr)."""
+    if options.paths or options.system:
+        return False
+    print(f"cram-sfi {command}: error: give the plans to read: PATH... or --system NAME",
+          file=sys.stderr)
+    return True
 
 
 def print_diagnostics(diagnostics: Iterable[Diagnostic]) -> None:
@@ -56,7 +84,9 @@ def add_inventory_command(subcommands: argparse._SubParsersAction) -> None:
 
 
 def run_inventory(options: argparse.Namespace) -> int:
-    result = load_paths(options.paths, features_of(options))
+    if no_inputs(options, "inventory"):
+        return EXIT_INPUT_ERROR
+    result = load_paths(options.paths, features_of(options), systems=systems_of(options))
     report = inventory_report(result)
     print(render_json(report) if options.format == "json" else render_text(report))
     print_diagnostics(result.diagnostics)
@@ -72,8 +102,7 @@ def add_eval_command(subcommands: argparse._SubParsersAction) -> None:
                     "'incomplete: reason'.")
     parser.add_argument("paths", nargs="*", metavar="PATH",
                         help="files, directories or .asd files to load first")
-    parser.add_argument("--feature", action="append", metavar="NAME",
-                        help="a feature for #+/#- (repeatable; replaces the default set)")
+    add_system_arguments(parser)
     parser.add_argument("--expr", required=True, metavar="FORM",
                         help="the Lisp form(s) to evaluate, read in COMMON-LISP-USER")
     parser.add_argument("--format", choices=("text", "json"), default="text")
@@ -105,7 +134,7 @@ def run_eval(options: argparse.Namespace) -> int:
 
     session = Session(Limits(max_steps=options.max_steps, search=options.search))
     try:
-        session.load_paths(options.paths, features_of(options))
+        session.load_paths(options.paths, features_of(options), systems_of(options))
         print_diagnostics(session.warnings)
         result = evaluate_in_session(session, options.expr, options.assume_unknown)
     except LoadError as error:
@@ -157,12 +186,15 @@ def add_check_command(subcommands: argparse._SubParsersAction) -> None:
 def run_check(options: argparse.Namespace) -> int:
     from cram_sfi.explorer.check import CheckOptions, check
 
+    if no_inputs(options, "check"):
+        return EXIT_INPUT_ERROR
     if not (options.plan or options.action or options.all_plans):
         print("cram-sfi check: error: say what to analyse: --plan NAME, --action TYPE or "
               "--all-plans", file=sys.stderr)
         return EXIT_INPUT_ERROR
     check_options = CheckOptions(
-        paths=options.paths, features=features_of(options), plans=options.plan,
+        paths=options.paths, features=features_of(options), systems=systems_of(options),
+        plans=options.plan,
         actions=options.action, all_plans=options.all_plans, model=options.model,
         first=options.first, time_limit=options.time_limit, max_states=options.max_states,
         max_steps=options.max_steps, search=options.search,

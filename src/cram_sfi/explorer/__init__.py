@@ -10,6 +10,7 @@ from pathlib import Path
 
 from cram_sfi.explorer.search import DEFAULT_LIMITS, Exploration, Explorer, Limits
 from cram_sfi.lisp.data import Cons, PackageRegistry, Symbol, cl_symbol
+from cram_sfi.loader.systems import NO_SEARCH, SystemSearch
 from cram_sfi.machine.image import Image
 from cram_sfi.machine.machine import RunResult
 from cram_sfi.machine.nodes import TopLevelForms
@@ -81,13 +82,14 @@ class Session:
     def load_text(self, text: str, filename: str) -> None:
         self.load_forms(read_toplevel(text, filename, self.registry))
 
-    def load_paths(self, paths: list[str], features: frozenset[str] | None = None) -> None:
+    def load_paths(self, paths: list[str], features: frozenset[str] | None = None,
+                   systems: SystemSearch = NO_SEARCH) -> None:
         """Load plan sources as ASDF would build them; bad input raises InputError."""
         from cram_sfi.diagnostics import InputError
         from cram_sfi.loader import load_paths
         from cram_sfi.reader import DEFAULT_FEATURES
 
-        loaded = load_paths(paths, features or DEFAULT_FEATURES, self.registry)
+        loaded = load_paths(paths, features or DEFAULT_FEATURES, self.registry, systems)
         self.warnings = [d for d in loaded.diagnostics if d.severity != "error"]
         self.plan_names = [d.name for d in loaded.definitions if d.kind == "plan"]
         if loaded.has_errors:

@@ -8,6 +8,7 @@ from cram_sfi.diagnostics import InputError
 from cram_sfi.explorer import Limits, LoadError, Session
 from cram_sfi.explorer.plans import Target, action_target, all_plans, analyse, resolve_plan
 from cram_sfi.explorer.search import fewer_collections
+from cram_sfi.loader.systems import NO_SEARCH, SystemSearch
 from cram_sfi.report.canonical import plan_report, report
 from cram_sfi.report.findings import classify
 from cram_sfi.report.progress import Progress
@@ -17,6 +18,7 @@ from cram_sfi.report.progress import Progress
 class CheckOptions:
     paths: list[str]
     features: frozenset[str] | None = None
+    systems: SystemSearch = NO_SEARCH  # where systems are, which to load by name
     plans: list[str] = field(default_factory=list)
     actions: list[str] = field(default_factory=list)
     all_plans: bool = False
@@ -61,7 +63,7 @@ def load_session(options: CheckOptions) -> Session:
                     time_limit=options.time_limit, search=options.search, cache=options.cache)
     session = Session(limits)
     try:
-        session.load_paths(options.paths, options.features)
+        session.load_paths(options.paths, options.features, options.systems)
     except LoadError as error:
         raise InputError(error.diagnostic()) from None
     session.use_model(options.model or find_model_file(options.paths))

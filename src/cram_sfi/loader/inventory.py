@@ -7,7 +7,7 @@ import json
 from cram_sfi.diagnostics import Diagnostic
 from cram_sfi.lisp.data import COMMON_LISP, KEYWORD, SFI_IMPL, Package, list_items
 from cram_sfi.lisp.printer import prin1_to_string
-from cram_sfi.loader.model import Definition, LoadResult
+from cram_sfi.loader.model import Definition, LoadResult, Resolution, ResolvedSystem
 from cram_sfi.reader.packages import operator_name
 
 # Kinds in the order the summary counts them: (singular, plural).
@@ -29,6 +29,7 @@ def inventory_report(result: LoadResult) -> dict:
     defined = {definition.name.name for definition in result.definitions
                if definition.kind == "package"}
     return {
+        "systems": [_system_entry(system) for system in result.systems],
         "files": [{"path": path, "definitions": entries} for path, entries in by_file.items()],
         "undefined_packages": sorted(
             package.name for package in result.registry.all()
@@ -73,6 +74,11 @@ def _argument_entry(argument, package: Package) -> dict:
     elif argument.source in ("constant", "computed"):
         entry["form"] = prin1_to_string(argument.term, package)
     return entry
+
+
+def _system_entry(system: ResolvedSystem) -> dict:
+    return {"name": system.name, "resolution": system.resolution.value, "asd": system.asd,
+            "needed_by": list(system.needed_by)}
 
 
 def _standard(package: Package, result: LoadResult) -> bool:
@@ -151,6 +157,7 @@ def render_text(report: dict) -> str:
             lines.append("        (no top-level forms)")
         lines.append("")
     lines.extend(_action_type_lines(report["action_types"]))
+    lines.extend(_system_lines(report["systems"]))
     if report["undefined_packages"]:
         lines.append("packages used but not defined in these files (created automatically): "
                      + ", ".join(report["undefined_packages"]))
@@ -187,6 +194,21 @@ def _action_type_lines(action_types: list[dict]) -> list[str]:
         arguments = ", ".join(_argument_text(argument) for argument in entry["arguments"])
         lines.append(f"  {entry['type']:<{width}} -> {entry['plan']} ({arguments})  "
                      f"{entry['file']}:{entry['line']}")
+    return [*lines, ""]
+
+
+def _system_lines(systems: list[dict]) -> list[str]:
+    """One line per system, in load order: name, how it was resolved, where from."""
+    if not systems:
+        return []
+    width = max(len(system["name"]) for system in systems)
+    lines = ["systems in load order:"]
+    for system in systems:
+        if system["resolution"] == Resolution.MISSING.value:
+            where = f"needed by {', '.join(system['needed_by']) or '--system'}"
+        else:
+            where = system["asd"] or "(not found)"
+        lines.append(f"  {system['name']:<{width}}  {system['resolution']:<10}  {where}")
     return [*lines, ""]
 
 

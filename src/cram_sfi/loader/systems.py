@@ -112,12 +112,11 @@ class SystemRegistry:
         return self._read[key]
 
     def find(self, name: str) -> SystemDefinition | None:
-        """The definition of system `name`: one read already, else one in `primary.asd`."""
+        """The definition of system `name`: one read already, else the first in the files
+        `primary.asd` (all of them are read, to warn of duplicates)."""
         if name not in self._definitions:
             for asd in self._candidates.get(name.split("/")[0], ()):
                 self.read(asd, given=False)
-                if name in self._definitions:
-                    break
         return self._definitions.get(name)
 
     def _register(self, definition: SystemDefinition) -> None:

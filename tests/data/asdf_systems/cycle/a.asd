@@ -1,0 +1,1 @@
+(defsystem "a" :depends-on ("b") :components ())

@@ -1,0 +1,1 @@
+(defsystem "b" :depends-on ("c") :components ())

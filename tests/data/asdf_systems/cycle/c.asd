@@ -1,0 +1,1 @@
+(defsystem "c" :depends-on ("a") :components ())

@@ -1,0 +1,1 @@
+(defun run-loaded () t)

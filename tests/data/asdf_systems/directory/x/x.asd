@@ -1,0 +1,1 @@
+(defsystem "x" :depends-on ("y") :components ((:file "package") (:file "x")))

@@ -1,0 +1,1 @@
+(defun x-loaded () t)

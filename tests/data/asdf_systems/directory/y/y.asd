@@ -1,0 +1,1 @@
+(defsystem "y" :components ((:file "y")))

@@ -1,0 +1,1 @@
+(defun y-loaded () t)

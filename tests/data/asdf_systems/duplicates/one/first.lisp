@@ -1,0 +1,1 @@
+(defun first-loaded () t)

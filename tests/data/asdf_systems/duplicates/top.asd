@@ -1,0 +1,1 @@
+(defsystem "top" :depends-on ("dup") :components ())

@@ -1,0 +1,1 @@
+(defsystem "dup" :components ((:file "second")))

@@ -1,0 +1,1 @@
+(defun second-loaded () t)

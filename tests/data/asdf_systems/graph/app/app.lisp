@@ -1,0 +1,1 @@
+(defun app-loaded () t)

@@ -1,0 +1,1 @@
+(defun tests-loaded () t)

@@ -1,0 +1,1 @@
+(defsystem "builder" :components ((:file "builder")))

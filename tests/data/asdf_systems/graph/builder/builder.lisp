@@ -1,0 +1,1 @@
+(defun builder-loaded () t)

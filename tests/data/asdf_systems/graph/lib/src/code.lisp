@@ -1,0 +1,1 @@
+(defun code-loaded () t)

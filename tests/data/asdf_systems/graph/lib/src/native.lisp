@@ -1,0 +1,1 @@
+(defun native-loaded () t)

@@ -1,0 +1,1 @@
+(defun package-loaded () t)

@@ -1,0 +1,1 @@
+(defun part-loaded () t)

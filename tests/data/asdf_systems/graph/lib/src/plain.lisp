@@ -1,0 +1,1 @@
+(defun plain-loaded () t)

@@ -1,0 +1,1 @@
+(defsystem "optional" :components ((:file "optional")))

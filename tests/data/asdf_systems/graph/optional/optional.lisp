@@ -1,0 +1,1 @@
+(defun optional-loaded () t)

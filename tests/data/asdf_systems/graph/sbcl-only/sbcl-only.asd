@@ -1,0 +1,1 @@
+(defsystem "sbcl-only" :components ((:file "sbcl-only")))

@@ -1,0 +1,1 @@
+(defun sbcl-only-loaded () t)

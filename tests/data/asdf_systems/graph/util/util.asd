@@ -1,0 +1,1 @@
+(defsystem "util" :version "1.2" :components ((:file "util")))

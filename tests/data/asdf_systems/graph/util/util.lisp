@@ -1,0 +1,1 @@
+(defun util-loaded () t)

@@ -1,0 +1,1 @@
+(defsystem "cram-common-failures" :components ((:file "failures")))

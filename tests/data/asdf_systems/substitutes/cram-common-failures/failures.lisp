@@ -1,0 +1,1 @@
+(defun failures-loaded () t)

@@ -1,0 +1,1 @@
+(defsystem "cram-language" :components ((:file "threads")))

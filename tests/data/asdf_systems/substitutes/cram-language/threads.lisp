@@ -1,0 +1,1 @@
+(defun threads-loaded () t)

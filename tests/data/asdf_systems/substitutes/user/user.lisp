@@ -1,0 +1,1 @@
+(defun user-loaded () t)
