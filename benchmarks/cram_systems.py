@@ -1,0 +1,75 @@
+"""The CRAM tree's systems as cram-sfi resolves them: one row per system defined by an .asd
+outside cram_3rdparty, each resolved alone with `--systems $CRAM_ROOT`.
+
+Usage: CRAM_ROOT=path/to/cram python benchmarks/cram_systems.py [--output FILE]
+(default benchmarks/out/cram_systems.md)
+"""
+
+from __future__ import annotations
+
+import argparse
+import os
+import time
+from collections import Counter
+from pathlib import Path
+
+from cram_sfi.loader.model import Resolution, ResolvedSystem
+from cram_sfi.loader.systems import (
+    SearchDirectory,
+    SystemRegistry,
+    SystemResolver,
+    asd_files_below,
+)
+from cram_sfi.reader import DEFAULT_FEATURES
+
+LIBRARIES = "cram_3rdparty"
+HEADER = ("| system | .asd | resolution | systems it needs: source / substitute / missing | "
+          "missing | files |\n| --- | --- | --- | --- | --- | --- |")
+
+
+def cram_systems(root: Path) -> list[tuple[str, Path, list[ResolvedSystem]]]:
+    """(name, .asd, the systems resolved for it in load order, itself last) per CRAM system."""
+    registry = SystemRegistry(DEFAULT_FEATURES, [])
+    registry.add_directory(SearchDirectory(root))
+    rows = []
+    for asd in asd_files_below(root):
+        if LIBRARIES in asd.relative_to(root).parts:
+            continue
+        for definition in registry.read(asd, given=False):
+            resolver = SystemResolver(registry, DEFAULT_FEATURES, [])
+            resolver.require(definition.name)
+            rows.append((definition.name, asd, resolver.systems()))
+    return rows
+
+
+def table_row(name: str, asd: Path, root: Path, systems: list[ResolvedSystem]) -> str:
+    itself = next(system for system in systems if system.name == name)
+    needed = [system for system in systems if system.name != name]
+    counts = Counter(system.resolution for system in needed)
+    missing = ", ".join(system.name for system in needed
+                        if system.resolution is Resolution.MISSING)
+    files = sum(len(system.files) for system in systems)
+    return (f"| {name} | {asd.relative_to(root)} | {itself.resolution.value} | "
+            f"{counts[Resolution.SOURCE]} / {counts[Resolution.SUBSTITUTE]} / "
+            f"{counts[Resolution.MISSING]} | {missing} | {files} |")
+
+
+def main() -> None:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--output", default="benchmarks/out/cram_systems.md")
+    options = parser.parse_args()
+    root = Path(os.environ["CRAM_ROOT"])
+    start = time.perf_counter()
+    rows = cram_systems(root)
+    elapsed = time.perf_counter() - start
+    lines = [f"# CRAM systems ({len(rows)}) as cram-sfi resolves them", "",
+             f"Each resolved alone with `--systems {root}`; {elapsed:.2f} s for all.", "",
+             HEADER, *(table_row(name, asd, root, systems) for name, asd, systems in rows)]
+    output = Path(options.output)
+    output.parent.mkdir(parents=True, exist_ok=True)
+    output.write_text("\n".join(lines) + "\n")
+    print(f"{len(rows)} systems in {elapsed:.2f} s -> {output}")
+
+
+if __name__ == "__main__":
+    main()

@@ -1,0 +1,105 @@
+"""The real CRAM tree's systems, resolved with `--systems $CRAM_ROOT` (skipped when CRAM_ROOT,
+the root of a CRAM checkout, is not set)."""
+
+from __future__ import annotations
+
+import os
+import time
+from pathlib import Path
+
+import pytest
+
+from cram_sfi.loader.asd import system_dependencies
+from cram_sfi.loader.model import Resolution
+from cram_sfi.loader.paths import sources
+from cram_sfi.loader.systems import SearchDirectory, SystemRegistry, asd_files_below, system_search
+from cram_sfi.reader import DEFAULT_FEATURES
+
+if "CRAM_ROOT" not in os.environ:
+    pytest.skip("CRAM_ROOT is not set: it names the root of a CRAM checkout to resolve",
+                allow_module_level=True)
+
+ROOT = Path(os.environ["CRAM_ROOT"])
+FETCH_DELIVER = ROOT / "cram_pr2" / "cram_pr2_fetch_deliver_plans" / \
+    "cram-pr2-fetch-deliver-plans.asd"
+
+FETCH_DELIVER_ORDER = [
+    ("roslisp", "substitute"), ("cl-transforms", "missing"), ("cl-transforms-stamped", "missing"),
+    ("cram-tf", "substitute"), ("cram-language", "substitute"), ("cram-executive", "substitute"),
+    ("cram-designators", "substitute"), ("cram-prolog", "substitute"),
+    ("cram-common-failures", "source"), ("roslisp-utilities", "substitute"),
+    ("cram-utilities", "substitute"), ("cram-execution-trace", "substitute"),
+    ("alexandria", "source"), ("cram-occasions-events", "source"),
+    ("cram-plan-occasions-events", "source"), ("cl-urdf", "missing"),
+    ("cram-robot-interfaces", "source"), ("cram-object-interfaces", "source"),
+    ("cram-mobile-pick-place-plans", "source"), ("cram-projection", "substitute"),
+    ("cl-bullet", "substitute"), ("cl-bullet-vis", "substitute"),
+    ("moveit_msgs-srv", "substitute"), ("moveit_msgs-msg", "substitute"),
+    ("sensor_msgs-msg", "substitute"), ("gsll", "substitute"), ("cram-math", "source"),
+    ("nav_msgs-msg", "substitute"), ("visualization_msgs-msg", "substitute"),
+    ("trivial-garbage", "substitute"), ("cram-location-costmap", "source"),
+    ("cram-json-prolog", "substitute"), ("cram-semantic-map-utils", "source"),
+    ("cram-physics-utils", "substitute"), ("cram-bullet-reasoning", "source"),
+    ("cl-tf", "substitute"), ("cram-pr2-description", "source"),
+    ("cram-designator-specification", "source"), ("cram-common-designators", "source"),
+    ("cram-process-modules", "substitute"), ("pr2_arm_kinematics-msg", "substitute"),
+    ("pr2_arm_kinematics-srv", "substitute"), ("cram-semantic-map", "source"),
+    ("cram-pr2-projection", "source"), ("cram-pr2-projection-reasoning", "source"),
+    ("tf2_msgs-msg", "substitute"), ("geometry_msgs-msg", "substitute"),
+    ("giskard_msgs-msg", "substitute"), ("giskard_msgs-srv", "substitute"),
+    ("shape_msgs-msg", "substitute"), ("cram-bullet-reasoning-belief-state", "source"),
+    ("cram-bullet-reasoning-utilities", "source"), ("cram-robot-pose-gaussian-costmap", "source"),
+    ("cram-occupancy-grid-costmap", "source"), ("cram-pr2-environment-manipulation", "source"),
+    ("cram-pr2-fetch-deliver-plans", "source")
+]
+
+
+def fetch_deliver():
+    diagnostics = []
+    found = sources([str(FETCH_DELIVER)], DEFAULT_FEATURES, diagnostics,
+                    system_search([str(ROOT)], []))
+    return found, diagnostics
+
+
+def cram_asd_files() -> list[Path]:
+    return [asd for asd in asd_files_below(ROOT)
+            if "cram_3rdparty" not in asd.relative_to(ROOT).parts]
+
+
+def test_fetch_and_deliver_resolves_its_systems_in_asdf_order():
+    found, _diagnostics = fetch_deliver()
+    assert [(system.name, system.resolution.value) for system in found.systems] == \
+        FETCH_DELIVER_ORDER
+
+
+def test_fetch_and_deliver_misses_only_the_ros_math_libraries_outside_the_tree():
+    found, diagnostics = fetch_deliver()
+    missing = [system.name for system in found.systems
+               if system.resolution is Resolution.MISSING]
+    assert missing == ["cl-transforms", "cl-transforms-stamped", "cl-urdf"]
+    assert [d.code for d in diagnostics] == ["missing-system"] * 3
+
+
+def test_every_system_of_fetch_and_deliver_comes_after_its_dependencies():
+    found, _diagnostics = fetch_deliver()
+    position = {system.name: index for index, system in enumerate(found.systems)}
+    registry = SystemRegistry(DEFAULT_FEATURES, [])
+    registry.add_directory(SearchDirectory(ROOT))
+    for system in found.systems:
+        if system.resolution is Resolution.SOURCE:
+            for dependency in system_dependencies(registry.find(system.name), DEFAULT_FEATURES):
+                assert position[dependency.name] < position[system.name]
+
+
+def test_the_tree_has_81_cram_systems_outside_the_libraries():
+    registry = SystemRegistry(DEFAULT_FEATURES, [])
+    names = [definition.name for asd in cram_asd_files() for definition in registry.read(asd)]
+    assert len(cram_asd_files()) == 81 and len(names) == 81
+
+
+def test_reading_every_asd_of_the_tree_takes_well_under_a_second():
+    start = time.perf_counter()
+    registry = SystemRegistry(DEFAULT_FEATURES, [])
+    for asd in asd_files_below(ROOT):
+        registry.read(asd, given=False)
+    assert time.perf_counter() - start < 0.5
