@@ -7,7 +7,12 @@ Codes used by the reader and loader:
 - `reader-error`: the text is not readable Lisp (unbalanced parentheses, bad token, `#.`, ...).
 - `unreadable-file`: the file cannot be opened or is not UTF-8 text.
 - `missing-path`: a path given on the command line does not exist.
-- `asd-error`: an `.asd` file has no usable `defsystem`, or a component is malformed or missing.
+- `asd-error`: an `.asd` file has no usable `defsystem`, a component is malformed or missing, or
+  systems depend on each other in a cycle.
+- `missing-system`: a system that is needed is found nowhere (a warning: loading goes on).
+- `duplicate-system`: two .asd files define one system; the first found is used.
+- `file-outside-systems`: a directory given holds .asd files, and this .lisp file is in none
+  of their systems (it is loaded after their files).
 - `unknown-package`: a package was used but never defined; it was created automatically.
 - `bad-package-form`: a malformed `defpackage` or `in-package` form.
 - `nickname-conflict`: a `defpackage` nickname already names another package.
