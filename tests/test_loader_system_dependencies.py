@@ -1,8 +1,10 @@
-"""An .asd's system-level :depends-on loads the systems defined by .asd files nearby first."""
+"""An .asd's system-level :depends-on loads first the systems defined by .asd files below its
+folder, or in the systems directories."""
 
 from __future__ import annotations
 
 from cram_sfi.loader import load_paths
+from cram_sfi.loader.systems import system_search
 
 
 def write_system(folder, name: str, depends_on: str, defines: str) -> None:
@@ -23,10 +25,19 @@ def test_a_dependency_below_the_systems_folder_is_loaded_first(tmp_path):
     assert loaded_functions(tmp_path / "top.asd") == ["BASE-FN", "TOP-FN"]
 
 
-def test_a_sibling_system_is_found_beside_the_folder(tmp_path):
+def test_a_sibling_system_is_found_in_the_systems_directories(tmp_path):
     write_system(tmp_path / "app", "app", '#:lib', "app-fn")
     write_system(tmp_path / "lib", "lib", "", "lib-fn")
-    assert loaded_functions(tmp_path / "app" / "app.asd") == ["LIB-FN", "APP-FN"]
+    result = load_paths([str(tmp_path / "app" / "app.asd")],
+                        systems=system_search([str(tmp_path)], []))
+    assert [d.name.name for d in result.definitions if d.kind == "function"] == ["LIB-FN",
+                                                                                "APP-FN"]
+
+
+def test_a_sibling_system_is_not_looked_for_beside_the_folder(tmp_path):
+    write_system(tmp_path / "app", "app", '#:lib', "app-fn")
+    write_system(tmp_path / "lib", "lib", "", "lib-fn")
+    assert loaded_functions(tmp_path / "app" / "app.asd") == ["APP-FN"]
 
 
 def test_dependencies_nobody_defines_nearby_are_not_an_error(tmp_path):

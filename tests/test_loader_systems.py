@@ -24,7 +24,7 @@ GRAPH = DATA / "graph"
 APP = GRAPH / "app" / "app.asd"
 
 
-def load(paths=(), names=(), directories=(), features=None):
+def load(paths=(), names=(), directories=(GRAPH,), features=None):
     search = SystemSearch(tuple(SearchDirectory(Path(d)) for d in directories), tuple(names))
     options = {} if features is None else {"features": frozenset(features)}
     return load_paths([str(path) for path in paths], systems=search, **options)

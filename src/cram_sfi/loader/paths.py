@@ -4,8 +4,8 @@ to .lisp files in load order and the systems they belong to.
 An .asd file stands for its systems, a directory holding .asd files for the systems defined
 below it (then for its .lisp files of no system, with a warning), each resolved with its
 dependencies (loader/systems.py). The registry searches the paths given first, then the
-directories of the `SystemSearch`, then, for a given .asd, its folder and the folder above (up
-to three folders below each: the sibling systems of one repository).
+directories of the `SystemSearch`, then, for a given .asd, its own folder (up to three folders
+below it: the subsystems of one project).
 """
 
 from __future__ import annotations
@@ -27,7 +27,7 @@ from cram_sfi.loader.systems import (
 )
 
 _PACKAGE_FILES = ("package.lisp", "packages.lisp")
-_NEARBY_DEPTH = 3
+_OWN_FOLDER_DEPTH = 3
 
 
 @dataclass(frozen=True, slots=True)
@@ -71,8 +71,7 @@ def _registry(paths: list[str], features: frozenset[str], diagnostics: list[Diag
         registry.add_directory(entry)
     for path in given:
         if path.suffix == ".asd" and path.is_file():
-            for folder in dict.fromkeys((path.parent, path.parent.parent)):
-                registry.add_directory(SearchDirectory(folder, _NEARBY_DEPTH))
+            registry.add_directory(SearchDirectory(path.parent, _OWN_FOLDER_DEPTH))
     return registry
 
 
