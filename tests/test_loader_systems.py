@@ -8,6 +8,7 @@ from pathlib import Path
 
 import pytest
 
+from cram_sfi.diagnostics import InputError
 from cram_sfi.lisp.data import NIL, Cons, PackageRegistry, Pathname, keyword, lisp_list
 from cram_sfi.loader import load_paths
 from cram_sfi.loader.asd import read_asd, system_files
@@ -325,3 +326,21 @@ def test_systems_directories_come_before_the_source_registry():
 
 def test_system_names_are_taken_in_lower_case():
     assert system_search([], ["LIB"]).names == ("lib",)
+
+
+def test_the_source_registry_configuration_form_lists_trees_and_directories():
+    text = '(:source-registry (:tree "/a") (:directory "/b") (:also-exclude "x") ' \
+           ':inherit-configuration)'
+    assert source_registry_directories(text) == [SearchDirectory(Path("/a")),
+                                                 SearchDirectory(Path("/b"), depth=0)]
+
+
+@pytest.mark.parametrize(("text", "expected"), [
+    ("(:tree \"/a\")", "expected (:source-registry directive ...)"),
+    ("(:source-registry (:include \"/x.conf\"))", "unsupported directive (:INCLUDE"),
+    ("(:source-registry", "expected ')'"),
+])
+def test_a_bad_source_registry_form_is_an_input_error(text, expected):
+    with pytest.raises(InputError) as raised:
+        source_registry_directories(text)
+    assert expected in str(raised.value)

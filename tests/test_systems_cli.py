@@ -45,3 +45,9 @@ def test_the_text_inventory_lists_the_systems_in_load_order(capsys, monkeypatch)
 def test_without_paths_or_systems_the_input_is_bad(capsys):
     assert main(["inventory"]) == 2
     assert "give the plans to read: PATH... or --system NAME" in capsys.readouterr().err
+
+
+def test_a_bad_source_registry_variable_is_bad_input(capsys, monkeypatch):
+    monkeypatch.setenv("CL_SOURCE_REGISTRY", "(:source-registry (:include \"x\"))")
+    assert main(["inventory", "--system", "util"]) == 2
+    assert "CL_SOURCE_REGISTRY: unsupported directive" in capsys.readouterr().err

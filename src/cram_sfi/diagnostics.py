@@ -11,6 +11,8 @@ Codes used by the reader and loader:
   systems depend on each other in a cycle.
 - `missing-system`: a system that is needed is found nowhere (a warning: loading goes on).
 - `duplicate-system`: two .asd files define one system; the first found is used.
+- `bad-source-registry`: the CL_SOURCE_REGISTRY variable is not in a form ASDF (and cram-sfi)
+  reads.
 - `file-outside-systems`: a directory given holds .asd files, and this .lisp file is in none
   of their systems (it is loaded after their files).
 - `unknown-package`: a package was used but never defined; it was created automatically.

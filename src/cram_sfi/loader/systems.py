@@ -17,11 +17,13 @@ import os
 from dataclasses import dataclass, field
 from pathlib import Path
 
-from cram_sfi.diagnostics import Diagnostic, error, warning
-from cram_sfi.lisp.data import Span
+from cram_sfi.diagnostics import Diagnostic, InputError, error, warning
+from cram_sfi.lisp.data import Cons, PackageRegistry, Span, Symbol, list_items
+from cram_sfi.lisp.printer import prin1_to_string
 from cram_sfi.loader.asd import SystemDefinition, read_asd, system_dependencies, system_files
 from cram_sfi.loader.model import Resolution, ResolvedSystem
 from cram_sfi.loader.substitutes import Substitution, substitution_of
+from cram_sfi.reader import Reader, ReaderError
 
 
 @dataclass(frozen=True, slots=True)
@@ -55,7 +57,10 @@ def system_search(directories: list[str], names: list[str],
 def source_registry_directories(text: str) -> list[SearchDirectory]:
     """CL_SOURCE_REGISTRY in ASDF's shell syntax: directories separated by `:`; `DIR//` is the
     tree below DIR, `DIR` the directory alone; an empty entry (inherit the rest of ASDF's
-    configuration, which cram-sfi does not have) is ignored."""
+    configuration, which cram-sfi does not have) is ignored. Text that starts with `(` is
+    ASDF's configuration form instead (`_configured_directories`)."""
+    if text.lstrip().startswith("("):
+        return _configured_directories(text)
     entries = []
     for entry in text.split(":"):
         if entry.endswith("//"):
@@ -63,6 +68,47 @@ def source_registry_directories(text: str) -> list[SearchDirectory]:
         elif entry:
             entries.append(SearchDirectory(Path(entry), depth=0))
     return entries
+
+
+def _configured_directories(text: str) -> list[SearchDirectory]:
+    """# (:source-registry (:tree "dir") (:directory "dir") :inherit-configuration ...)
+
+    Exclusion patterns and the inheritance directives do not change what cram-sfi finds
+    (hidden folders are always skipped, and there is nothing to inherit); anything else is an
+    input error."""
+    try:
+        form = Reader(text, _REGISTRY_VARIABLE, PackageRegistry()).read()
+    except ReaderError as problem:
+        raise InputError(*problem.diagnostics) from None
+    items = list_items(form) if isinstance(form, Cons) else []
+    if not (items and _keyword_name(items[0]) == "SOURCE-REGISTRY"):
+        raise _registry_error("expected (:source-registry directive ...)")
+    entries = []
+    for directive in items[1:]:
+        if _keyword_name(directive) in _IGNORED_DIRECTIVES:
+            continue
+        parts = list_items(directive) if isinstance(directive, Cons) else []
+        kind = _keyword_name(parts[0]) if parts else None
+        if kind in _IGNORED_DIRECTIVES:
+            continue
+        if kind not in ("TREE", "DIRECTORY") or len(parts) != 2 or not isinstance(parts[1], str):
+            raise _registry_error(f"unsupported directive {prin1_to_string(directive)}: "
+                                  f"expected (:tree \"dir\") or (:directory \"dir\")")
+        entries.append(SearchDirectory(Path(parts[1]), None if kind == "TREE" else 0))
+    return entries
+
+
+_REGISTRY_VARIABLE = "CL_SOURCE_REGISTRY"
+_IGNORED_DIRECTIVES = ("INHERIT-CONFIGURATION", "IGNORE-INHERITED-CONFIGURATION",
+                       "IGNORE-INVALID-ENTRIES", "EXCLUDE", "ALSO-EXCLUDE")
+
+
+def _keyword_name(value: object) -> str | None:
+    return value.name if isinstance(value, Symbol) and value.is_keyword else None
+
+
+def _registry_error(message: str) -> InputError:
+    return InputError(error("bad-source-registry", f"{_REGISTRY_VARIABLE}: {message}"))
 
 
 def asd_files_below(directory: Path, depth: int | None = None) -> list[Path]:
