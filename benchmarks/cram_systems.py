@@ -38,7 +38,7 @@ def cram_systems(root: Path) -> list[tuple[str, Path, list[ResolvedSystem]]]:
         for definition in registry.read(asd, given=False):
             resolver = SystemResolver(registry, DEFAULT_FEATURES, [])
             resolver.require(definition.name)
-            rows.append((definition.name, asd, resolver.systems()))
+            rows.append((definition.name, asd, resolver.finish()))
     return rows
 
 

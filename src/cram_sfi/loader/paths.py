@@ -55,7 +55,7 @@ def sources(paths: list[str], features: frozenset[str], diagnostics: list[Diagno
         files += resolver.require(name)
     for given in paths:
         files += _files_for(given, registry, resolver, diagnostics)
-    return Sources(_first_occurrences(files), resolver.systems())
+    return Sources(_first_occurrences(files), resolver.finish())
 
 
 def _registry(paths: list[str], features: frozenset[str], diagnostics: list[Diagnostic],

@@ -191,7 +191,7 @@ class _Resolving:
 
 
 class SystemResolver:
-    """Resolves systems into load order, each once; `.systems()` is the result."""
+    """Resolves systems into load order, each once; `.finish()` gives the result."""
 
     def __init__(self, registry: SystemRegistry, features: frozenset[str],
                  diagnostics: list[Diagnostic]):
@@ -223,8 +223,9 @@ class SystemResolver:
             return self._record(_Resolving(name, Resolution.MISSING, None), needed_by, span)
         return self._load(definition, needed_by, span)
 
-    def systems(self) -> list[ResolvedSystem]:
-        """The systems resolved, in load order; warns of each missing one."""
+    def finish(self) -> list[ResolvedSystem]:
+        """The systems resolved, in load order; adds a warning for each missing one (call it
+        once, when everything is resolved)."""
         for system in self._resolved.values():
             if system.resolution is Resolution.MISSING:
                 self.diagnostics.append(_missing_warning(system))
