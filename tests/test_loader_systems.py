@@ -344,3 +344,14 @@ def test_a_bad_source_registry_form_is_an_input_error(text, expected):
     with pytest.raises(InputError) as raised:
         source_registry_directories(text)
     assert expected in str(raised.value)
+
+
+def test_a_systems_directory_that_does_not_exist_is_an_error(tmp_path):
+    result = load_paths([], systems=system_search([str(tmp_path / "gone")], []))
+    [error] = result.diagnostics
+    assert (error.severity, error.code) == ("error", "missing-path")
+
+
+def test_a_source_registry_directory_that_does_not_exist_is_skipped(tmp_path):
+    result = load_paths([], systems=system_search([], [], f"{tmp_path / 'gone'}//"))
+    assert result.diagnostics == []

@@ -29,10 +29,12 @@ from cram_sfi.reader import Reader, ReaderError
 @dataclass(frozen=True, slots=True)
 class SearchDirectory:
     """A directory of the registry: its .asd files up to `depth` folders below it (None: the
-    whole tree, 0: the directory alone)."""
+    whole tree, 0: the directory alone). One the user named (`--systems`) must exist; one of
+    CL_SOURCE_REGISTRY is skipped when it does not, as ASDF does."""
 
     directory: Path
     depth: int | None = None
+    named: bool = False
 
 
 @dataclass(frozen=True, slots=True)
@@ -49,7 +51,7 @@ NO_SEARCH = SystemSearch()
 def system_search(directories: list[str], names: list[str],
                   source_registry: str | None = None) -> SystemSearch:
     """The trees of `--systems DIR`, then those of the CL_SOURCE_REGISTRY text."""
-    trees = [SearchDirectory(Path(directory)) for directory in directories]
+    trees = [SearchDirectory(Path(directory), named=True) for directory in directories]
     registered = source_registry_directories(source_registry or "")
     return SystemSearch(tuple(trees + registered), tuple(name.lower() for name in names))
 
@@ -139,9 +141,10 @@ class SystemRegistry:
 
     def add_directory(self, entry: SearchDirectory) -> None:
         if not entry.directory.is_dir():
-            self.diagnostics.append(warning(
-                "missing-path", "no such directory: systems are not looked for there",
-                file=str(entry.directory)))
+            if entry.named:
+                self.diagnostics.append(error(
+                    "missing-path", "no such directory: expected a directory of systems "
+                    "(.asd files) after --systems", file=str(entry.directory)))
             return
         for asd in asd_files_below(entry.directory, entry.depth):
             self._candidates.setdefault(asd.stem.lower(), []).append(asd)
