@@ -128,7 +128,6 @@ def test_asd_without_defsystem(tmp_path):
 @pytest.mark.parametrize(("asd_text", "expected"), [
     ('(defsystem "s" :components "a")', ":components must be a list"),
     ('(defsystem "s" :components ((:file "a") :oops))', "a component must be a list"),
-    ('(defsystem "s" :components ((:test-file "a")))', "unknown component type :test-file"),
     ('(defsystem "s" :components ((:file "missing")))', "missing.lisp does not exist"),
     ('(defsystem "s" :components ((:file 42)))', "needs a name"),
     ('(defsystem "s" :components)', "must be pairs"),
@@ -157,3 +156,13 @@ def test_asd_error_points_into_the_asd(tmp_path):
                                   [])
     [diagnostic] = result.diagnostics
     assert str(diagnostic).startswith(f"{tmp_path / 'system.asd'}:2:15: error: ")
+
+
+def test_a_component_of_an_extensions_type_is_a_warning_and_not_loaded(tmp_path):
+    names, result = loaded_names(
+        tmp_path, '(defsystem "s" :components ((:cffi-grovel-file "g") (:file "a")))',
+        ["a.lisp", "g.lisp"])
+    [diagnostic] = result.diagnostics
+    assert names == ["a.lisp"]
+    assert (diagnostic.severity, diagnostic.code) == ("warning", "unsupported-component")
+    assert "the component g is of type cffi-grovel-file" in diagnostic.message

@@ -11,6 +11,8 @@ Codes used by the reader and loader:
   systems depend on each other in a cycle.
 - `missing-system`: a system that is needed is found nowhere (a warning: loading goes on).
 - `duplicate-system`: two .asd files define one system; the first found is used.
+- `unsupported-component`: an `.asd` component of a type an ASDF extension defines (a CFFI
+  grovel file, ...): it is not loaded.
 - `bad-source-registry`: the CL_SOURCE_REGISTRY variable is not in a form ASDF (and cram-sfi)
   reads.
 - `file-outside-systems`: a directory given holds .asd files, and this .lisp file is in none

@@ -14,7 +14,7 @@ import os
 from dataclasses import dataclass
 from pathlib import Path
 
-from cram_sfi.diagnostics import Diagnostic, InputError, error
+from cram_sfi.diagnostics import Diagnostic, InputError, error, warning
 from cram_sfi.lisp.data import NIL, PackageRegistry, Pathname, Span, Symbol, is_list, list_items
 from cram_sfi.loader.packages import apply_defpackage, apply_in_package, elements_with_spans
 from cram_sfi.loader.text import read_source_text
@@ -215,6 +215,12 @@ def _component_files(component: _Component, directory: Path, features: frozenset
         pathname = _directory_option(component)
         subdirectory = directory / (component.name if pathname is None else pathname)
         return _components_files(component, subdirectory, features, diagnostics)
+    if component.type not in _IGNORED_TYPES:
+        diagnostics.append(warning(
+            "unsupported-component", f"the component {component.name} is of type "
+            f"{component.type.lower()}, an ASDF extension's (expected :file, :module or "
+            f":static-file): it is not loaded, and what it defines is unknown",
+            component.span))
     return []
 
 
@@ -260,14 +266,13 @@ def _pathname_text(pathname: Pathname, component: _Component, default_type: str 
 
 
 def _parse_component(element: object, span: Span) -> _Component:
+    """A component; its type is a symbol (a keyword, or a class of an ASDF extension such as
+    cffi-grovel:grovel-file)."""
     elements = elements_with_spans(element, span)
     head = elements[0][0] if elements else None
-    if not (isinstance(head, Symbol) and head.is_keyword):
+    if not isinstance(head, Symbol):
         raise _AsdError("a component must be a list such as (:file \"name\") or "
                         "(:module \"name\" :components (...))", span)
-    if head.name not in (*_FILE_TYPES, "MODULE", *_IGNORED_TYPES):
-        raise _AsdError(f"unknown component type :{head.name.lower()}: expected :file, "
-                        f":module or :static-file", span)
     return _component(head.name, elements[1:], span)
 
 
