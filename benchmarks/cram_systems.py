@@ -1,5 +1,6 @@
 """The CRAM tree's systems as cram-sfi resolves them: one row per system defined by an .asd
-outside cram_3rdparty, each resolved alone with `--systems $CRAM_ROOT`.
+(CRAM's own, then the libraries of cram_3rdparty), each resolved alone with
+`--systems $CRAM_ROOT`.
 
 Usage: CRAM_ROOT=path/to/cram python benchmarks/cram_systems.py [--output FILE]
 (default benchmarks/out/cram_systems.md)
@@ -23,23 +24,25 @@ from cram_sfi.loader.systems import (
 from cram_sfi.reader import DEFAULT_FEATURES
 
 LIBRARIES = "cram_3rdparty"
+Row = tuple[str, Path, list[ResolvedSystem]]
 HEADER = ("| system | .asd | resolution | systems it needs: source / substitute / missing | "
           "missing | files |\n| --- | --- | --- | --- | --- | --- |")
 
 
-def cram_systems(root: Path) -> list[tuple[str, Path, list[ResolvedSystem]]]:
-    """(name, .asd, the systems resolved for it in load order, itself last) per CRAM system."""
+def cram_systems(root: Path) -> tuple[list[Row], list[Row]]:
+    """(name, .asd, the systems resolved for it in load order, itself last) per system: CRAM's
+    own, and those of the libraries."""
     registry = SystemRegistry(DEFAULT_FEATURES, [])
     registry.add_directory(SearchDirectory(root))
-    rows = []
+    own: list[Row] = []
+    libraries: list[Row] = []
     for asd in asd_files_below(root):
-        if LIBRARIES in asd.relative_to(root).parts:
-            continue
+        rows = libraries if LIBRARIES in asd.relative_to(root).parts else own
         for definition in registry.read(asd, given=False):
             resolver = SystemResolver(registry, DEFAULT_FEATURES, [])
             resolver.require(definition.name)
             rows.append((definition.name, asd, resolver.finish()))
-    return rows
+    return own, libraries
 
 
 def table_row(name: str, asd: Path, root: Path, systems: list[ResolvedSystem]) -> str:
@@ -60,15 +63,18 @@ def main() -> None:
     options = parser.parse_args()
     root = Path(os.environ["CRAM_ROOT"])
     start = time.perf_counter()
-    rows = cram_systems(root)
+    own, libraries = cram_systems(root)
     elapsed = time.perf_counter() - start
-    lines = [f"# CRAM systems ({len(rows)}) as cram-sfi resolves them", "",
-             f"Each resolved alone with `--systems {root}`; {elapsed:.2f} s for all.", "",
-             HEADER, *(table_row(name, asd, root, systems) for name, asd, systems in rows)]
+    lines = [f"# CRAM's systems ({len(own)}) and its libraries' ({len(libraries)}) as cram-sfi "
+             f"resolves them", "",
+             f"Each resolved alone with `--systems {root}`; {elapsed:.2f} s for all.", ""]
+    for title, rows in (("CRAM", own), (f"Libraries ({LIBRARIES})", libraries)):
+        lines += [f"## {title}", "", HEADER,
+                  *(table_row(name, asd, root, systems) for name, asd, systems in rows), ""]
     output = Path(options.output)
     output.parent.mkdir(parents=True, exist_ok=True)
-    output.write_text("\n".join(lines) + "\n")
-    print(f"{len(rows)} systems in {elapsed:.2f} s -> {output}")
+    output.write_text("\n".join(lines))
+    print(f"{len(own)} + {len(libraries)} systems in {elapsed:.2f} s -> {output}")
 
 
 if __name__ == "__main__":
