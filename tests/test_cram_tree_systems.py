@@ -87,7 +87,8 @@ def test_every_system_of_fetch_and_deliver_comes_after_its_dependencies():
     registry.add_directory(SearchDirectory(ROOT))
     for system in found.systems:
         if system.resolution is Resolution.SOURCE:
-            for dependency in system_dependencies(registry.find(system.name), DEFAULT_FEATURES):
+            for dependency in system_dependencies(registry.find(system.name), DEFAULT_FEATURES,
+                                                  []):
                 assert position[dependency.name] < position[system.name]
 
 

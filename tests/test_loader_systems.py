@@ -198,6 +198,18 @@ def test_a_require_dependency_is_the_hosts_module():
     assert sb_posix.resolution is Resolution.SUBSTITUTE
 
 
+@pytest.mark.parametrize(("dependency", "expected"), [
+    ("42", "a dependency must be a system name"),
+    ("(:version)", "a dependency must be a system name"),
+    ("(:feature 3 \"x\")", "a (:feature ...) dependency: invalid feature expression"),
+])
+def test_a_malformed_dependency_is_an_error(tmp_path, dependency, expected):
+    (tmp_path / "s.asd").write_text(f'(defsystem "s" :depends-on ({dependency}) '
+                                    f':components ())')
+    [error] = [d for d in load([tmp_path / "s.asd"]).diagnostics if d.severity == "error"]
+    assert error.code == "asd-error" and expected in error.message
+
+
 def test_a_weak_dependency_is_loaded_when_found_and_ignored_when_not():
     result = load([APP])
     names = [system.name for system in result.systems]

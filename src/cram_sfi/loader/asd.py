@@ -104,40 +104,44 @@ def system_files(definition: SystemDefinition, features: frozenset[str],
         return []
 
 
-def system_dependencies(definition: SystemDefinition,
-                        features: frozenset[str]) -> list[Dependency]:
+def system_dependencies(definition: SystemDefinition, features: frozenset[str],
+                        diagnostics: list[Diagnostic]) -> list[Dependency]:
     """The systems this one needs, in the order ASDF loads them: `:defsystem-depends-on`,
     `:depends-on`, then `:weakly-depends-on`. A dependency is a name, `(:version name
-    version)`, `(:feature expression name)` (only when the expression holds) or
-    `(:require name)`."""
+    version)`, `(:feature expression dependency)` (only when the expression holds) or
+    `(:require name)`; a malformed one is an error, and skipped."""
     dependencies = []
     for option in _DEPENDENCY_OPTIONS:
         entry = definition.component.options.get(option)
         if entry is None or not is_list(entry[0]):
             continue
         for element, span in elements_with_spans(entry[0], entry[1]):
-            name = _dependency_name(element, features)
+            try:
+                name = _dependency_name(element, features, span)
+            except _AsdError as problem:
+                diagnostics.append(error("asd-error", problem.message, problem.span))
+                continue
             if name is not None:
                 dependencies.append(Dependency(name, option == "WEAKLY-DEPENDS-ON", span))
     return dependencies
 
 
-def _dependency_name(element: object, features: frozenset[str]) -> str | None:
+def _dependency_name(element: object, features: frozenset[str], span: Span) -> str | None:
+    """The system `element` names, or None for a feature dependency that does not hold."""
     if isinstance(element, str | Symbol):
         return _name_of(element)
     items = list_items(element) if is_list(element) else []
-    head = items[0] if items else None
-    if not (isinstance(head, Symbol) and head.is_keyword):
-        return None
-    if head.name in ("VERSION", "REQUIRE") and len(items) >= 2:
+    head = items[0].name if items and isinstance(items[0], Symbol) else None
+    if head in ("VERSION", "REQUIRE") and len(items) >= 2 and _name_of(items[1]):
         return _name_of(items[1])
-    if head.name == "FEATURE" and len(items) == 3:
+    if head == "FEATURE" and len(items) == 3:
         try:
             holds = feature_matches(items[1], features)
-            return _dependency_name(items[2], features) if holds else None
-        except FeatureError:
-            return None
-    return None
+        except FeatureError as problem:
+            raise _AsdError(f"a (:feature ...) dependency: {problem.message}", span) from None
+        return _dependency_name(items[2], features, span) if holds else None
+    raise _AsdError("a dependency must be a system name, (:version name version), "
+                    "(:feature expression name) or (:require name)", span)
 
 
 def _name_of(designator: object) -> str | None:

@@ -240,7 +240,7 @@ class SystemResolver:
               span: Span | None) -> list[str]:
         files: list[str] = []
         self._chain.append(definition.name)
-        for dependency in system_dependencies(definition, self.features):
+        for dependency in system_dependencies(definition, self.features, self.diagnostics):
             files += self.require(dependency.name, definition.name, dependency.span,
                                   dependency.weak)
         self._chain.pop()
