@@ -10,6 +10,7 @@ from pathlib import Path
 
 from cram_sfi.explorer.search import DEFAULT_LIMITS, Exploration, Explorer, Limits
 from cram_sfi.lisp.data import Cons, PackageRegistry, Symbol, cl_symbol, list_items
+from cram_sfi.loader.systems import NO_SEARCH, SystemSearch
 from cram_sfi.machine.image import Image
 from cram_sfi.machine.machine import RunResult
 from cram_sfi.machine.nodes import TopLevelForms
@@ -89,16 +90,17 @@ class Session:
         if loaded.has_errors:
             raise InputError(*[d for d in loaded.diagnostics if d.severity == "error"])
 
-    def load_paths(self, paths: list[str], features: frozenset[str] | None = None) -> None:
+    def load_paths(self, paths: list[str], features: frozenset[str] | None = None,
+                   systems: SystemSearch = NO_SEARCH) -> None:
         """Load plan sources as ASDF would build them; bad input raises InputError."""
         from cram_sfi.diagnostics import InputError
 
-        loaded = self.load(paths, features)
+        loaded = self.load(paths, features, systems)
         if loaded.has_errors:
             raise InputError(*[d for d in loaded.diagnostics if d.severity == "error"])
 
     def load(self, paths: list[str], features: frozenset[str] | None = None,
-             compile_only: bool = False):
+             systems: SystemSearch = NO_SEARCH, compile_only: bool = False):
         """Load plan sources as ASDF would build them, each form run as it is read, up to the
         first that cannot be loaded; the loader's result (files, definitions, diagnostics).
         With `compile_only`, only what compiling the files runs is run (packages, macros,
@@ -110,7 +112,7 @@ class Session:
         self.image.compiler_options(file_compilation=True, user_code=True)
         try:
             loaded = load_paths(paths, features or DEFAULT_FEATURES, self.registry,
-                                SessionEvaluator(self, compile_only))
+                                SessionEvaluator(self, compile_only), systems)
         finally:
             self.image.compiler_options(file_compilation=False, user_code=False)
         loaded.preloaded_packages = preloaded
