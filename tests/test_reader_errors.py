@@ -91,7 +91,7 @@ def test_read_time_evaluation_is_refused():
     assert where(error) == (1, 18)
 
 
-@pytest.mark.parametrize("text", ["#z", "#;(a)", '#p"/tmp"', "#3(a b c)", "#<object>", "# a"])
+@pytest.mark.parametrize("text", ["#z", "#;(a)", "#<object>", "# a"])
 def test_unknown_dispatch(text):
     assert "unknown # syntax" in reader_error(text).message
 

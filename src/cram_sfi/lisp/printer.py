@@ -36,14 +36,20 @@ from cram_sfi.lisp.data import (
     QUASIQUOTE,
     UNQUOTE,
     UNQUOTE_SPLICING,
+    BitVector,
     Char,
+    Complex,
     Cons,
+    LispArray,
     LispVector,
     Package,
+    Pathname,
     SingleFloat,
     Symbol,
     cl_symbol,
+    lisp_list,
 )
+from cram_sfi.lisp.pathnames import namestring
 
 LINE_LENGTH = 80  # SBCL's default right margin for streams that know no line length
 
@@ -84,6 +90,29 @@ def write_to_string(obj: object, *, escape: bool, package: Package | None = None
     if not pretty:
         return _plain_text(obj, options)
     return _pretty_text(obj, options, column)
+
+
+def is_circular(obj: object) -> bool:
+    """Whether `obj` contains itself (read from `#1=(a . #1#)`): printing it with
+    *print-circle* NIL would not end."""
+    on_path: set[int] = set()
+    done: set[int] = set()
+    pending: list[tuple[object, bool]] = [(obj, False)]
+    while pending:
+        item, leaving = pending.pop()
+        if leaving:
+            on_path.discard(id(item))
+            done.add(id(item))
+            continue
+        if not isinstance(item, (Cons, LispVector, LispArray)) or id(item) in done:
+            continue
+        if id(item) in on_path:
+            return True
+        on_path.add(id(item))
+        pending.append((item, True))
+        children = (item.car, item.cdr) if isinstance(item, Cons) else item.items
+        pending.extend((child, False) for child in children)
+    return False
 
 
 def _plain_text(obj: object, options: _Options) -> str:
@@ -565,6 +594,40 @@ def _reads_otherwise(name: str) -> bool:
     return True  # the empty name
 
 
+# --- complex numbers, arrays of rank other than 1, bit vectors, pathnames -----------------
+
+
+def _complex_text(z: Complex, options: _Options) -> str:
+    return f"#C({_atom_text(z.real, options)} {_atom_text(z.imag, options)})"
+
+
+def _bit_vector_text(bits: BitVector, options: _Options) -> str:
+    return "#*" + "".join("1" if bit else "0" for bit in bits.items)
+
+
+def _array_text(array: LispArray, options: _Options) -> str:
+    """`#2A((1 2) (3 4))`: the rank, then the contents as nested lists, on one line."""
+    prefix = f"#{len(array.dimensions)}A"
+    if not array.dimensions:
+        return prefix + _plain_text(array.items[0], options)
+    return prefix + _plain_text(_nested_contents(array.dimensions, array.items), options)
+
+
+def _nested_contents(dimensions: tuple[int, ...], items: tuple) -> object:
+    """Row-major `items` as nested Lisp lists of `dimensions`."""
+    if len(dimensions) == 1:
+        return lisp_list(items)
+    first, rest = dimensions[0], dimensions[1:]
+    stride = math.prod(rest)
+    return lisp_list(_nested_contents(rest, items[index * stride:(index + 1) * stride])
+                     for index in range(first))
+
+
+def _pathname_text(pathname: Pathname, options: _Options) -> str:
+    text = namestring(pathname)
+    return "#P" + _string_text(text, options) if options.escape else text
+
+
 _ATOM_PRINTERS: dict[type, Callable[[object, _Options], str]] = {
     int: _integer_text,
     Fraction: _ratio_text,
@@ -573,6 +636,10 @@ _ATOM_PRINTERS: dict[type, Callable[[object, _Options], str]] = {
     str: _string_text,
     Char: _char_text,
     Symbol: _symbol_text,
+    Complex: _complex_text,
+    BitVector: _bit_vector_text,
+    LispArray: _array_text,
+    Pathname: _pathname_text,
 }
 
 

@@ -6,7 +6,7 @@ import json
 
 from cram_sfi.diagnostics import Diagnostic
 from cram_sfi.lisp.data import COMMON_LISP, KEYWORD, SFI_IMPL, Package, list_items
-from cram_sfi.lisp.printer import prin1_to_string
+from cram_sfi.lisp.printer import is_circular, prin1_to_string
 from cram_sfi.loader.model import Definition, LoadResult
 from cram_sfi.reader.packages import operator_name
 
@@ -115,7 +115,9 @@ def _entry(definition: Definition) -> dict:
         entry["rules"] = [{"head": prin1_to_string(head, package), "line": span.line}
                           for head, span in details["rules"]]
     if definition.kind == "other":
-        entry["form"] = _shortened(prin1_to_string(details["form"], package))
+        form = details["form"]
+        entry["form"] = ("#<a circular form>" if is_circular(form)
+                         else _shortened(prin1_to_string(form, package)))
     return entry
 
 

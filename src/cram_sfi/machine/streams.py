@@ -1,11 +1,8 @@
-"""Lisp streams: the base class every stream object of the machine derives from."""
+"""Lisp streams: the base class every stream object of the machine derives from (defined in
+the lisp layer, so that the reader's stream derives from it too)."""
 
 from __future__ import annotations
 
+from cram_sfi.lisp.streams import LispStream
 
-class LispStream:
-    """A stream (STREAMP). Subclasses say whether they are input and/or output streams."""
-
-    __slots__ = ()
-    is_input = False
-    is_output = False
+__all__ = ["LispStream"]

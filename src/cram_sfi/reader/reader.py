@@ -1,8 +1,11 @@
 """The Lisp reader: text -> forms, each with its source span (CPL.md section 1).
 
-Standard syntax, readtable case :upcase. A list read from source carries `pos` (its span) on its
-first cons and `car_pos` (the element's span) on every cons. Nothing is ever evaluated: `#.` is an
-error. Feature expressions (`#+`, `#-`) are tested against a feature set.
+The syntax is a readtable's (the standard one unless the caller gives another, see
+readtable.py). A list read from source carries `pos` (its span) on its first cons and `car_pos`
+(the element's span) on every cons. The reader never runs code itself: `#.`, `#S` and macro
+characters defined by Lisp functions go through the caller's hooks (hooks.py), and are errors
+without them. Feature expressions (`#+`, `#-`) are tested against a feature set. The `#`
+syntaxes are in sharpsign.py.
 """
 
 from __future__ import annotations
@@ -10,6 +13,7 @@ from __future__ import annotations
 import re
 from bisect import bisect_right
 from collections.abc import Callable, Iterator
+from functools import partial
 
 from cram_sfi.diagnostics import Diagnostic
 from cram_sfi.lisp.data import (
@@ -22,7 +26,6 @@ from cram_sfi.lisp.data import (
     UNQUOTE_SPLICING,
     Char,
     Cons,
-    LispVector,
     Package,
     PackageRegistry,
     Span,
@@ -30,46 +33,34 @@ from cram_sfi.lisp.data import (
     cl_symbol,
 )
 from cram_sfi.reader.errors import ReaderError
-from cram_sfi.reader.features import DEFAULT_FEATURES, FeatureError, feature_matches
+from cram_sfi.reader.features import DEFAULT_FEATURES
+from cram_sfi.reader.hooks import ReaderHooks
+from cram_sfi.reader.markers import _DOT, _MISSING, _SKIP, EOF
 from cram_sfi.reader.packages import apply_in_package, find_or_create_package, operator_name
+from cram_sfi.reader.readtable import (
+    STANDARD_READTABLE,
+    Readtable,
+    ReadtableCase,
+    StandardMacro,
+    Syntax,
+)
+from cram_sfi.reader.sharpsign import SharpSignSyntax
 from cram_sfi.reader.tokens import (
     NUMBER_START,
     TokenError,
-    fold_case,
-    fold_char,
+    case_folder,
+    is_mixed_case,
     parse_number,
-    parse_radix_rational,
 )
 
-
-class _Marker:
-    def __init__(self, name: str):
-        self.name = name
-
-    def __repr__(self) -> str:
-        return self.name
-
-
-EOF = _Marker("EOF")  # what `Reader.read` returns when only blanks and comments are left
-_SKIP = _Marker("SKIP")  # a `#+`/`#-` form whose feature test failed: no object
-_DOT = _Marker("DOT")  # a lone `.` token, meaningful only inside a list
-_MISSING = _Marker("MISSING")
+__all__ = ["EOF", "Reader", "read_all"]
 
 _NEWLINE = re.compile("\n")
-_BLANK = re.compile(r"(?:[ \t\n\r\f]++|;[^\n]*+)*+")
-_PLAIN_TOKEN = re.compile(r"[^ \t\n\r\f\"'(),;`\\|\b\x7f]*")
 _STRING = re.compile(r'"((?:[^"\\]|\\.)*+)"', re.DOTALL)
 _STRING_ESCAPE = re.compile(r"\\(.)", re.DOTALL)
 _BLOCK_COMMENT_MARK = re.compile(r"#\||\|#")
-_DIGITS = re.compile(r"[0-9]*")
-_TOKEN_END = frozenset(" \t\n\r\f\"'(),;`")
-_INVALID_CONSTITUENTS = {"\b": "Backspace", "\x7f": "Rubout"}
+_INVALID_NAMES = {"\b": "Backspace", "\x7f": "Rubout"}
 _LOCKED_PACKAGES = (COMMON_LISP, KEYWORD, SFI_IMPL)
-
-_CHARACTER_NAMES = {
-    "space": 32, "newline": 10, "tab": 9, "return": 13, "linefeed": 10, "page": 12,
-    "backspace": 8, "rubout": 127, "nul": 0, "escape": 27,
-}
 
 _new_object = object.__new__
 _SET_FILE, _SET_LINE, _SET_COLUMN, _SET_END_LINE, _SET_END_COLUMN = (
@@ -90,47 +81,79 @@ def _make_span(file: str, line: int, column: int, end_line: int, end_column: int
 
 
 _QUOTE = cl_symbol("QUOTE")
-_FUNCTION = cl_symbol("FUNCTION")
 
 
-class Reader:
-    """Reads the forms of one text in turn; `.package` is the package symbols are read in."""
+class _SyntaxClasses:
+    """What the reader derives from a readtable's syntax types: the patterns that find blanks
+    and plain tokens fast, and the character sets that end or escape a token."""
+
+    def __init__(self, readtable: Readtable):
+        syntax = readtable.syntax
+        of = {kind: "".join(sorted(char for char, k in syntax.items() if k is kind))
+              for kind in Syntax}
+        line_comments = "".join(sorted(
+            char for char, function in readtable.macros.items()
+            if isinstance(function, StandardMacro) and function.name == "read_line_comment"))
+        blank = [f"[{re.escape(of[Syntax.WHITESPACE])}]++"] if of[Syntax.WHITESPACE] else []
+        if line_comments:
+            blank.append(f"[{re.escape(line_comments)}][^\\n]*+")
+        self.blank = re.compile(f"(?:{'|'.join(blank)})*+" if blank else "")
+        breaks = (of[Syntax.WHITESPACE] + of[Syntax.TERMINATING_MACRO] + of[Syntax.SINGLE_ESCAPE]
+                  + of[Syntax.MULTIPLE_ESCAPE] + of[Syntax.INVALID])
+        self.plain_token = re.compile(f"[^{re.escape(breaks)}]*" if breaks else ".*", re.DOTALL)
+        self.token_end = frozenset(of[Syntax.WHITESPACE] + of[Syntax.TERMINATING_MACRO])
+        self.whitespace = frozenset(of[Syntax.WHITESPACE])
+        self.single_escapes = frozenset(of[Syntax.SINGLE_ESCAPE])
+        self.multiple_escapes = frozenset(of[Syntax.MULTIPLE_ESCAPE])
+        sharp = readtable.dispatch.get("#", {}).get("|")
+        self.block_comments = isinstance(sharp, StandardMacro) and (
+            sharp.name == "read_block_comment")
+
+
+class Reader(SharpSignSyntax):
+    """Reads the forms of one text in turn; `.package` is the package symbols are read in and
+    `.readtable` the syntax (both may change between forms)."""
 
     def __init__(self, text: str, file: str, registry: PackageRegistry,
-                 package: Package | None = None, features: frozenset[str] = DEFAULT_FEATURES):
+                 package: Package | None = None, features: frozenset[str] = DEFAULT_FEATURES,
+                 *, readtable: Readtable | None = None, hooks: ReaderHooks | None = None,
+                 read_base: int = 10, double_floats: bool = False, read_eval: bool = True,
+                 suppress: bool = False, start: int = 0, end: int | None = None):
         self.text = text
         self.file = file
         self.registry = registry
         self.package = package if package is not None else registry.cl_user
         self.features = features
+        self.readtable = readtable if readtable is not None else STANDARD_READTABLE
+        self.hooks = hooks
+        self.read_base = read_base
+        self.double_floats = double_floats  # *read-default-float-format* is double-float
+        self.read_eval = read_eval
         self.last_span: Span | None = None
         self.diagnostics: list[Diagnostic] = []  # warnings (packages created on first use)
-        self._pos = 0
-        self._end = len(text)
+        self._pos = start
+        self._end = len(text) if end is None else end
         self._line_starts = [0] + [match.end() for match in _NEWLINE.finditer(text)]
-        self._object_start = 0  # where the object read last starts
+        self._object_start = start  # where the object read last starts
         self._backquote_depth = 0
-        self._suppress = 0  # > 0 while skipping a form for a failed feature test
-        self._macros: dict[str, Callable[[], object]] = {
-            "(": self._read_list, ")": self._unmatched_close, "'": self._read_quote,
-            "`": self._read_backquote, ",": self._read_comma, '"': self._read_string,
-            "#": self._read_dispatch,
-        }
-        self._dispatch_macros: dict[str, Callable[[int, str], object]] = {
-            "'": self._read_function, "(": self._read_vector, "\\": self._read_character,
-            ":": self._read_uninterned, "+": self._read_feature_conditional,
-            "-": self._read_feature_conditional, ".": self._refuse_read_eval,
-        }
-        for letter, radix in (("x", 16), ("b", 2), ("o", 8)):
-            self._dispatch_macros[letter] = self._read_radix(radix)
-            self._dispatch_macros[letter.upper()] = self._read_radix(radix)
+        self._suppress = 1 if suppress else 0  # > 0 while skipping a form (#+/#-, or asked)
+        self._labels: dict[int, object] = {}  # #n= objects of the current top-level form
+        self._synced: tuple[Readtable, int] | None = None
+        self._sync_readtable()
 
     def __iter__(self) -> Iterator[object]:
         while (form := self.read()) is not EOF:
             yield form
 
+    @property
+    def position(self) -> int:
+        """Where in the text the next character to read is."""
+        return self._pos
+
     def read(self) -> object:
         """The next top-level form, or `EOF`. Raises ReaderError on unreadable text."""
+        self._sync_readtable()
+        self._labels = {}
         while True:
             self._skip_blank()
             if self._pos >= self._end:
@@ -149,6 +172,113 @@ class Reader:
             return self._read_form()
         except RecursionError:
             raise self._error("forms are nested too deeply to read", start, start + 1) from None
+
+    # -- the readtable -------------------------------------------------------------------------
+
+    def _sync_readtable(self) -> None:
+        """Rebuild what is derived from the readtable when it changed since the last form."""
+        readtable = self.readtable
+        if self._synced is not None and self._synced[0] is readtable and (
+                self._synced[1] == readtable.version):
+            return
+        self._synced = (readtable, readtable.version)
+        self._classes = _syntax_classes(readtable)
+        self._fold = case_folder(readtable.case)
+        self._macros: dict[str, Callable[[], object]] = {
+            char: self._macro_reader(char, function)
+            for char, function in readtable.macros.items()}
+        self._dispatch_tables = {
+            char: {sub_char: self._dispatch_reader(function)
+                   for sub_char, function in table.items()}
+            for char, table in readtable.dispatch.items()}
+
+    def _macro_reader(self, char: str, function: object) -> Callable[[], object]:
+        if not isinstance(function, StandardMacro):
+            return partial(self._call_user_macro, function, char)
+        if function.name == "read_dispatch":
+            return partial(self._read_dispatch, char)
+        return getattr(self, "_" + function.name)
+
+    def _dispatch_reader(self, function: object) -> Callable[[int, str, int | None], object]:
+        if isinstance(function, StandardMacro):
+            return getattr(self, "_" + function.name)
+        return partial(self._call_user_dispatch_macro, function)
+
+    def _call_user_macro(self, function: object, char: str) -> object:
+        start = self._pos
+        self._pos += 1
+        return self._call_hook_macro(function, (Char(ord(char)),), start)
+
+    def _call_user_dispatch_macro(self, function: object, start: int, sub_char: str,
+                                  argument: int | None) -> object:
+        arguments = (Char(ord(sub_char)), NIL if argument is None else argument)
+        return self._call_hook_macro(function, arguments, start)
+
+    def _call_hook_macro(self, function: object, arguments: tuple, start: int) -> object:
+        """The object a Lisp macro function returns (_SKIP for no values); it reads on from
+        this reader's position through a stream."""
+        from cram_sfi.reader.stream import ReaderStream
+
+        syntax = self.text[start:self._pos]
+        if self.hooks is None:
+            raise self._error(f"{syntax} is a macro character defined by a Lisp function: "
+                              f"reading it needs a loader that runs code", start, self._pos)
+        values = self.hooks.call_reader_macro(function, ReaderStream(self), arguments,
+                                              self._span(start, self._pos))
+        self._sync_readtable()
+        self._object_start = start
+        if not values:
+            return _SKIP
+        return NIL if self._suppress else values[0]
+
+    # -- reading for a stream (a Lisp function reading on from here) ----------------------------
+
+    def read_char(self) -> str | None:
+        """The next character (consumed), None at the end."""
+        if self._pos >= self._end:
+            return None
+        self._pos += 1
+        return self.text[self._pos - 1]
+
+    def peek_char(self) -> str | None:
+        return self.text[self._pos] if self._pos < self._end else None
+
+    def unread_char(self) -> None:
+        if self._pos > 0:
+            self._pos -= 1
+
+    def skip_whitespace(self) -> None:
+        """Skip whitespace (not comments): PEEK-CHAR T."""
+        whitespace = self._classes.whitespace
+        while self._pos < self._end and self.text[self._pos] in whitespace:
+            self._pos += 1
+
+    def read_next(self, recursive: bool, preserve_whitespace: bool) -> object:
+        """The next object for READ on a stream over this text, or EOF; a recursive read keeps
+        the #n= labels of the object being read around it."""
+        self._sync_readtable()
+        if not recursive:
+            self._labels = {}
+        while True:
+            self._skip_blank()
+            if self._pos >= self._end:
+                return EOF
+            value = self._read_nested_form(self._pos)
+            if value is _DOT:
+                raise self._dot_context_error()
+            if value is _SKIP:
+                continue
+            if not recursive and not preserve_whitespace and self._pos < self._end and (
+                    self.text[self._pos] in self._classes.whitespace):
+                self._pos += 1
+            self.last_span = self._span(self._object_start, self._pos)
+            return value
+
+    def read_delimited(self, close: str) -> list[object]:
+        """The objects up to the character `close` (consumed): READ-DELIMITED-LIST."""
+        start = self._pos
+        items, _spans, _tail = self._read_elements(start, "in read-delimited-list", close)
+        return items
 
     # -- positions and errors ------------------------------------------------------------------
 
@@ -174,10 +304,12 @@ class Reader:
     def _skip_blank(self) -> None:
         """Skip whitespace, `;` comments and (nested) `#| |#` comments."""
         text = self.text
-        pos = _BLANK.match(text, self._pos).end()
-        while text.startswith("#|", pos):
-            pos = _BLANK.match(text, self._skip_block_comment(pos)).end()
-        self._pos = pos
+        blank = self._classes.blank
+        pos = blank.match(text, self._pos).end()
+        if self._classes.block_comments:
+            while text.startswith("#|", pos):
+                pos = blank.match(text, self._skip_block_comment(pos)).end()
+        self._pos = min(pos, self._end)
 
     def _skip_block_comment(self, start: int) -> int:
         depth = 0
@@ -186,6 +318,12 @@ class Reader:
             if depth == 0:
                 return mark.end()
         raise self._error("end of file inside a #| comment: expected |#", start, start + 2)
+
+    # ; comment (when `;` is met other than among blanks: a character given its syntax)
+    def _read_line_comment(self) -> object:
+        newline = self.text.find("\n", self._pos)
+        self._pos = self._end if newline < 0 else newline
+        return _SKIP
 
     # -- forms ---------------------------------------------------------------------------------
 
@@ -208,14 +346,14 @@ class Reader:
             if value is not _SKIP:
                 return value
 
-    def _unmatched_close(self) -> object:
+    def _read_close(self) -> object:
         raise self._error("unmatched ')': no list is open here", self._pos, self._pos + 1)
 
     # (a b c), (a . b)
     def _read_list(self) -> object:
         start = self._pos
         self._pos += 1
-        items, spans, tail = self._read_elements(start, allow_dot=True)
+        items, spans, tail = self._read_elements(start)
         self._object_start = start
         if not items:
             return NIL
@@ -225,25 +363,27 @@ class Reader:
         result.pos = self._span(start, self._pos)
         return result
 
-    def _read_elements(self, start: int, allow_dot: bool) -> tuple[list, list, object]:
-        """Elements up to the closing ')', their spans, and the dotted tail (or NIL)."""
+    def _read_elements(self, start: int, no_dot: str | None = None,
+                       close: str = ")") -> tuple[list, list, object]:
+        """Elements up to the closing `close`, their spans, and the dotted tail (or NIL);
+        `no_dot` says where the elements are when a dot is not allowed among them."""
         items: list[object] = []
         spans: list[Span] = []
         text = self.text
         while True:
             self._skip_blank()
             if self._pos >= self._end:
-                raise self._error("end of file inside a list that starts here: expected ')'",
-                                  start, start + 1)
-            if text[self._pos] == ")":
+                raise self._error(f"end of file inside a list that starts here: "
+                                  f"expected '{close}'", start, start + 1)
+            if text[self._pos] == close:
                 self._pos += 1
                 return items, spans, NIL
             value = self._read_form()
             if value is _SKIP:
                 continue
             if value is _DOT:
-                if not allow_dot:
-                    raise self._error("a '.' cannot appear inside #( ): expected elements only",
+                if no_dot is not None:
+                    raise self._error(f"a '.' cannot appear {no_dot}: expected elements only",
                                       self._object_start, self._pos)
                 if not items:
                     raise self._error("nothing before '.' in a list: expected an element",
@@ -310,7 +450,7 @@ class Reader:
     # "text", with \ escaping the next character
     def _read_string(self) -> object:
         start = self._pos
-        match = _STRING.match(self.text, start)
+        match = _STRING.match(self.text, start, self._end)
         if match is None:
             raise self._error('end of file inside a string that starts here: expected \'"\'',
                               start, start + 1)
@@ -323,8 +463,8 @@ class Reader:
 
     def _read_token(self) -> object:
         start = self._pos
-        end = _PLAIN_TOKEN.match(self.text, start).end()
-        if end < self._end and self.text[end] not in _TOKEN_END:
+        end = self._classes.plain_token.match(self.text, start, self._end).end()
+        if end < self._end and self.text[end] not in self._classes.token_end:
             folded, markers, end = self._scan_escaped_token(start)
             self._pos = end
             self._object_start = start
@@ -336,7 +476,7 @@ class Reader:
         return self._plain_token(self.text[start:end], start)
 
     def _plain_token(self, token: str, start: int) -> object:
-        if token[0] in NUMBER_START:
+        if token[0] in NUMBER_START or self.read_base > 10:
             number = self._number(token, start)
             if number is not None:
                 return number
@@ -346,63 +486,83 @@ class Reader:
                 raise self._error(f"the token {token} has only dots: "
                                   f"expected a symbol or number", start, self._pos)
         markers = [index for index, char in enumerate(token) if char == ":"] if ":" in token else []
-        return self._symbol(fold_case(token), markers, start)
+        return self._symbol(self._fold(token), markers, start)
 
     def _number(self, token: str, start: int) -> object:
         try:
-            return parse_number(token)
+            return parse_number(token, self.read_base, self.double_floats)
         except TokenError as problem:
             raise self._error(problem.message, start, self._pos) from None
 
     def _scan_token(self, start: int) -> tuple[str, list[int], str | None, int]:
         """(case-folded text, unescaped colon positions, raw text if nothing is escaped, end)."""
-        end = _PLAIN_TOKEN.match(self.text, start).end()
-        if end < self._end and self.text[end] not in _TOKEN_END:
+        end = self._classes.plain_token.match(self.text, start, self._end).end()
+        if end < self._end and self.text[end] not in self._classes.token_end:
             folded, markers, end = self._scan_escaped_token(start)
             return folded, markers, None, end
         raw = self.text[start:end]
         markers = [index for index, char in enumerate(raw) if char == ":"]
-        return fold_case(raw), markers, raw, end
+        return self._fold(raw), markers, raw, end
 
     def _scan_escaped_token(self, start: int) -> tuple[str, list[int], int]:
         """A token with `\\x` or `|...|` escapes: (folded text, unescaped colon positions, end)."""
         text = self.text
+        classes = self._classes
         chars: list[str] = []
+        escaped: list[bool] = []
         markers: list[int] = []
         pos = start
-        while pos < self._end and text[pos] not in _TOKEN_END:
+        while pos < self._end and text[pos] not in classes.token_end:
             char = text[pos]
-            if char == "\\":
+            if char in classes.single_escapes:
                 if pos + 1 >= self._end:
                     raise self._error("end of file after \\ in a token: expected a character",
                                       pos, pos + 1)
                 chars.append(text[pos + 1])
+                escaped.append(True)
                 pos += 2
-            elif char == "|":
-                pos = self._scan_multiple_escape(pos, chars)
-            elif char in _INVALID_CONSTITUENTS:
-                raise self._error(f"invalid character {_INVALID_CONSTITUENTS[char]} in a token: "
+            elif char in classes.multiple_escapes:
+                pos = self._scan_multiple_escape(pos, chars, escaped)
+            elif self.readtable.syntax_of(char) is Syntax.INVALID:
+                name = _INVALID_NAMES.get(char, repr(char))
+                raise self._error(f"invalid character {name} in a token: "
                                   f"escape it with \\ or |...|", pos, pos + 1)
             else:
                 if char == ":":
                     markers.append(len(chars))
-                chars.append(fold_char(char))
+                chars.append(char)
+                escaped.append(False)
                 pos += 1
-        return "".join(chars), markers, pos
+        return self._fold_escaped(chars, escaped), markers, pos
 
-    def _scan_multiple_escape(self, start: int, chars: list[str]) -> int:
+    def _fold_escaped(self, chars: list[str], escaped: list[bool]) -> str:
+        """The token's text with the readtable case applied to its unescaped characters."""
+        case = self.readtable.case
+        if case is ReadtableCase.PRESERVE:
+            return "".join(chars)
+        if case is ReadtableCase.INVERT:
+            plain = "".join(char for char, quoted in zip(chars, escaped, strict=True)
+                            if not quoted)
+            if is_mixed_case(plain):
+                return "".join(chars)
+        return "".join(char if quoted else self._fold(char)
+                       for char, quoted in zip(chars, escaped, strict=True))
+
+    def _scan_multiple_escape(self, start: int, chars: list[str], escaped: list[bool]) -> int:
         """Append the characters of `|...|` at `start` to `chars`; the position after it."""
         text = self.text
+        classes = self._classes
         pos = start + 1
         while pos < self._end:
             char = text[pos]
-            if char == "|":
+            if char in classes.multiple_escapes:
                 return pos + 1
-            if char == "\\":
+            if char in classes.single_escapes:
                 pos += 1
                 if pos >= self._end:
                     break
             chars.append(text[pos])
+            escaped.append(True)
             pos += 1
         raise self._error("end of file inside |...| in a symbol that starts here: expected '|'",
                           start, start + 1)
@@ -438,117 +598,22 @@ class Reader:
             package.export(symbol)
         return symbol
 
-    # -- # dispatch ----------------------------------------------------------------------------
 
-    def _read_dispatch(self) -> object:
-        start = self._pos
-        argument_end = _DIGITS.match(self.text, start + 1).end()
-        if argument_end >= self._end:
-            raise self._error("end of file after #: expected a dispatch character such as "
-                              "#' #( #\\ #: #+", start, argument_end)
-        sub_char = self.text[argument_end]
-        self._pos = argument_end + 1
-        macro = self._dispatch_macros.get(sub_char)
-        if argument_end > start + 1 or macro is None:
-            return self._unknown_dispatch(start, self.text[start:self._pos])
-        return macro(start, sub_char)
+_CLASSES_CACHE: dict[tuple, _SyntaxClasses] = {}
 
-    def _unknown_dispatch(self, start: int, syntax: str) -> object:
-        if self._suppress:
-            self._read_object(f"after {syntax}", start)
-            return NIL
-        raise self._error(f"unknown # syntax {syntax}: expected #' #( #\\ #: #x #b #o #+ #- "
-                          f"or #| |#", start, self._pos)
 
-    def _refuse_read_eval(self, start: int, sub_char: str) -> object:
-        if self._suppress:
-            return self._unknown_dispatch(start, "#.")
-        raise self._error("#. (read-time evaluation) is refused: cram-sfi never runs code "
-                          "while reading; write the value itself", start, self._pos)
-
-    # #'f -> (FUNCTION f)
-    def _read_function(self, start: int, sub_char: str) -> object:
-        self._pos = start
-        return self._read_wrapped(_FUNCTION, 2, "after #'")
-
-    # #(a b c) -> a simple vector
-    def _read_vector(self, start: int, sub_char: str) -> object:
-        items, _spans, _tail = self._read_elements(start + 1, allow_dot=False)
-        self._object_start = start
-        return LispVector(items)
-
-    # #\a, #\Space
-    def _read_character(self, start: int, sub_char: str) -> object:
-        first = self._pos
-        if first >= self._end:
-            raise self._error("end of file after #\\: expected a character", start, first)
-        self._pos = _PLAIN_TOKEN.match(self.text, first + 1).end()
-        self._object_start = start
-        token = self.text[first:self._pos]
-        if self._suppress:
-            return NIL
-        if len(token) == 1:
-            return Char(ord(token))
-        code = _CHARACTER_NAMES.get(token.lower())
-        if code is None:
-            raise self._error(f"unknown character name #\\{token}: expected one character or "
-                              f"one of Space, Newline, Tab, Return, Linefeed, Page, Backspace, "
-                              f"Rubout, Nul, Escape", start, self._pos)
-        return Char(code)
-
-    # #:name -> an uninterned symbol
-    def _read_uninterned(self, start: int, sub_char: str) -> object:
-        folded, markers, raw, self._pos = self._scan_token(self._pos)
-        self._object_start = start
-        if self._suppress:
-            return NIL
-        if markers:
-            raise self._error(f"the symbol after #: has a package marker: "
-                              f"{self.text[start:self._pos]}", start, self._pos)
-        if raw and raw[0] in NUMBER_START and self._number(raw, start) is not None:
-            raise self._error(f"the symbol after #: looks like a number: {raw}: "
-                              f"escape it, as in #:|{raw}|", start, self._pos)
-        return Symbol(folded)
-
-    # #x1F, #b101, #o17 -> rationals
-    def _read_radix(self, radix: int) -> Callable[[int, str], object]:
-        def read_in_radix(start: int, sub_char: str) -> object:
-            _folded, _markers, raw, self._pos = self._scan_token(self._pos)
-            self._object_start = start
-            if self._suppress:
-                return NIL
-            if raw is None:
-                raw = self.text[start + 2:self._pos]
-            try:
-                return parse_radix_rational(raw, radix)
-            except TokenError as problem:
-                raise self._error(f"#{sub_char}: {problem.message}", start, self._pos) from None
-        return read_in_radix
-
-    # #+feature form, #-feature form
-    def _read_feature_conditional(self, start: int, sub_char: str) -> object:
-        expression, expression_span = self._read_feature_expression(start, sub_char)
-        try:
-            matches = feature_matches(expression, self.features)
-        except FeatureError as problem:
-            raise ReaderError(f"#{sub_char}: {problem.message}", expression_span) from None
-        after = f"after #{sub_char} and its feature expression"
-        if matches == (sub_char == "+"):
-            return self._read_object(after, start)
-        self._suppress += 1
-        self._read_object(after, start)
-        self._suppress -= 1
-        return _SKIP
-
-    def _read_feature_expression(self, start: int, sub_char: str) -> tuple[object, Span]:
-        """The expression after #+ / #-, read in the KEYWORD package (and never suppressed)."""
-        saved_package, saved_suppress = self.package, self._suppress
-        self.package, self._suppress = KEYWORD, 0
-        try:
-            expression = self._read_object(f"after #{sub_char}", start)
-        finally:
-            self.package, self._suppress = saved_package, saved_suppress
-        return expression, self._span(self._object_start, self._pos)
+def _syntax_classes(readtable: Readtable) -> _SyntaxClasses:
+    """The syntax classes of `readtable`, shared by every readtable with the same syntax."""
+    sharp = readtable.dispatch.get("#", {}).get("|")
+    key = (frozenset(readtable.syntax.items()),
+           frozenset(char for char, function in readtable.macros.items()
+                     if isinstance(function, StandardMacro)
+                     and function.name == "read_line_comment"),
+           isinstance(sharp, StandardMacro) and sharp.name == "read_block_comment")
+    classes = _CLASSES_CACHE.get(key)
+    if classes is None:
+        classes = _CLASSES_CACHE[key] = _SyntaxClasses(readtable)
+    return classes
 
 
 def read_all(text: str, file: str, registry: PackageRegistry, package: Package | None = None,
