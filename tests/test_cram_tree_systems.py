@@ -3,7 +3,6 @@ the root of a CRAM checkout, is not set)."""
 
 from __future__ import annotations
 
-import os
 import time
 from pathlib import Path
 
@@ -11,17 +10,13 @@ import pytest
 
 from cram_sfi.loader.asd import system_dependencies
 from cram_sfi.loader.model import Resolution
-from cram_sfi.loader.paths import sources
+from cram_sfi.loader.paths import Sources, sources
 from cram_sfi.loader.systems import SearchDirectory, SystemRegistry, asd_files_below, system_search
 from cram_sfi.reader import DEFAULT_FEATURES
+from cram_tree import cram_root
 
-if "CRAM_ROOT" not in os.environ:
-    pytest.skip("CRAM_ROOT is not set: it names the root of a CRAM checkout to resolve",
-                allow_module_level=True)
-
-ROOT = Path(os.environ["CRAM_ROOT"])
-FETCH_DELIVER = ROOT / "cram_pr2" / "cram_pr2_fetch_deliver_plans" / \
-    "cram-pr2-fetch-deliver-plans.asd"
+FETCH_DELIVER = Path("cram_pr2", "cram_pr2_fetch_deliver_plans",
+                     "cram-pr2-fetch-deliver-plans.asd")
 
 FETCH_DELIVER_ORDER = [
     ("roslisp", "substitute"), ("cl-transforms", "missing"), ("cl-transforms-stamped", "missing"),
@@ -54,53 +49,68 @@ FETCH_DELIVER_ORDER = [
 ]
 
 
-def fetch_deliver():
-    diagnostics = []
-    found = sources([str(FETCH_DELIVER)], DEFAULT_FEATURES, diagnostics,
-                    system_search([str(ROOT)], []))
+@pytest.fixture(scope="module")
+def root() -> Path:
+    return cram_root()
+
+
+@pytest.fixture(scope="module")
+def fetch_deliver(root) -> tuple[Sources, list]:
+    diagnostics: list = []
+    found = sources([str(root / FETCH_DELIVER)], DEFAULT_FEATURES, diagnostics,
+                    system_search([str(root)], []))
     return found, diagnostics
 
 
-def cram_asd_files() -> list[Path]:
-    return [asd for asd in asd_files_below(ROOT)
-            if "cram_3rdparty" not in asd.relative_to(ROOT).parts]
+def cram_asd_files(root: Path) -> list[Path]:
+    return [asd for asd in asd_files_below(root)
+            if "cram_3rdparty" not in asd.relative_to(root).parts]
 
 
-def test_fetch_and_deliver_resolves_its_systems_in_asdf_order():
-    found, _diagnostics = fetch_deliver()
+def test_fetch_and_deliver_resolves_its_systems_in_asdf_order(fetch_deliver):
+    found, _diagnostics = fetch_deliver
     assert [(system.name, system.resolution.value) for system in found.systems] == \
         FETCH_DELIVER_ORDER
 
 
-def test_fetch_and_deliver_misses_only_the_ros_math_libraries_outside_the_tree():
-    found, diagnostics = fetch_deliver()
+def test_fetch_and_deliver_misses_only_the_ros_math_libraries_outside_the_tree(fetch_deliver):
+    found, diagnostics = fetch_deliver
     missing = [system.name for system in found.systems
                if system.resolution is Resolution.MISSING]
     assert missing == ["cl-transforms", "cl-transforms-stamped", "cl-urdf"]
     assert [d.code for d in diagnostics] == ["missing-system"] * 3
 
 
-def test_every_system_of_fetch_and_deliver_comes_after_its_dependencies():
-    found, _diagnostics = fetch_deliver()
+def test_every_system_of_fetch_and_deliver_comes_after_its_dependencies(root, fetch_deliver):
+    found, _diagnostics = fetch_deliver
     position = {system.name: index for index, system in enumerate(found.systems)}
     registry = SystemRegistry(DEFAULT_FEATURES, [])
-    registry.add_directory(SearchDirectory(ROOT))
+    registry.add_directory(SearchDirectory(root))
     for system in found.systems:
         if system.resolution is Resolution.SOURCE:
-            for dependency in system_dependencies(registry.find(system.name), DEFAULT_FEATURES,
-                                                  []):
+            definition = registry.find(system.name)
+            for dependency in system_dependencies(definition, DEFAULT_FEATURES, []):
                 assert position[dependency.name] < position[system.name]
 
 
-def test_the_tree_has_81_cram_systems_outside_the_libraries():
+def test_the_tree_has_81_cram_systems_outside_the_libraries(root):
     registry = SystemRegistry(DEFAULT_FEATURES, [])
-    names = [definition.name for asd in cram_asd_files() for definition in registry.read(asd)]
-    assert len(cram_asd_files()) == 81 and len(names) == 81
+    asd_files = cram_asd_files(root)
+    names = [definition.name for asd in asd_files for definition in registry.read(asd)]
+    assert len(asd_files) == 81 and len(names) == 81
 
 
-def test_reading_every_asd_of_the_tree_takes_well_under_a_second():
+def test_every_asd_of_the_tree_is_read_without_a_problem(root):
+    diagnostics: list = []
+    registry = SystemRegistry(DEFAULT_FEATURES, diagnostics)
+    for asd in asd_files_below(root):
+        registry.read(asd)
+    assert diagnostics == []
+
+
+def test_reading_every_asd_of_the_tree_takes_well_under_a_second(root):
     start = time.perf_counter()
     registry = SystemRegistry(DEFAULT_FEATURES, [])
-    for asd in asd_files_below(ROOT):
+    for asd in asd_files_below(root):
         registry.read(asd, given=False)
     assert time.perf_counter() - start < 0.5

@@ -166,3 +166,15 @@ def test_a_component_of_an_extensions_type_is_a_warning_and_not_loaded(tmp_path)
     assert names == ["a.lisp"]
     assert (diagnostic.severity, diagnostic.code) == ("warning", "unsupported-component")
     assert "the component g is of type cffi-grovel-file" in diagnostic.message
+
+
+def test_a_read_time_value_in_the_asd_is_unknown_but_the_system_is_read(tmp_path):
+    names, result = loaded_names(
+        tmp_path, '(defsystem "s" :version #.(read-version) :components ((:file "a")))',
+        ["a.lisp"])
+    assert names == ["a.lisp"] and result.diagnostics == []
+
+
+def test_a_structure_cannot_be_read_in_the_asd(tmp_path):
+    [(code, message)] = asd_errors(tmp_path, '(defsystem "s" :version #S(v :n 1))')
+    assert code == "reader-error" and "#S cannot be read in an .asd file" in message

@@ -18,7 +18,7 @@ from cram_sfi.diagnostics import Diagnostic, InputError, error, warning
 from cram_sfi.lisp.data import NIL, PackageRegistry, Pathname, Span, Symbol, is_list, list_items
 from cram_sfi.loader.packages import apply_defpackage, apply_in_package, elements_with_spans
 from cram_sfi.loader.text import read_source_text
-from cram_sfi.reader import Reader
+from cram_sfi.reader import Reader, ReaderError
 from cram_sfi.reader.features import FeatureError, feature_matches
 from cram_sfi.reader.packages import operator_name
 
@@ -159,7 +159,7 @@ def _systems(text: str, file: str, features: frozenset[str],
     The .asd's own packages (asdf-user, ...) live in a registry of their own.
     """
     registry = PackageRegistry()
-    reader = Reader(text, file, registry, features=features)
+    reader = Reader(text, file, registry, features=features, hooks=_UnevaluatedAsd())
     systems = []
     try:
         for form in reader:
@@ -174,6 +174,23 @@ def _systems(text: str, file: str, features: frozenset[str],
         diagnostics.extend(problem.diagnostics)
         return systems, False
     return systems, True
+
+
+class _UnevaluatedAsd:
+    """Reader hooks for an .asd, which is never evaluated: `#.form` reads as an unknown value
+    (an uninterned symbol), so that a defsystem with a value computed at read time (fiveam's
+    `:version`) is still read; `#S` and reader macros cannot be read in an .asd."""
+
+    def read_eval(self, form: object, span: Span) -> object:
+        return Symbol("READ-TIME-VALUE")
+
+    def make_structure(self, name: object, initargs: list, span: Span) -> object:
+        raise ReaderError("#S cannot be read in an .asd file: it is never evaluated", span)
+
+    def call_reader_macro(self, function: object, stream: object, arguments: tuple,
+                          span: Span) -> tuple:
+        raise ReaderError("a reader macro cannot be read in an .asd file: it is never "
+                          "evaluated", span)
 
 
 def _components_files(parent: _Component, directory: Path, features: frozenset[str],
