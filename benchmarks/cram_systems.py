@@ -45,6 +45,15 @@ def cram_systems(root: Path) -> tuple[list[Row], list[Row]]:
     return own, libraries
 
 
+def reading_time(root: Path) -> float:
+    """Seconds to find and read every .asd of the tree (the registry of `--systems`)."""
+    start = time.perf_counter()
+    registry = SystemRegistry(DEFAULT_FEATURES, [])
+    for asd in asd_files_below(root):
+        registry.read(asd, given=False)
+    return time.perf_counter() - start
+
+
 def table_row(name: str, asd: Path, root: Path, systems: list[ResolvedSystem]) -> str:
     itself = next(system for system in systems if system.name == name)
     needed = [system for system in systems if system.name != name]
@@ -62,19 +71,22 @@ def main() -> None:
     parser.add_argument("--output", default="benchmarks/out/cram_systems.md")
     options = parser.parse_args()
     root = Path(os.environ["CRAM_ROOT"])
+    reading = reading_time(root)
     start = time.perf_counter()
     own, libraries = cram_systems(root)
     elapsed = time.perf_counter() - start
     lines = [f"# CRAM's systems ({len(own)}) and its libraries' ({len(libraries)}) as cram-sfi "
              f"resolves them", "",
-             f"Each resolved alone with `--systems {root}`; {elapsed:.2f} s for all.", ""]
+             f"Reading every .asd of the tree: {reading:.2f} s. Each system resolved alone with "
+             f"`--systems {root}`: {elapsed:.2f} s for all.", ""]
     for title, rows in (("CRAM", own), (f"Libraries ({LIBRARIES})", libraries)):
         lines += [f"## {title}", "", HEADER,
                   *(table_row(name, asd, root, systems) for name, asd, systems in rows), ""]
     output = Path(options.output)
     output.parent.mkdir(parents=True, exist_ok=True)
     output.write_text("\n".join(lines))
-    print(f"{len(own)} + {len(libraries)} systems in {elapsed:.2f} s -> {output}")
+    print(f"read every .asd in {reading:.2f} s; resolved {len(own)} + {len(libraries)} systems "
+          f"in {elapsed:.2f} s -> {output}")
 
 
 if __name__ == "__main__":

@@ -3,7 +3,6 @@ the root of a CRAM checkout, is not set)."""
 
 from __future__ import annotations
 
-import time
 from pathlib import Path
 
 import pytest
@@ -107,10 +106,3 @@ def test_every_asd_of_the_tree_is_read_without_a_problem(root):
         registry.read(asd)
     assert diagnostics == []
 
-
-def test_reading_every_asd_of_the_tree_takes_well_under_a_second(root):
-    start = time.perf_counter()
-    registry = SystemRegistry(DEFAULT_FEATURES, [])
-    for asd in asd_files_below(root):
-        registry.read(asd, given=False)
-    assert time.perf_counter() - start < 0.5

@@ -170,7 +170,7 @@ class SystemRegistry:
 
     def _register(self, definition: SystemDefinition) -> None:
         known = self._definitions.setdefault(definition.name, definition)
-        if known.asd.resolve() != definition.asd.resolve():
+        if known is not definition and known.asd.resolve() != definition.asd.resolve():
             self.diagnostics.append(warning(
                 "duplicate-system", f"system {definition.name} is defined in {known.asd} and "
                 f"in {definition.asd}: the first is used", definition.span))
