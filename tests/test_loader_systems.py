@@ -9,9 +9,7 @@ from pathlib import Path
 import pytest
 
 from cram_sfi.diagnostics import InputError
-from cram_sfi.lisp.data import NIL, Cons, PackageRegistry, Pathname, keyword, lisp_list
 from cram_sfi.loader import load_paths
-from cram_sfi.loader.asd import read_asd, system_files
 from cram_sfi.loader.model import Resolution
 from cram_sfi.loader.systems import (
     SearchDirectory,
@@ -19,7 +17,6 @@ from cram_sfi.loader.systems import (
     source_registry_directories,
     system_search,
 )
-from cram_sfi.reader import DEFAULT_FEATURES, Reader, ReaderError
 
 DATA = Path(__file__).parent / "data" / "asdf_systems"
 GRAPH = DATA / "graph"
@@ -104,11 +101,7 @@ def test_module_and_system_pathnames_name_directories():
     assert "lib/src/pieces/part.lisp" in files
 
 
-def test_pathname_objects_read_from_the_asd(tmp_path):
-    try:
-        Reader('#p"src/"', "probe", PackageRegistry()).read()
-    except ReaderError:
-        pytest.skip("the reader does not read #p yet")
+def test_pathnames_name_directories_and_files(tmp_path):
     (tmp_path / "s.asd").write_text('(defsystem "s" :pathname #p"src/" :components '
                                     '((:module "m" :pathname #p"sub/" :components '
                                     '((:file "a" :pathname #p"b.lisp")))))')
@@ -117,57 +110,33 @@ def test_pathname_objects_read_from_the_asd(tmp_path):
     assert loaded_files(load([tmp_path / "s.asd"]), tmp_path) == ["src/sub/b.lisp"]
 
 
-def read_with_pathnames(asd: Path, pathnames: dict[str, Pathname]):
-    """The system of `asd` with each placeholder string in its options replaced by its
-    pathname, as #p"..." would read it."""
-    [definition] = read_asd(asd, DEFAULT_FEATURES, [])
-    options = definition.component.options
-    for key, (value, span) in options.items():
-        options[key] = (pathnames.get(value, value) if isinstance(value, str) else value, span)
-        stack = [value]
-        while stack:
-            cell = stack.pop()
-            while isinstance(cell, Cons):
-                if isinstance(cell.car, str) and cell.car in pathnames:
-                    cell.car = pathnames[cell.car]
-                stack.append(cell.car)
-                cell = cell.cdr
-    return definition
-
-
-def relative(*parts) -> object:
-    return lisp_list([keyword("RELATIVE"), *parts])
-
-
-def test_a_pathname_names_a_directory_by_its_directory_part(tmp_path):
-    (tmp_path / "s.asd").write_text('(defsystem "s" :pathname "P" :components ((:file "a")))')
+def test_a_systems_pathname_counts_by_its_directory_part(tmp_path):
+    (tmp_path / "s.asd").write_text('(defsystem "s" :pathname #p"src/ignored" '
+                                    ':components ((:file "a")))')
     (tmp_path / "src").mkdir()
     (tmp_path / "src" / "a.lisp").write_text("")
-    definition = read_with_pathnames(tmp_path / "s.asd", {
-        "P": Pathname(NIL, NIL, relative("src"), "ignored", NIL, NIL)})
-    assert system_files(definition, DEFAULT_FEATURES, []) == [str(tmp_path / "src" / "a.lisp")]
+    assert loaded_files(load([tmp_path / "s.asd"]), tmp_path) == ["src/a.lisp"]
 
 
 def test_a_files_pathname_gives_its_directory_name_and_type(tmp_path):
-    (tmp_path / "s" / "m").mkdir(parents=True)
-    (tmp_path / "s.asd").write_text('(defsystem "s" :components ((:module "m" :pathname "M" '
-                                    ':components ((:file "a" :pathname "F")))))')
-    (tmp_path / "s" / "up").mkdir()
-    (tmp_path / "s" / "up" / "b.lsp").write_text("")
-    definition = read_with_pathnames(tmp_path / "s.asd", {
-        "M": Pathname(NIL, NIL, relative("s", "m"), NIL, NIL, NIL),
-        "F": Pathname(NIL, NIL, relative(keyword("UP"), "up"), "b", "lsp", NIL)})
-    diagnostics = []
-    files = system_files(definition, DEFAULT_FEATURES, diagnostics)
-    assert files == [str(tmp_path / "s" / "up" / "b.lsp")] and diagnostics == []
+    (tmp_path / "s.asd").write_text('(defsystem "s" :components ((:module "m" :components '
+                                    '((:file "a" :pathname #p"../up/b.lsp")))))')
+    (tmp_path / "up").mkdir()
+    (tmp_path / "up" / "b.lsp").write_text("")
+    result = load([tmp_path / "s.asd"])
+    assert loaded_files(result, tmp_path) == ["up/b.lsp"] and result.diagnostics == []
 
 
 def test_a_files_pathname_without_a_type_is_a_lisp_file(tmp_path):
-    (tmp_path / "s.asd").write_text('(defsystem "s" :components ((:file "a" :pathname "F")))')
+    (tmp_path / "s.asd").write_text('(defsystem "s" :components ((:file "a" :pathname #p"b")))')
     (tmp_path / "b.lisp").write_text("")
-    definition = read_with_pathnames(tmp_path / "s.asd", {
-        "F": Pathname(NIL, NIL, NIL, "b", NIL, NIL)})
-    assert system_files(definition, DEFAULT_FEATURES, []) == [str(tmp_path / "b.lisp")]
+    assert loaded_files(load([tmp_path / "s.asd"]), tmp_path) == ["b.lisp"]
+
+
+def test_a_wild_pathname_is_an_error(tmp_path):
+    (tmp_path / "s.asd").write_text('(defsystem "s" :pathname #p"*/" :components ())')
+    [error] = [d for d in load([tmp_path / "s.asd"]).diagnostics if d.severity == "error"]
+    assert ":pathname of s: a wild or unknown directory part" in error.message
 
 
 # -- features -----------------------------------------------------------------------------------

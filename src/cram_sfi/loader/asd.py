@@ -227,11 +227,10 @@ def _component_elements(parent: _Component) -> list[tuple[object, Span]]:
 def _component_files(component: _Component, directory: Path, features: frozenset[str],
                      diagnostics: list[Diagnostic]) -> list[str]:
     if component.type in _FILE_TYPES:
-        path = _file_path(component, directory)
-        if not path.is_file():
-            raise _AsdError(f"the component file {os.path.normpath(path)} does not exist",
-                            component.span)
-        return [os.path.normpath(path)]
+        path = os.path.normpath(_file_path(component, directory))
+        if not os.path.isfile(path):
+            raise _AsdError(f"the component file {path} does not exist", component.span)
+        return [path]
     if component.type == "MODULE":
         pathname = _directory_option(component)
         subdirectory = directory / (component.name if pathname is None else pathname)
