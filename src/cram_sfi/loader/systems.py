@@ -23,7 +23,11 @@ from cram_sfi.lisp.printer import prin1_to_string
 from cram_sfi.loader.asd import SystemDefinition, read_asd, system_dependencies, system_files
 from cram_sfi.loader.model import Resolution, ResolvedSystem
 from cram_sfi.loader.substitutes import Substitution, substitution_of
-from cram_sfi.reader import Reader, ReaderError
+from cram_sfi.reader import Reader
+
+_REGISTRY_VARIABLE = "CL_SOURCE_REGISTRY"
+_IGNORED_DIRECTIVES = ("INHERIT-CONFIGURATION", "IGNORE-INHERITED-CONFIGURATION",
+                       "IGNORE-INVALID-ENTRIES", "EXCLUDE", "ALSO-EXCLUDE")
 
 
 @dataclass(frozen=True, slots=True)
@@ -77,11 +81,8 @@ def _configured_directories(text: str) -> list[SearchDirectory]:
 
     Exclusion patterns and the inheritance directives do not change what cram-sfi finds
     (hidden folders are always skipped, and there is nothing to inherit); anything else is an
-    input error."""
-    try:
-        form = Reader(text, _REGISTRY_VARIABLE, PackageRegistry()).read()
-    except ReaderError as problem:
-        raise InputError(*problem.diagnostics) from None
+    input error, as is unreadable text."""
+    form = Reader(text, _REGISTRY_VARIABLE, PackageRegistry()).read()
     items = list_items(form) if isinstance(form, Cons) else []
     if not (items and _keyword_name(items[0]) == "SOURCE-REGISTRY"):
         raise _registry_error("expected (:source-registry directive ...)")
@@ -99,10 +100,6 @@ def _configured_directories(text: str) -> list[SearchDirectory]:
         entries.append(SearchDirectory(Path(parts[1]), None if kind == "TREE" else 0))
     return entries
 
-
-_REGISTRY_VARIABLE = "CL_SOURCE_REGISTRY"
-_IGNORED_DIRECTIVES = ("INHERIT-CONFIGURATION", "IGNORE-INHERITED-CONFIGURATION",
-                       "IGNORE-INVALID-ENTRIES", "EXCLUDE", "ALSO-EXCLUDE")
 
 
 def _keyword_name(value: object) -> str | None:
