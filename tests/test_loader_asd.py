@@ -178,3 +178,11 @@ def test_a_read_time_value_in_the_asd_is_unknown_but_the_system_is_read(tmp_path
 def test_a_structure_cannot_be_read_in_the_asd(tmp_path):
     [(code, message)] = asd_errors(tmp_path, '(defsystem "s" :version #S(v :n 1))')
     assert code == "reader-error" and "#S cannot be read in an .asd file" in message
+
+
+def test_a_components_feature_dependency_counts_when_the_feature_holds(tmp_path):
+    names, _ = loaded_names(
+        tmp_path, '(defsystem "s" :components ((:file "plans" :depends-on '
+                  '((:feature :sbcl "package") (:feature :nope "extra"))) (:file "package") '
+                  '(:file "extra")))', ["plans.lisp", "package.lisp", "extra.lisp"])
+    assert names == ["package.lisp", "plans.lisp", "extra.lisp"]

@@ -204,7 +204,7 @@ def _components_files(parent: _Component, directory: Path, features: frozenset[s
             diagnostics.append(error("asd-error", problem.message, problem.span))
     files: list[str] = []
     serial = parent.option("SERIAL") not in (None, NIL)
-    for component in _dependency_order(components, serial, diagnostics):
+    for component in _dependency_order(components, serial, features, diagnostics):
         try:
             if _included(component, features):
                 files.extend(_component_files(component, directory, features, diagnostics))
@@ -334,7 +334,7 @@ def _included(component: _Component, features: frozenset[str]) -> bool:
                         component.options["IF-FEATURE"][1]) from None
 
 
-def _dependency_order(components: list[_Component], serial: bool,
+def _dependency_order(components: list[_Component], serial: bool, features: frozenset[str],
                       diagnostics: list[Diagnostic]) -> list[_Component]:
     """Written order, except that a component's `:depends-on` siblings (and under `:serial t`
     the sibling written before it) come first."""
@@ -351,7 +351,7 @@ def _dependency_order(components: list[_Component], serial: bool,
             diagnostics.append(error("asd-error", f"circular :depends-on: "
                                      f"{' -> '.join((*chain, component.name))}", component.span))
             return
-        dependencies = _component_dependencies(component)
+        dependencies = _component_dependencies(component, features, diagnostics)
         if serial and component.name in previous:
             dependencies.insert(0, previous[component.name])
         for dependency in dependencies:
@@ -365,10 +365,19 @@ def _dependency_order(components: list[_Component], serial: bool,
     return ordered
 
 
-def _component_dependencies(component: _Component) -> list[str]:
+def _component_dependencies(component: _Component, features: frozenset[str],
+                            diagnostics: list[Diagnostic]) -> list[str]:
+    """The siblings a component's `:depends-on` names, written as system dependencies are."""
     depends_on = component.option("DEPENDS-ON")
     if not is_list(depends_on):
         return []
-    names = (_name_of(dependency) for dependency, _span
-             in elements_with_spans(depends_on, component.span))
-    return [name for name in names if name is not None]
+    names = []
+    for dependency, span in elements_with_spans(depends_on, component.span):
+        try:
+            name = _dependency_name(dependency, features, span)
+        except _AsdError as problem:
+            diagnostics.append(error("asd-error", problem.message, problem.span))
+            continue
+        if name is not None:
+            names.append(name)
+    return names
