@@ -38,7 +38,8 @@ def test_the_text_inventory_lists_the_systems_in_load_order(capsys, monkeypatch)
     monkeypatch.delenv("CL_SOURCE_REGISTRY", raising=False)
     main(["inventory", "--systems", str(GRAPH), "--system", "lib", "--system", "gone"])
     text = capsys.readouterr().out
-    assert "systems in load order:\n  util  source      " in text
+    assert "systems in load order (2 source, 0 substitute, 1 missing):\n" \
+           "  util  source      " in text
     assert "  gone  missing     needed by --system" in text
 
 

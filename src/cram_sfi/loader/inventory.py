@@ -205,7 +205,9 @@ def _system_lines(systems: list[dict]) -> list[str]:
     if not systems:
         return []
     width = max(len(system["name"]) for system in systems)
-    lines = ["systems in load order:"]
+    counts = ", ".join(f"{sum(1 for system in systems if system['resolution'] == kind.value)} "
+                       f"{kind.value}" for kind in Resolution)
+    lines = [f"systems in load order ({counts}):"]
     for system in systems:
         if system["resolution"] == Resolution.MISSING.value:
             where = f"needed by {', '.join(system['needed_by']) or '--system'}"
