@@ -52,3 +52,9 @@ def test_a_bad_source_registry_variable_is_bad_input(capsys, monkeypatch):
     monkeypatch.setenv("CL_SOURCE_REGISTRY", "(:source-registry (:include \"x\"))")
     assert main(["inventory", "--system", "util"]) == 2
     assert "CL_SOURCE_REGISTRY: unsupported directive" in capsys.readouterr().err
+
+
+def test_eval_loads_a_system_by_name_first(capsys, monkeypatch):
+    monkeypatch.delenv("CL_SOURCE_REGISTRY", raising=False)
+    code = main(["eval", "--systems", str(GRAPH), "--system", "lib", "--expr", "(util-loaded)"])
+    assert code == 0 and capsys.readouterr().out.strip() == "value: T"
