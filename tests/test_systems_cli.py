@@ -58,3 +58,15 @@ def test_eval_loads_a_system_by_name_first(capsys, monkeypatch):
     monkeypatch.delenv("CL_SOURCE_REGISTRY", raising=False)
     code = main(["eval", "--systems", str(GRAPH), "--system", "lib", "--expr", "(util-loaded)"])
     assert code == 0 and capsys.readouterr().out.strip() == "value: T"
+
+
+def test_check_analyses_a_plan_of_a_system_named_on_the_command_line(capsys, tmp_path,
+                                                                     monkeypatch):
+    monkeypatch.delenv("CL_SOURCE_REGISTRY", raising=False)
+    (tmp_path / "plans").mkdir()
+    (tmp_path / "plans" / "plans.asd").write_text(
+        '(defsystem "plans" :depends-on ("cram-language") :components ((:file "plans")))')
+    (tmp_path / "plans" / "plans.lisp").write_text("(cpl:def-cram-function idle () 1)")
+    code = main(["check", "--systems", str(tmp_path), "--system", "plans", "--plan", "idle",
+                 "--quiet"])
+    assert code == 0 and "proven" in capsys.readouterr().out
