@@ -355,7 +355,7 @@ class Reader(SharpSignSyntax):
         self._pos += 1
         items, spans, tail = self._read_elements(start)
         self._object_start = start
-        if not items:
+        if not items or self._suppress:
             return NIL
         result = tail
         for index in range(len(items) - 1, -1, -1):
