@@ -27,6 +27,19 @@ SNIPPETS = [
     "(a #| c |# b ; d\n)", "(a #+sbcl b #-sbcl c)", "(a #-(or ccl sbcl) b c)",
     "(#+(and sbcl (not ccl)) x)", "(#+nil #+sbcl a b c)", "(#+nil #-sbcl a b c)",
     "(a . #+nil b c)",
+    # arrays, bit vectors, complex numbers, pathnames
+    "#*1011", "#*", "#5*10", "#3(a b)", "#2A((1 2) (3 4))", "#0A5", "#1A(1 2)", "#2A(() ())",
+    "#3A(((1 2)) ((3 4)))", '#2A("ab" "cd")', "#C(1 2)", "#C(1.0 2)", "#C(1/2 0)", "#C(0 1d0)",
+    "#C(-1.5 0.0)", '#P"/a/b.c"', '#P"a.b.c"', '#P"~/x"', '#P"../x.y"', '#P"/a/"', '#P""',
+    '#P"a\\\\.b"', '#P"/tmp/*.lisp"',
+    # radixes, labels, character names, long integers
+    "#36rZZ", "#3r-21/12", "#16r1F", "#2r-101", "(#1=(x) #1# #1#)", "#(a #1=b #1#)",
+    r"#\Esc", r"#\Null", r"#\Bell", r"#\Del", r"#\U+41", r"#\u41", r"#\LATIN_SMALL_LETTER_A",
+    r"#\^A", r"#\U+1F600", r"#\Nul", r"#\Altmode", r"#\No-break_space", r"#\Linefeed",
+    "9" * 5000, "-" + "7" * 4400, "#x" + "f" * 5000,
+    # feature expressions and suppressed syntax
+    "(#+nil #2A((1) (2 3)) #+nil #.(error) #+nil #S(x) #+nil #1# #+nil #\\NoName a)",
+    "(#-(and sbcl (or x (not y))) a b)", "#+(or) 1 2",
 ]
 
 

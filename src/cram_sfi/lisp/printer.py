@@ -47,7 +47,6 @@ from cram_sfi.lisp.data import (
     SingleFloat,
     Symbol,
     cl_symbol,
-    lisp_list,
 )
 from cram_sfi.lisp.pathnames import namestring
 
@@ -606,21 +605,22 @@ def _bit_vector_text(bits: BitVector, options: _Options) -> str:
 
 
 def _array_text(array: LispArray, options: _Options) -> str:
-    """`#2A((1 2) (3 4))`: the rank, then the contents as nested lists, on one line."""
+    """`#2A((1 2) (3 4))`: the rank, then the contents nested by dimension, on one line."""
     prefix = f"#{len(array.dimensions)}A"
     if not array.dimensions:
         return prefix + _plain_text(array.items[0], options)
-    return prefix + _plain_text(_nested_contents(array.dimensions, array.items), options)
+    return prefix + _nested_contents(array.dimensions, array.items, options)
 
 
-def _nested_contents(dimensions: tuple[int, ...], items: tuple) -> object:
-    """Row-major `items` as nested Lisp lists of `dimensions`."""
+def _nested_contents(dimensions: tuple[int, ...], items: tuple, options: _Options) -> str:
+    """Row-major `items` as nested lists of `dimensions` (an empty one prints as ())."""
     if len(dimensions) == 1:
-        return lisp_list(items)
+        return "(" + " ".join(_plain_text(item, options) for item in items) + ")"
     first, rest = dimensions[0], dimensions[1:]
     stride = math.prod(rest)
-    return lisp_list(_nested_contents(rest, items[index * stride:(index + 1) * stride])
-                     for index in range(first))
+    return "(" + " ".join(
+        _nested_contents(rest, items[index * stride:(index + 1) * stride], options)
+        for index in range(first)) + ")"
 
 
 def _pathname_text(pathname: Pathname, options: _Options) -> str:
