@@ -9,7 +9,15 @@ from dataclasses import dataclass, field
 from pathlib import Path
 
 from cram_sfi.explorer.search import DEFAULT_LIMITS, Exploration, Explorer, Limits
-from cram_sfi.lisp.data import Cons, PackageRegistry, Symbol, cl_symbol, list_items
+from cram_sfi.lisp.data import (
+    Cons,
+    PackageRegistry,
+    Symbol,
+    cl_symbol,
+    impl_symbol,
+    lisp_list,
+    list_items,
+)
 from cram_sfi.loader.systems import NO_SEARCH, SystemSearch
 from cram_sfi.machine.image import Image
 from cram_sfi.machine.machine import RunResult
@@ -123,10 +131,21 @@ class Session:
     def current_package(self):
         return self.state.globals.get(cl_symbol("*PACKAGE*")) or self.registry.cl_user
 
-    def begin_file(self) -> None:
-        """What `load` binds for a file: the current package starts as COMMON-LISP-USER."""
+    def begin_file(self) -> dict:
+        """What `load` binds for a file: *package* (it starts as COMMON-LISP-USER) and
+        *readtable*; their values before, for `end_file`."""
+        globals_ = self.state.globals
+        bound = {symbol: globals_.get(symbol) for symbol in _LOAD_BINDINGS}
         self.state = self.state.with_changes(
-            globals=self.state.globals.set(cl_symbol("*PACKAGE*"), self.registry.cl_user))
+            globals=globals_.set(cl_symbol("*PACKAGE*"), self.registry.cl_user))
+        return bound
+
+    def end_file(self, bound: dict) -> None:
+        globals_ = self.state.globals
+        for symbol, value in bound.items():
+            if value is not None:  # a file that gives the variable its first value keeps it
+                globals_ = globals_.set(symbol, value)
+        self.state = self.state.with_changes(globals=globals_)
 
     def cram_functions(self) -> list:
         """The def-cram-functions of the loaded sources, in the order they were defined."""
@@ -144,6 +163,36 @@ class Session:
             self.state = results[0].state.with_changes(node=None, kont=self.state.kont,
                                                        env=(), mv=None, site=None, trace=None)
 
+    def run_function(self, function: object, args: tuple) -> tuple:
+        """The values of calling `function` on `args` on one concrete path (code the reader
+        runs: `#.`, a reader macro); its effects stay in the session's state."""
+        from cram_sfi.machine.image import ExpansionError
+        from cram_sfi.machine.values import IncompletePath
+
+        quote = cl_symbol("QUOTE")
+        form = lisp_list([impl_symbol("CALL-COLLECTING-VALUES"),
+                          *(lisp_list([quote, item]) for item in (function, *args))])
+        exploration = self.run(TopLevelForms(((form, self.current_package()),)))
+        results = exploration.results
+        if len(results) == 1 and results[0].kind == "value":
+            self.state = results[0].state.with_changes(node=None, kont=self.state.kont, env=(),
+                                                       mv=None, site=None, trace=None)
+            return tuple(list_items(results[0].value))
+        if len(results) == 1 and results[0].kind == "escaped":
+            raise ExpansionError(results[0].condition)
+        raise IncompletePath(describe_failure(exploration))
+
+    def reader_options(self) -> dict:
+        """How the reader of the next file reads: the current readtable, and hooks that run
+        `#.` and reader macros on this session."""
+        from cram_sfi.machine.reading import MachineReaderHooks
+
+        readtable = self.state.globals.get(cl_symbol("*READTABLE*"))
+        options: dict = {"hooks": MachineReaderHooks(self.image, self.run_function)}
+        if readtable is not None:
+            options["readtable"] = readtable
+        return options
+
     def run(self, node) -> Exploration:
         initial = self.state.with_changes(node=node, env=())
         return Explorer(self.image, self.solver, self.limits).explore(initial)
@@ -157,6 +206,9 @@ class Session:
         return list(seen.values())
 
 
+_LOAD_BINDINGS = (cl_symbol("*PACKAGE*"), cl_symbol("*READTABLE*"))
+
+
 class SessionEvaluator:
     """Runs the forms of the files a session loads as they are read (the loader's
     TopLevelEvaluator)."""
@@ -165,12 +217,19 @@ class SessionEvaluator:
         self.session = session
         self.compile_only = compile_only
         self.diagnostics: list = []
+        self.bound: dict = {}
 
     def reader_options(self) -> dict:
-        return {}
+        return self.session.reader_options()
 
     def begin_file(self, path: str) -> None:
-        self.session.begin_file()
+        self.bound = self.session.begin_file()
+
+    def end_file(self) -> None:
+        self.session.end_file(self.bound)
+
+    def current_readtable(self) -> object:
+        return self.session.state.globals.get(cl_symbol("*READTABLE*"))
 
     def evaluate(self, form: object, span, package):
         from cram_sfi.diagnostics import InputError, error, warning

@@ -39,9 +39,15 @@ class TopLevelEvaluator(Protocol):
     def begin_file(self, path: str) -> None:
         """A file starts: bind what `load` binds (the current package, the readtable)."""
 
+    def end_file(self) -> None:
+        """The file ended: restore what `begin_file` bound."""
+
     def evaluate(self, form: object, span: Span, package: Package) -> Package:
         """Run `form`, read in `package`; the package current afterwards. Raises InputError
         when the form cannot be loaded."""
+
+    def current_readtable(self) -> object:
+        """The readtable the next form is read with (a form may have set *readtable*)."""
 
 
 def load_paths(paths: list[str], features: frozenset[str] = DEFAULT_FEATURES,
@@ -80,6 +86,7 @@ def load_file(path: str, features: frozenset[str], result: LoadResult,
             _take_warnings(reader.diagnostics, result)
             if evaluator is not None:
                 reader.package = evaluator.evaluate(form, top.span, top.package)
+                reader.readtable = evaluator.current_readtable() or reader.readtable
                 _take_warnings(evaluator.diagnostics, result)
             _process(form, top.span, top.package, reader, result, evaluator is None)
     except ReaderError as problem:
@@ -90,6 +97,7 @@ def load_file(path: str, features: frozenset[str], result: LoadResult,
     finally:
         _take_warnings(reader.diagnostics, result)
         if evaluator is not None:
+            evaluator.end_file()
             _take_warnings(evaluator.diagnostics, result)
     return True
 

@@ -28,6 +28,7 @@ from cram_sfi.lisp.streams import LispStream
 from cram_sfi.machine.builtins.registry import LispError, type_error
 from cram_sfi.machine.image import ExpansionError
 from cram_sfi.machine.primitives import primitive
+from cram_sfi.machine.values import IncompletePath
 from cram_sfi.reader import DEFAULT_FEATURES, EOF, Reader, ReaderError
 from cram_sfi.reader.readtable import (
     STANDARD_READTABLE,
@@ -91,6 +92,9 @@ class MachineReaderHooks:
             condition = escaped.condition
             raise ReaderEscape(f"{what} signalled {condition.cls.name.name} while reading",
                                span, condition) from None
+        except IncompletePath as stopped:
+            raise ReaderError(f"{what} could not be run while reading: {stopped}",
+                              span) from None
 
 
 def machine_hooks(m) -> MachineReaderHooks:
