@@ -28,7 +28,7 @@ QUOTE = cl_symbol("QUOTE")
 # The SFI-IMPL functions expansions call (places.py and loop.py say what each does).
 IMPL = {name: impl_symbol(name) for name in (
     "PUTHASH", "SET-SLOT-VALUE", "WITH-CAR", "WITH-CDR", "WITH-NTH", "WITH-NTHCDR",
-    "WITH-GETF", "WITH-ELT", "WITH-AREF", "HASH-TABLE-PAIRS")}
+    "WITH-GETF", "WITH-ELT", "WITH-AREF", "HASH-TABLE-PAIRS", "WITH-LDB", "WITH-MASK-FIELD")}
 
 
 def form(origin: object, *items: object, tail: object = NIL) -> object:

@@ -22,7 +22,8 @@ Other accessors go through their SETF functions: `(setf (get s p) v)` is
 Helpers the machine implements (each returns a fresh structure, old first, new value second):
 `(with-car cons new)`, `(with-cdr cons new)`, `(with-nth list new n)`, `(with-nthcdr list new n)`,
 `(with-getf plist new indicator)`, `(with-elt sequence new index)`,
-`(with-aref array new subscript...)`; and the mutating stores `(puthash key table new)`,
+`(with-aref array new subscript...)`, `(with-ldb integer new bytespec)`,
+`(with-mask-field integer new bytespec)`; and the mutating stores `(puthash key table new)`,
 `(set-slot-value object slot-name new)`, which return `new`.
 """
 
@@ -251,6 +252,8 @@ ACCESSORS: dict[Symbol, Callable[[Cons, MacroEnvironment], Place]] = {
     cl_symbol("SVREF"): Functional("WITH-AREF", keys=(1, 1)),
     cl_symbol("CHAR"): Functional("WITH-AREF", keys=(1, 1)),
     cl_symbol("SCHAR"): Functional("WITH-AREF", keys=(1, 1)),
+    cl_symbol("LDB"): Functional("WITH-LDB", leads=1),
+    cl_symbol("MASK-FIELD"): Functional("WITH-MASK-FIELD", leads=1),
     cl_symbol("FIRST"): _rewritten(lambda place: call(place, "CAR", _one_argument(place))),
     cl_symbol("REST"): _rewritten(lambda place: call(place, "CDR", _one_argument(place))),
     **{cl_symbol(name): _rewritten(_nth_alias(index + 1)) for index, name in enumerate(_ORDINALS)},
