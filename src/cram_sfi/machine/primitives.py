@@ -19,6 +19,7 @@ from cram_sfi.lisp.data import (
     lisp_list,
 )
 from cram_sfi.machine.builtins.registry import LispError
+from cram_sfi.machine.constant_forms import is_constant_form
 from cram_sfi.machine.values import Closure, ConditionObject, NativeFunction
 from cram_sfi.solver.terms import Sym
 
@@ -272,6 +273,12 @@ def boundp(m, args, node) -> None:
     bound = m.special_is_bound(symbol) or symbol in m.image.constants \
         or symbol is NIL or symbol is T or symbol.is_keyword
     _return(m, T if bound else NIL)
+
+
+@primitive("CONSTANTP", 1, 2)
+def constantp(m, args, node) -> None:
+    """(constantp form [environment])"""
+    _return(m, T if is_constant_form(m.image, args[0]) else NIL)
 
 
 @primitive("MAKUNBOUND", 1, 1)

@@ -21,7 +21,7 @@ from fractions import Fraction
 from itertools import pairwise
 
 from cram_sfi.lisp.data import NIL, SingleFloat, T, as_bool, make_ratio
-from cram_sfi.machine.builtins.registry import LispError, Values, builtin, type_error
+from cram_sfi.machine.builtins.registry import Builtin, LispError, Values, builtin, type_error
 
 REAL_TYPES = (int, Fraction, float)
 RATIONAL_TYPES = (int, Fraction)
@@ -30,6 +30,12 @@ DOUBLE_MANTISSA_BITS = 53
 SINGLE_LOWEST_EXPONENT = -149   # exponent of the least subnormal single-float
 FIXNUM_LIMIT = 1 << 62          # SBCL x86-64: fixnums are 63-bit signed
 LOG2_E = 1.4426950408889634
+# The modules of the number functions (CONSTANTP counts calls of them on constants as constant).
+NUMBER_MODULES = frozenset({__name__, f"{__package__}.bits", f"{__package__}.floats"})
+
+
+def is_number_builtin(function: Builtin) -> bool:
+    return function.function.__module__ in NUMBER_MODULES
 
 
 # --- checks -------------------------------------------------------------------------------------
