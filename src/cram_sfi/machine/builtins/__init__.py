@@ -5,6 +5,7 @@ import importlib.util
 
 from cram_sfi.machine.builtins import (
     bits,
+    floats,
     hash_tables,
     lists,
     numbers,
@@ -22,5 +23,5 @@ for _module in OPTIONAL_MODULES:
     if importlib.util.find_spec(f"{__name__}.{_module}") is not None:
         importlib.import_module(f"{__name__}.{_module}")
 
-__all__ = ["bits", "hash_tables", "lists", "numbers", "places", "predicates", "sequences",
+__all__ = ["bits", "floats", "hash_tables", "lists", "numbers", "places", "predicates", "sequences",
            "strings", "symbols"]

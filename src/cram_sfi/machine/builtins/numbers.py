@@ -462,21 +462,21 @@ def _float_truncate(number: float, divisor: float, format_: type) -> tuple[int, 
     return quotient, finish(number - product, format_)
 
 
-def _floor_pair(number: object, divisor: object) -> tuple[int, object]:
+def floor_pair(number: object, divisor: object) -> tuple[int, object]:
     quotient, remainder = truncate2(number, divisor)
     if remainder != 0 and (number > 0 if divisor < 0 else number < 0):
         return quotient - 1, add2(remainder, divisor)
     return quotient, remainder
 
 
-def _ceiling_pair(number: object, divisor: object) -> tuple[int, object]:
+def ceiling_pair(number: object, divisor: object) -> tuple[int, object]:
     quotient, remainder = truncate2(number, divisor)
     if remainder != 0 and (number < 0 if divisor < 0 else number > 0):
         return quotient + 1, subtract2(remainder, divisor)
     return quotient, remainder
 
 
-def _round_pair(number: object, divisor: object) -> tuple[int, object]:
+def round_pair(number: object, divisor: object) -> tuple[int, object]:
     """Round to nearest, ties to even, as SBCL computes it."""
     if type(divisor) is int and divisor == 1 and isinstance(require_real(number), float):
         quotient = round(number)
@@ -501,22 +501,22 @@ def lisp_truncate(number: object, divisor: object = 1) -> Values:
 
 @builtin("FLOOR")
 def lisp_floor(number: object, divisor: object = 1) -> Values:
-    return Values(_floor_pair(number, divisor))
+    return Values(floor_pair(number, divisor))
 
 
 @builtin("CEILING")
 def lisp_ceiling(number: object, divisor: object = 1) -> Values:
-    return Values(_ceiling_pair(number, divisor))
+    return Values(ceiling_pair(number, divisor))
 
 
 @builtin("ROUND")
 def lisp_round(number: object, divisor: object = 1) -> Values:
-    return Values(_round_pair(number, divisor))
+    return Values(round_pair(number, divisor))
 
 
 @builtin("MOD")
 def lisp_mod(number: object, divisor: object) -> object:
-    return _floor_pair(number, divisor)[1]
+    return floor_pair(number, divisor)[1]
 
 
 @builtin("REM")
@@ -585,7 +585,7 @@ def lisp_rationalize(number: object) -> int | Fraction:
     """The simplest rational that reads back as the same float (SBCL's interval)."""
     if not isinstance(require_real(number), float):
         return number
-    mantissa, exponent = _integer_decode(number)
+    mantissa, exponent = integer_decode(number)
     if mantissa == 0 or exponent >= 0:
         return int(number)
     scale = 1 << (1 - exponent)
@@ -594,7 +594,7 @@ def lisp_rationalize(number: object) -> int | Fraction:
     return canonical(simplest if mantissa > 0 else -simplest)
 
 
-def _integer_decode(number: float) -> tuple[int, int]:
+def integer_decode(number: float) -> tuple[int, int]:
     """Signed integer mantissa and exponent, with the format's precision (INTEGER-DECODE-FLOAT)."""
     if number == 0:
         return 0, 0
