@@ -6,19 +6,12 @@ import pytest
 
 from cram_sfi.lisp.data import SingleFloat
 from cram_sfi.machine.builtins.numbers import add2, lisp_add, to_single
-from test_builtins_support import check_case, python_outcome, recorded_cases
+from test_builtins_support import check_case, recorded_cases
 
 
 @pytest.mark.parametrize("case", recorded_cases("numbers"), ids=lambda case: case.form)
 def test_number_builtin_agrees_with_sbcl(case):
     check_case(case)
-
-
-@pytest.mark.parametrize("form", ["(sqrt -4)", "(sqrt -2.0d0)", "(log -1)", "(log -2.0 2)",
-                                  "(asin 2)", "(acos -1.5d0)", "(expt -8 1/3)",
-                                  "(expt -2.0 0.5)"])
-def test_complex_results_signal_an_unsupported_error(form):
-    assert python_outcome(form) == ["error", "SIMPLE-ERROR"]
 
 
 def test_adding_two_fixnums_takes_the_integer_fast_path():

@@ -31,6 +31,7 @@ from cram_sfi.lisp.data import (
     COMMON_LISP,
     NIL,
     Char,
+    Complex,
     Cons,
     LispVector,
     Package,
@@ -238,6 +239,8 @@ def comparable(value: object) -> list:
         return ["single-float", struct.unpack("<I", struct.pack("<f", value))[0]]
     if type(value) is float:
         return ["double-float", struct.unpack("<Q", struct.pack("<d", value))[0]]
+    if type(value) is Complex:
+        return ["complex", comparable(value.real), comparable(value.imag)]
     if type(value) is str:
         return ["string", value]
     if type(value) is Char:

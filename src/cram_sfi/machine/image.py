@@ -30,6 +30,7 @@ from cram_sfi.machine.values import (
 class Image:
     def __init__(self, registry: PackageRegistry | None = None):
         import cram_sfi.machine.builtins  # noqa: F401  (fills BUILTINS)
+        import cram_sfi.machine.host  # noqa: F401  (registers the host's primitives)
         from cram_sfi.machine.primitives import PRIMITIVES, SETF_PRIMITIVES
 
         self.registry = registry or PackageRegistry()

@@ -6,6 +6,7 @@
 ;;;;   ["values", [VALUE ...]]  or  ["error", "CLASS-NAME", ["STANDARD-CONDITION-TYPE" ...]]
 ;;;; and VALUE is one of
 ;;;;   ["integer", N]  ["ratio", N, D]  ["single-float", BITS]  ["double-float", BITS]
+;;;;   ["complex", REAL-PART, IMAGINARY-PART]
 ;;;;   ["string", S]  ["character", CODE]  ["symbol", PACKAGE-OR-NULL, NAME]
 ;;;;   ["list", [VALUE ...]]  ["dotted-list", [VALUE ...], TAIL]  ["vector", [VALUE ...]]
 ;;;;   ["package", NAME]  ["hash-table", TEST-NAME]  ["unknown", PRINTED]
@@ -107,6 +108,8 @@
     (ratio (write-tagged "ratio" stream (numerator value) (denominator value)))
     (single-float (write-tagged "single-float" stream (float-bits value)))
     (double-float (write-tagged "double-float" stream (float-bits value)))
+    (complex (write-tagged "complex" stream (cons :value (realpart value))
+                           (cons :value (imagpart value))))
     (string (write-tagged "string" stream (coerce value 'simple-string)))
     (character (write-tagged "character" stream (char-code value)))
     (symbol (write-tagged "symbol" stream

@@ -11,9 +11,11 @@ from cram_sfi.machine.builtins import (
     numbers,
     places,
     predicates,
+    random_states,
     sequences,
     strings,
     symbols,
+    times,
 )
 
 # Registered when present (the format engine is being written alongside).
@@ -23,5 +25,5 @@ for _module in OPTIONAL_MODULES:
     if importlib.util.find_spec(f"{__name__}.{_module}") is not None:
         importlib.import_module(f"{__name__}.{_module}")
 
-__all__ = ["bits", "floats", "hash_tables", "lists", "numbers", "places", "predicates", "sequences",
-           "strings", "symbols"]
+__all__ = ["bits", "floats", "hash_tables", "lists", "numbers", "places", "predicates",
+           "random_states", "sequences", "strings", "symbols", "times"]

@@ -8,22 +8,29 @@ result format (the same as computing in single precision for + - * / and sqrt, s
 holds more than twice a single's digits). Like SBCL by default, overflow, division by zero and
 invalid operations signal conditions instead of producing infinities or NaNs.
 
-Results that SBCL would make complex (`(sqrt -4)`, `(log -1)`, `(asin 2)`, ...) signal an error
-naming the function as unsupported.
+Complex numbers are `Complex(real, imag)`, built by `make_complex` (a rational complex with a
+zero imaginary part is that rational; a float part makes both parts floats of one format).
+Arithmetic on them works part by part with the same contagion; the irrational functions compute
+on Python complex doubles and round the parts to the result's format. Reals outside a real
+function's domain give SBCL's complex results (`(sqrt -4)` is #C(0.0 2.0), `(asin 2)`
+#C(1.5707964 -1.3169578)).
 """
 
 from __future__ import annotations
 
+import cmath
 import math
 import operator
 from collections.abc import Callable
 from fractions import Fraction
 from itertools import pairwise
 
-from cram_sfi.lisp.data import NIL, SingleFloat, T, as_bool, make_ratio
+from cram_sfi.lisp.data import NIL, Complex, SingleFloat, T, as_bool, cl_symbol, make_ratio
 from cram_sfi.machine.builtins.registry import Builtin, LispError, Values, builtin, type_error
 
 REAL_TYPES = (int, Fraction, float)
+NUMBER_TYPES_PYTHON = (int, Fraction, float, Complex)
+NON_REAL_NUMBER_TYPES = frozenset({cl_symbol("NUMBER"), cl_symbol("COMPLEX")})
 RATIONAL_TYPES = (int, Fraction)
 SINGLE_MANTISSA_BITS = 24
 DOUBLE_MANTISSA_BITS = 53
@@ -41,7 +48,7 @@ def is_number_builtin(function: Builtin) -> bool:
 # --- checks -------------------------------------------------------------------------------------
 
 def require_number(value: object) -> object:
-    if not isinstance(value, REAL_TYPES):
+    if not isinstance(value, NUMBER_TYPES_PYTHON):
         raise type_error(value, "NUMBER")
     return value
 
@@ -62,13 +69,6 @@ def require_rational(value: object) -> int | Fraction:
     if not isinstance(value, RATIONAL_TYPES):
         raise type_error(value, "RATIONAL")
     return value
-
-
-def unsupported_complex(function_name: str, *arguments: object) -> LispError:
-    shown = " ".join(str(argument) for argument in arguments)
-    return LispError("SIMPLE-ERROR",
-                     f"({function_name} {shown}) has a complex result: complex numbers are "
-                     "not supported")
 
 
 def division_by_zero(function_name: str) -> LispError:
@@ -208,6 +208,8 @@ def _combine(a: object, b: object, operation: Callable[[object, object], object]
     """`operation` on two numbers with contagion."""
     require_number(a)
     require_number(b)
+    if type(a) is Complex or type(b) is Complex:
+        return COMPLEX_OPERATIONS[operation](parts(a), parts(b))
     format_ = float_format(a, b)
     if format_ is None:
         result = operation(a, b)
@@ -251,6 +253,120 @@ def divide2(a: object, b: object) -> object:
 
 def _exact_or_float_divide(a: object, b: object) -> object:
     return a / b if isinstance(a, float) else Fraction(a) / b
+
+
+# --- complex numbers ----------------------------------------------------------------------------
+
+def make_complex(real: object, imag: object) -> object:
+    """The complex number real + imag i in canonical form."""
+    format_ = float_format(real, imag)
+    if format_ is None:
+        return real if imag == 0 else Complex(real, imag)
+    return Complex(in_format(real, format_), in_format(imag, format_))
+
+
+def parts(number: object) -> tuple[object, object]:
+    """(real part, imaginary part); a real's imaginary part is an exact 0."""
+    return (number.real, number.imag) if type(number) is Complex else (number, 0)
+
+
+def _complex_add(x: tuple, y: tuple) -> object:
+    return make_complex(add2(x[0], y[0]), add2(x[1], y[1]))
+
+
+def _complex_subtract(x: tuple, y: tuple) -> object:
+    return make_complex(subtract2(x[0], y[0]), subtract2(x[1], y[1]))
+
+
+def _complex_multiply(x: tuple, y: tuple) -> object:
+    (a, b), (c, d) = x, y
+    return make_complex(subtract2(multiply2(a, c), multiply2(b, d)),
+                        add2(multiply2(a, d), multiply2(b, c)))
+
+
+def _complex_divide(x: tuple, y: tuple) -> object:
+    (a, b), (c, d) = x, y
+    if c == 0 and d == 0:
+        raise zero_divisor_error(0, float_format(c, d) is not None, "/")
+    if d == 0:
+        return make_complex(divide2(a, c), divide2(b, c))
+    denominator = add2(multiply2(c, c), multiply2(d, d))
+    return make_complex(divide2(add2(multiply2(a, c), multiply2(b, d)), denominator),
+                        divide2(subtract2(multiply2(b, c), multiply2(a, d)), denominator))
+
+
+COMPLEX_OPERATIONS = {operator.add: _complex_add, operator.sub: _complex_subtract,
+                      operator.mul: _complex_multiply, _exact_or_float_divide: _complex_divide}
+
+
+def complex_format(number: object) -> type:
+    """The float format of a float result from `number`: double if it has a double part."""
+    return float if float in map(type, parts(number)) else SingleFloat
+
+
+def to_python_complex(number: object) -> complex:
+    real, imag = parts(number)
+    return complex(to_double(real), to_double(imag))
+
+
+def from_python_complex(value: complex, format_: type) -> Complex:
+    """A computed complex result with its parts rounded to `format_` (always a complex)."""
+    return Complex(finish(value.real, format_), finish(value.imag, format_))
+
+
+@builtin("COMPLEX")
+def lisp_complex(real: object, imag: object = 0) -> object:
+    return make_complex(require_real(real), require_real(imag))
+
+
+@builtin("COMPLEXP")
+def complexp(value: object) -> object:
+    return as_bool(type(value) is Complex)
+
+
+@builtin("REALPART")
+def lisp_realpart(number: object) -> object:
+    return parts(require_number(number))[0]
+
+
+@builtin("IMAGPART")
+def lisp_imagpart(number: object) -> object:
+    """A real's imaginary part is (* 0 real): 0, or a zero of its float format."""
+    if type(require_number(number)) is Complex:
+        return number.imag
+    return multiply2(0, number)
+
+
+@builtin("CONJUGATE")
+def lisp_conjugate(number: object) -> object:
+    if type(require_number(number)) is Complex:
+        return Complex(number.real, negate(number.imag))
+    return number
+
+
+@builtin("PHASE")
+def lisp_phase(number: object) -> float:
+    """The angle of `number`: (atan imagpart realpart); pi for a negative real, else 0."""
+    if type(require_number(number)) is Complex:
+        return lisp_atan(number.imag, number.real)
+    angle = math.pi if number < 0 else 0.0
+    return finish(angle, float if type(number) is float else SingleFloat)
+
+
+@builtin("CIS")
+def lisp_cis(radians: object) -> Complex:
+    require_real(radians)
+    format_ = float if type(radians) is float else SingleFloat
+    angle = to_double(radians)
+    return Complex(finish(math.cos(angle), format_), finish(math.sin(angle), format_))
+
+
+@builtin("UPGRADED-COMPLEX-PART-TYPE")
+def upgraded_complex_part_type(typespec: object, environment: object = NIL) -> object:
+    """SBCL keeps every real type as it is (so does this: it does not canonicalise them)."""
+    if typespec in NON_REAL_NUMBER_TYPES:
+        raise LispError("SIMPLE-ERROR", f"{typespec.name} is not a subtype of REAL")
+    return typespec
 
 
 @builtin("+")
@@ -298,6 +414,8 @@ def negate(number: object) -> object:
     require_number(number)
     if type(number) is SingleFloat:
         return SingleFloat(-number)
+    if type(number) is Complex:
+        return Complex(negate(number.real), negate(number.imag))
     return -number
 
 
@@ -316,6 +434,8 @@ def lisp_abs(number: object) -> object:
     require_number(number)
     if type(number) is SingleFloat:
         return SingleFloat(abs(number))
+    if type(number) is Complex:
+        return finish(abs(to_python_complex(number)), complex_format(number))
     return abs(number)
 
 
@@ -327,11 +447,18 @@ def _compare_chain(numbers: tuple[object, ...], test: Callable, check: Callable)
     return as_bool(all(test(a, b) for a, b in pairwise(numbers)))
 
 
+def number_equal(a: object, b: object) -> bool:
+    """=: complex numbers part by part (#C(1.0 0.0) = 1)."""
+    if type(a) is Complex or type(b) is Complex:
+        return parts(a)[0] == parts(b)[0] and parts(a)[1] == parts(b)[1]
+    return a == b
+
+
 @builtin("=")
 def lisp_num_equal(number: object, *more: object) -> object:
     if len(more) == 1 and type(number) is int and type(more[0]) is int:
         return T if number == more[0] else NIL
-    return _compare_chain((number, *more), operator.eq, require_number)
+    return _compare_chain((number, *more), number_equal, require_number)
 
 
 @builtin("/=")
@@ -339,7 +466,8 @@ def lisp_num_not_equal(number: object, *more: object) -> object:
     numbers = (number, *more)
     for each in numbers:
         require_number(each)
-    distinct = all(a != b for index, a in enumerate(numbers) for b in numbers[index + 1:])
+    distinct = all(not number_equal(a, b) for index, a in enumerate(numbers)
+                   for b in numbers[index + 1:])
     return as_bool(distinct)
 
 
@@ -381,7 +509,7 @@ def lisp_min(number: object, *more: object) -> object:
 
 @builtin("NUMBERP")
 def numberp(value: object) -> object:
-    return as_bool(isinstance(value, REAL_TYPES))
+    return as_bool(isinstance(value, NUMBER_TYPES_PYTHON))
 
 
 @builtin("REALP")
@@ -406,7 +534,7 @@ def floatp(value: object) -> object:
 
 @builtin("ZEROP")
 def zerop(number: object) -> object:
-    return as_bool(require_number(number) == 0)
+    return as_bool(number_equal(require_number(number), 0))
 
 
 @builtin("PLUSP")
@@ -546,6 +674,8 @@ def lisp_isqrt(integer: object) -> int:
 @builtin("SIGNUM")
 def lisp_signum(number: object) -> object:
     require_number(number)
+    if type(number) is Complex:
+        return divide2(number, lisp_abs(number))
     if isinstance(number, float):
         return number if number == 0 else same_format(math.copysign(1.0, number), number)
     return (number > 0) - (number < 0)
@@ -616,10 +746,14 @@ def _simplest_between(low: Fraction, high: Fraction) -> Fraction:
 
 # --- irrational functions -----------------------------------------------------------------------
 
-def _real_function(function: Callable[[float], float], number: object) -> float:
+def _real_function(function: Callable[[float], float], number: object,
+                   complex_function: Callable[[complex], complex] | None = None) -> object:
     """SBCL's pattern: computed on a double; the result is single unless the argument was a
-    double (a rational argument is converted straight to double, as SBCL 2.2.9 does)."""
+    double (a rational argument is converted straight to double, as SBCL 2.2.9 does). A
+    complex argument goes to `complex_function`."""
     require_number(number)
+    if type(number) is Complex:
+        return _complex_function(complex_function, number)
     try:
         result = function(to_double(number))
     except OverflowError:
@@ -627,44 +761,85 @@ def _real_function(function: Callable[[float], float], number: object) -> float:
     return checked_double(result) if type(number) is float else checked_single(result)
 
 
-@builtin("EXP")
-def lisp_exp(number: object) -> float:
-    return _real_function(math.exp, number)
+def _complex_function(function: Callable[[complex], complex], number: Complex) -> Complex:
+    try:
+        result = function(to_python_complex(number))
+    except (OverflowError, ValueError):
+        raise overflow() from None
+    return from_python_complex(result, complex_format(number))
 
 
-@builtin("SIN")
-def lisp_sin(number: object) -> float:
-    return _real_function(math.sin, number)
+def _complex_result(real: float, imag: float, like: object) -> Complex:
+    """A complex result of a real function of `like` (double parts if it is a double)."""
+    format_ = float if type(like) is float else SingleFloat
+    return Complex(finish(real, format_), finish(imag, format_))
 
 
-@builtin("COS")
-def lisp_cos(number: object) -> float:
-    return _real_function(math.cos, number)
+def _define_function(name: str, function: Callable[[float], float],
+                     complex_function: Callable[[complex], complex]) -> None:
+    def apply(number: object) -> object:
+        return _real_function(function, number, complex_function)
+
+    apply.__name__ = f"lisp_{name.lower()}"
+    builtin(name)(apply)
 
 
-@builtin("TAN")
-def lisp_tan(number: object) -> float:
-    return _real_function(math.tan, number)
+for _name, _function, _complex in (("EXP", math.exp, cmath.exp), ("SIN", math.sin, cmath.sin),
+                                   ("COS", math.cos, cmath.cos), ("TAN", math.tan, cmath.tan),
+                                   ("SINH", math.sinh, cmath.sinh),
+                                   ("COSH", math.cosh, cmath.cosh),
+                                   ("TANH", math.tanh, cmath.tanh),
+                                   ("ASINH", math.asinh, cmath.asinh)):
+    _define_function(_name, _function, _complex)
 
 
 @builtin("ASIN")
-def lisp_asin(number: object) -> float:
-    if not -1 <= require_real(number) <= 1:
-        raise unsupported_complex("ASIN", number)
-    return _real_function(math.asin, number)
+def lisp_asin(number: object) -> object:
+    """Beyond [-1, 1]: pi/2 - i acosh(x), and its mirror image below -1 (CL's branch cuts)."""
+    if type(number) is not Complex and not -1 <= require_real(number) <= 1:
+        magnitude = math.acosh(abs(to_double(number)))
+        sign = 1 if number > 0 else -1
+        return _complex_result(sign * math.pi / 2, -sign * magnitude, number)
+    return _real_function(math.asin, number, cmath.asin)
 
 
 @builtin("ACOS")
-def lisp_acos(number: object) -> float:
-    if not -1 <= require_real(number) <= 1:
-        raise unsupported_complex("ACOS", number)
-    return _real_function(math.acos, number)
+def lisp_acos(number: object) -> object:
+    """Beyond [-1, 1]: i acosh(x) above 1, pi - i acosh(-x) below -1."""
+    if type(number) is not Complex and not -1 <= require_real(number) <= 1:
+        magnitude = math.acosh(abs(to_double(number)))
+        if number > 0:
+            return _complex_result(0.0, magnitude, number)
+        return _complex_result(math.pi, -magnitude, number)
+    return _real_function(math.acos, number, cmath.acos)
+
+
+@builtin("ACOSH")
+def lisp_acosh(number: object) -> object:
+    """Below 1: i acos(x) down to -1, acosh(-x) + i pi below."""
+    if type(number) is not Complex and require_real(number) < 1:
+        value = to_double(number)
+        if value >= -1:
+            return _complex_result(0.0, math.acos(value), number)
+        return _complex_result(math.acosh(-value), math.pi, number)
+    return _real_function(math.acosh, number, cmath.acosh)
+
+
+@builtin("ATANH")
+def lisp_atanh(number: object) -> object:
+    """Beyond [-1, 1]: atanh(1/x) + i pi/2; at 1 and -1 a division by zero."""
+    if type(number) is not Complex and not -1 < require_real(number) < 1:
+        if abs(number) == 1:
+            raise division_by_zero("ATANH")
+        value = to_double(number)
+        return _complex_result(math.atanh(1 / value), math.pi / 2, number)
+    return _real_function(math.atanh, number, cmath.atanh)
 
 
 @builtin("ATAN")
-def lisp_atan(y: object, x: object = None) -> float:
+def lisp_atan(y: object, x: object = None) -> object:
     if x is None:
-        return _real_function(math.atan, y)
+        return _real_function(math.atan, y, cmath.atan)
     require_real(y)
     require_real(x)
     result = math.atan2(to_double(y), to_double(x))
@@ -672,34 +847,40 @@ def lisp_atan(y: object, x: object = None) -> float:
 
 
 @builtin("SQRT")
-def lisp_sqrt(number: object) -> float:
-    if require_real(number) < 0:
-        raise unsupported_complex("SQRT", number)
+def lisp_sqrt(number: object) -> object:
+    if type(require_number(number)) is Complex:
+        return _complex_function(cmath.sqrt, number)
+    if number < 0:
+        return _complex_result(0.0, math.sqrt(-to_double(number)), number)
     if isinstance(number, float):
         return same_format(math.sqrt(number), number)
     return checked_single(math.sqrt(to_double(number)))
 
 
 @builtin("LOG")
-def lisp_log(number: object, base: object = None) -> float:
-    require_real(number)
+def lisp_log(number: object, base: object = None) -> object:
+    require_number(number)
     if base is None:
         return _log1(number)
-    require_real(base)
-    if base == 0:
+    require_number(base)
+    if number_equal(base, 0):
         return 0.0 if float_format(number, base) is float else SingleFloat(0.0)
-    if number == 0:
+    if number_equal(number, 0):
         raise division_by_zero("LOG")
-    if number < 0 or base < 0:
-        raise unsupported_complex("LOG", number, base)
+    if type(number) is Complex or type(base) is Complex or number < 0 or base < 0:
+        return divide2(_log1(number), _log1(base))
     return _log_in_base(number, base)
 
 
-def _log1(number: object) -> float:
+def _log1(number: object) -> object:
+    """The natural logarithm; of a negative real, log|x| + i pi."""
+    if type(number) is Complex:
+        return _complex_function(cmath.log, number)
     if number == 0:
         raise division_by_zero("LOG")
     if number < 0:
-        raise unsupported_complex("LOG", number)
+        magnitude = _log1(negate(number))
+        return Complex(magnitude, same_format(math.pi, magnitude))
     if isinstance(number, float):
         return same_format(math.log(number), number)
     if type(number) is Fraction and Fraction(3, 4) <= number <= Fraction(5, 4):
@@ -744,13 +925,44 @@ def _integer_log2(value: int) -> float:
 def lisp_expt(base: object, power: object) -> object:
     require_number(base)
     require_number(power)
-    if power == 0:
-        if base == 0 and isinstance(power, float):
+    if number_equal(power, 0):
+        if number_equal(base, 0) and isinstance(parts(power)[0], float):
             raise LispError("ARITHMETIC-ERROR", f"(EXPT {base} {power}): argument out of domain")
         return add2(multiply2(base, power), 1)
     if type(power) is int and isinstance(base, RATIONAL_TYPES):
         return _exact_expt(base, power)
+    if type(power) is int and type(base) is Complex and isinstance(base.real, RATIONAL_TYPES):
+        return _complex_integer_expt(base, power)
+    if base == 0 and type(base) is int and parts(power)[0] > 0:
+        return 0
+    if type(base) is Complex or type(power) is Complex:
+        return _complex_expt(base, power)
     return _float_expt(to_double(base), to_double(power), _expt_format(base, power))
+
+
+def _complex_integer_expt(base: Complex, power: int) -> object:
+    """Exactly, by repeated squaring (a float complex goes through exp and log, as in SBCL)."""
+    if power < 0:
+        return divide2(1, _complex_integer_expt(base, -power))
+    result: object = 1
+    while power:
+        if power & 1:
+            result = multiply2(result, base)
+        base, power = multiply2(base, base), power >> 1
+    return result
+
+
+def _complex_expt(base: object, power: object) -> Complex:
+    """exp(power log base)."""
+    format_ = float if float in (*map(type, parts(base)), *map(type, parts(power))) \
+        else SingleFloat
+    if number_equal(base, 0):
+        return from_python_complex(0j, format_)
+    try:
+        result = cmath.exp(to_python_complex(power) * cmath.log(to_python_complex(base)))
+    except OverflowError:
+        raise overflow() from None
+    return from_python_complex(result, format_)
 
 
 def _exact_expt(base: int | Fraction, power: int) -> int | Fraction:
@@ -772,7 +984,7 @@ def _float_expt(x: float, y: float, format_: type) -> float:
     odd_integer_power = y.is_integer() and abs(y) < 2 ** 53 and int(y) % 2 == 1
     if x < 0 or math.copysign(1.0, x) < 0:
         if not y.is_integer():
-            raise unsupported_complex("EXPT", x, y)
+            return from_python_complex(cmath.exp(y * cmath.log(x)), format_)
         magnitude = _float_expt(-x, y, format_)
         return negate(magnitude) if odd_integer_power else magnitude
     if x == 0:

@@ -15,6 +15,7 @@ from cram_sfi.lisp.data import (
     COMMON_LISP,
     NIL,
     Char,
+    Complex,
     Cons,
     LispVector,
     Package,
@@ -25,7 +26,13 @@ from cram_sfi.lisp.data import (
     iter_list,
 )
 from cram_sfi.machine.builtins.hash_tables import HashTable
-from cram_sfi.machine.builtins.numbers import FIXNUM_LIMIT, REAL_TYPES, require_number
+from cram_sfi.machine.builtins.numbers import (
+    FIXNUM_LIMIT,
+    NUMBER_TYPES_PYTHON,
+    REAL_TYPES,
+    require_number,
+)
+from cram_sfi.machine.builtins.random_states import RandomState
 from cram_sfi.machine.builtins.registry import LispError, builtin
 from cram_sfi.machine.builtins.strings import (
     char_equal_fold,
@@ -44,7 +51,8 @@ def is_eql(a: object, b: object) -> bool:
         return False
     if kind is float or kind is SingleFloat:
         return a == b and math.copysign(1.0, a) == math.copysign(1.0, b)
-    return (kind is int or kind is Fraction) and a == b
+    return (kind is int or kind is Fraction) and a == b \
+        or kind is Complex and is_eql(a.real, b.real) and is_eql(a.imag, b.imag)
 
 
 is_eq = is_eql
@@ -203,20 +211,12 @@ def _is_standard_char(value: object) -> bool:
     return type(value) is Char and (31 < value.code < 127 or value.code == 10)
 
 
-ATOMIC_TYPES: dict[str, Callable[[object], bool]] = {
-    "T": lambda value: True,
-    "NIL": lambda value: False,
-    "ATOM": lambda value: not isinstance(value, Cons),
-    "LIST": _is_list,
-    "CONS": lambda value: isinstance(value, Cons),
-    "NULL": lambda value: value is NIL,
-    "SYMBOL": lambda value: type(value) is Symbol,
-    "KEYWORD": lambda value: type(value) is Symbol and value.is_keyword,
-    "BOOLEAN": lambda value: value is T or value is NIL,
-    "NUMBER": lambda value: isinstance(value, REAL_TYPES),
+NUMBER_TYPES: dict[str, Callable[[object], bool]] = {
+    "NUMBER": lambda value: isinstance(value, NUMBER_TYPES_PYTHON),
     "REAL": lambda value: isinstance(value, REAL_TYPES),
     "RATIONAL": lambda value: isinstance(value, (int, Fraction)),
     "INTEGER": lambda value: type(value) is int,
+    "SIGNED-BYTE": lambda value: type(value) is int,
     "FIXNUM": lambda value: type(value) is int and -FIXNUM_LIMIT <= value < FIXNUM_LIMIT,
     "BIGNUM": lambda value: type(value) is int and not -FIXNUM_LIMIT <= value < FIXNUM_LIMIT,
     "UNSIGNED-BYTE": lambda value: type(value) is int and value >= 0,
@@ -227,6 +227,21 @@ ATOMIC_TYPES: dict[str, Callable[[object], bool]] = {
     "SHORT-FLOAT": lambda value: type(value) is SingleFloat,
     "DOUBLE-FLOAT": lambda value: type(value) is float,
     "LONG-FLOAT": lambda value: type(value) is float,
+    "COMPLEX": lambda value: type(value) is Complex,
+    "RANDOM-STATE": lambda value: type(value) is RandomState,
+}
+
+ATOMIC_TYPES: dict[str, Callable[[object], bool]] = {
+    "T": lambda value: True,
+    "NIL": lambda value: False,
+    "ATOM": lambda value: not isinstance(value, Cons),
+    "LIST": _is_list,
+    "CONS": lambda value: isinstance(value, Cons),
+    "NULL": lambda value: value is NIL,
+    "SYMBOL": lambda value: type(value) is Symbol,
+    "KEYWORD": lambda value: type(value) is Symbol and value.is_keyword,
+    "BOOLEAN": lambda value: value is T or value is NIL,
+    **NUMBER_TYPES,
     "CHARACTER": lambda value: type(value) is Char,
     "BASE-CHAR": lambda value: type(value) is Char and value.code < 128,
     "STANDARD-CHAR": _is_standard_char,
@@ -273,10 +288,8 @@ def _compound_typep(value: object, head: str, arguments: list[object]) -> bool |
         return is_eql(value, arguments[0])
     if head == "CONS":
         return _cons_typep(value, arguments)
-    if head == "MOD" and len(arguments) == 1:
-        return type(value) is int and 0 <= value < arguments[0]
-    if head in NUMERIC_RANGE_TYPES:
-        return _range_typep(value, head, arguments)
+    if head in NUMBER_TYPE_HEADS:
+        return _number_typep(value, head, arguments)
     return None
 
 
@@ -305,6 +318,31 @@ def _cons_typep(value: object, arguments: list[object]) -> bool | None:
     parts = [builtin_typep(part, spec) if spec is not star else True
              for part, spec in zip((value.car, value.cdr), arguments, strict=False)]
     return _all_of(parts)
+
+
+NUMBER_TYPE_HEADS = frozenset({*NUMERIC_RANGE_TYPES, "MOD", "SIGNED-BYTE", "UNSIGNED-BYTE",
+                               "COMPLEX"})
+
+
+def _number_typep(value: object, head: str, arguments: list[object]) -> bool | None:
+    """(mod n), (signed-byte s), (unsigned-byte s), (complex part-type) and the ranges
+    (integer low high), (float low high), ... with `*` or missing for no limit."""
+    star = cl_symbol("*")
+    size = arguments[0] if arguments else star
+    if head == "MOD":
+        return type(value) is int and 0 <= value < size
+    if head == "SIGNED-BYTE":
+        if type(value) is not int:
+            return False
+        return size is star or -(1 << (size - 1)) <= value < 1 << (size - 1)
+    if head == "UNSIGNED-BYTE":
+        return type(value) is int and 0 <= value and (size is star or value < 1 << size)
+    if head == "COMPLEX":
+        if type(value) is not Complex:
+            return False
+        return True if size is star else _all_of(builtin_typep(part, size)
+                                                 for part in (value.real, value.imag))
+    return _range_typep(value, head, arguments)
 
 
 def _range_typep(value: object, head: str, bounds: list[object]) -> bool | None:

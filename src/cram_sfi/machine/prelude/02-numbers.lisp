@@ -72,3 +72,5 @@
 (defmacro time (form)
   "Evaluates FORM and returns its values; prints no timing report (docs/semantics.md)."
   form)
+
+(defvar *random-state* (make-random-state t))
