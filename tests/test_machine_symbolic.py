@@ -165,3 +165,36 @@ def test_a_type_test_on_an_opaque_value_is_a_choice_kept_along_the_path():
     source = """(let ((x (sfi:sym-value "x")))
                   (if (stringp x) (if (stringp x) :string :impossible) :not-a-string))"""
     assert outcomes(source) == [":STRING", ":NOT-A-STRING"]
+
+
+def test_ash_of_a_symbolic_integer_shifts_it_left_or_right():
+    source = """(let ((x (sfi:sym-int "x")))
+                  (sfi:assume (= x -5))
+                  (list (if (= (ash x 2) -20) :left :wrong)
+                        (if (= (ash x -1) -3) :right :wrong)))"""
+    assert outcomes(source) == ["(:LEFT :RIGHT)"]
+
+
+def test_ldb_of_a_symbolic_integer_takes_its_bits():
+    source = """(let ((x (sfi:sym-int "x")))
+                  (sfi:assume (= x -5))
+                  (if (= (ldb (byte 3 1) x) 5) :five :wrong))"""
+    assert outcomes(source) == [":FIVE"]
+
+
+def test_logbitp_and_logand_with_a_mask_of_a_symbolic_integer():
+    source = """(let ((x (sfi:sym-int "x")))
+                  (sfi:assume (= x 13))
+                  (list (if (logbitp 2 x) :set :clear) (if (= (logand x 7) 5) :masked :wrong)
+                        (if (oddp x) :odd :even) (if (= (mod x 4) 1) :mod :wrong)))"""
+    assert outcomes(source) == ["(:SET :MASKED :ODD :MOD)"]
+
+
+def test_logior_of_a_symbolic_integer_ends_the_path_naming_it():
+    result = evaluate_source("(logior (sfi:sym-int) 1)")
+    assert not result.complete and any("LOGIOR" in reason for reason in result.incomplete_reasons)
+
+
+def test_logand_with_a_mask_that_is_not_low_bits_ends_the_path_naming_it():
+    result = evaluate_source("(logand (sfi:sym-int) 6)")
+    assert not result.complete and any("LOGAND" in reason for reason in result.incomplete_reasons)

@@ -12,7 +12,7 @@ from functools import reduce
 
 import z3
 
-from cram_sfi.lisp.data import NIL, Char, Symbol, T
+from cram_sfi.lisp.data import NIL, Char, Cons, Symbol, T
 from cram_sfi.machine.builtins.registry import Builtin, LispError
 from cram_sfi.machine.values import IncompletePath
 from cram_sfi.solver.terms import TRUTHY, Atom, Sym, literal, type_predicate
@@ -255,6 +255,69 @@ def _extremum(pick_first):
     return apply
 
 
+def _symbolic_integer(value: object, function_name: str) -> tuple[z3.ExprRef, frozenset[str]]:
+    term, variables, sort = _numeric(value)
+    if sort != "int":
+        raise IncompletePath(f"{function_name} of a symbolic real")
+    return term, variables
+
+
+def _concrete_index(value: object, function_name: str) -> int:
+    if type(value) is Sym:
+        raise IncompletePath(f"{function_name} with a symbolic shift, position or size")
+    if type(value) is not int:
+        raise LispError("TYPE-ERROR", f"{function_name}: not an integer", DATUM=value)
+    return value
+
+
+def _ash(integer: object, count: object) -> Sym:
+    """x * 2^k, or x div 2^-k (z3's div rounds down for a positive divisor, as ASH does)."""
+    term, variables = _symbolic_integer(integer, "ASH")
+    shift = _concrete_index(count, "ASH")
+    return Sym(term * (1 << shift) if shift >= 0 else term / (1 << -shift), "int", variables)
+
+
+def _ldb(bytespec: object, integer: object) -> Sym:
+    """(x div 2^position) mod 2^size: z3's mod is never negative, as LDB of a negative x."""
+    if type(bytespec) is Sym or not isinstance(bytespec, Cons):
+        raise IncompletePath("LDB of a byte specifier that is not concrete")
+    size, position = (_concrete_index(part, "LDB") for part in (bytespec.car, bytespec.cdr))
+    term, variables = _symbolic_integer(integer, "LDB")
+    return Sym((term / (1 << position)) % (1 << size), "int", variables)
+
+
+def _logbitp(index: object, integer: object) -> Sym:
+    term, variables = _symbolic_integer(integer, "LOGBITP")
+    bit = _concrete_index(index, "LOGBITP")
+    return Sym((term / (1 << bit)) % 2 == 1, "bool", variables)
+
+
+def _logand(*integers: object) -> Sym:
+    """Of one symbolic integer and low-bit masks 2^k - 1 only: x mod 2^k."""
+    symbolic = [value for value in integers if type(value) is Sym]
+    masks = [_concrete_index(value, "LOGAND") for value in integers if type(value) is not Sym]
+    mask = reduce(lambda a, b: a & b, masks, -1)
+    if len(symbolic) != 1 or mask < 0 or mask & (mask + 1):
+        raise IncompletePath("LOGAND of symbolic integers other than with a mask of low bits")
+    term, variables = _symbolic_integer(symbolic[0], "LOGAND")
+    return Sym(term % (mask + 1), "int", variables)
+
+
+def _parity(remainder: int, function_name: str):
+    def apply(integer: object) -> Sym:
+        term, variables = _symbolic_integer(integer, function_name)
+        return Sym(term % 2 == remainder, "bool", variables)
+    return apply
+
+
+def _mod(number: object, divisor: object) -> Sym:
+    """Of a symbolic integer by a positive integer (z3's mod is then MOD)."""
+    if type(divisor) is Sym or type(divisor) is not int or divisor <= 0:
+        raise IncompletePath("MOD of a symbolic value other than an integer by a positive one")
+    term, variables = _symbolic_integer(number, "MOD")
+    return Sym(term % divisor, "int", variables)
+
+
 SYMBOLIC = {
     "+": _arithmetic(lambda a, b: a + b),
     "*": _arithmetic(lambda a, b: a * b),
@@ -276,6 +339,13 @@ SYMBOLIC = {
     "NUMBERP": lambda x: T if type(x) is Sym and x.sort in ("int", "real") else NIL,
     "INTEGERP": lambda x: T if type(x) is Sym and x.sort == "int" else NIL,
     "REALP": lambda x: T if type(x) is Sym and x.sort in ("int", "real") else NIL,
+    "ASH": _ash,
+    "LDB": _ldb,
+    "LOGBITP": _logbitp,
+    "LOGAND": _logand,
+    "EVENP": _parity(0, "EVENP"),
+    "ODDP": _parity(1, "ODDP"),
+    "MOD": _mod,
 }
 
 _TYPE_TESTS = _type_tests()

@@ -102,7 +102,7 @@ class Solver:
 
     def __init__(self) -> None:
         self.stats = SolverStats()
-        self._cache: dict[tuple[int, ...], bool] = {}
+        self._cache: dict[tuple[int, ...], tuple[bool, list[z3.BoolRef]]] = {}
 
     def feasible(self, path: PathCondition, condition: Sym) -> bool:
         """Can `condition` (a boolean Sym) be true together with `path`?"""
@@ -130,8 +130,9 @@ class Solver:
             verdict = solver.check()
             if verdict == z3.unknown:
                 raise SolverUnknown(str(terms))
-            cached = self._cache[key] = verdict == z3.sat
-        return cached
+            # The terms are kept with the answer: z3 gives a freed term's id to a new one.
+            cached = self._cache[key] = (verdict == z3.sat, terms)
+        return cached[0]
 
 
 class SolverUnknown(Exception):
