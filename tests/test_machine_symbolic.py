@@ -198,3 +198,19 @@ def test_logior_of_a_symbolic_integer_ends_the_path_naming_it():
 def test_logand_with_a_mask_that_is_not_low_bits_ends_the_path_naming_it():
     result = evaluate_source("(logand (sfi:sym-int) 6)")
     assert not result.complete and any("LOGAND" in reason for reason in result.incomplete_reasons)
+
+
+def test_typep_of_a_symbolic_integer_and_a_range_is_a_condition_on_it():
+    source = """(let ((r (random 10)))
+                  (list (if (typep r '(integer 0 9)) :in :out) (if (typep r '(mod 10)) :in :out)
+                        (if (typep r 'unsigned-byte) :in :out) (typep r 'float)))"""
+    assert outcomes(source) == ["(:IN :IN :IN NIL)"]
+
+
+def test_typep_of_a_symbolic_integer_and_a_narrower_range_forks():
+    assert outcomes("(if (typep (random 10) '(integer 0 4)) :low :high)") == [":LOW", ":HIGH"]
+
+
+def test_typep_of_a_symbolic_real_and_a_float_type_ends_the_path_as_incomplete():
+    result = evaluate_source("(typep (sfi:sym-real) 'single-float)")
+    assert not result.complete

@@ -20,6 +20,7 @@ from cram_sfi.lisp.data import (
 )
 from cram_sfi.machine.builtins.registry import LispError
 from cram_sfi.machine.constant_forms import is_constant_form
+from cram_sfi.machine.symbolic import numeric_type_condition
 from cram_sfi.machine.values import Closure, ConditionObject, NativeFunction
 from cram_sfi.solver.terms import Sym
 
@@ -143,6 +144,11 @@ def typep(m, args, node) -> None:
             and not _assumed_designator(m, value):
         _return(m, _symbolic_typep(m, value, type_spec))
         return
+    if type(value) is Sym and value.sort in ("int", "real"):
+        answer = numeric_type_condition(value, type_spec)
+        if answer is not None:
+            _return(m, answer)
+            return
     _return(m, T if m.image.typep(m, value, type_spec) else NIL)
 
 

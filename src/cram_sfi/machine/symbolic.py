@@ -12,7 +12,7 @@ from functools import reduce
 
 import z3
 
-from cram_sfi.lisp.data import NIL, Char, Cons, Symbol, T
+from cram_sfi.lisp.data import NIL, Char, Cons, Symbol, T, cl_symbol
 from cram_sfi.machine.builtins.registry import Builtin, LispError
 from cram_sfi.machine.values import IncompletePath
 from cram_sfi.solver.terms import TRUTHY, Atom, Sym, literal, type_predicate
@@ -316,6 +316,84 @@ def _mod(number: object, divisor: object) -> Sym:
         raise IncompletePath("MOD of a symbolic value other than an integer by a positive one")
     term, variables = _symbolic_integer(number, "MOD")
     return Sym(term % divisor, "int", variables)
+
+
+_STAR = cl_symbol("*")
+_ANY_NUMBER = frozenset({"NUMBER", "REAL", "ATOM", "T"})
+_NOT_INTEGERS = frozenset({"FLOAT", "SINGLE-FLOAT", "DOUBLE-FLOAT", "SHORT-FLOAT", "LONG-FLOAT",
+                           "RATIO", "COMPLEX"})
+_FIXNUM_RANGE = (-(1 << 62), (1 << 62) - 1)
+
+
+def numeric_type_condition(value: Sym, spec: object) -> object | None:
+    """TYPEP of a symbolic integer or real and a number type: T, NIL or a symbolic boolean
+    (`(integer 0 10)` is 0 <= x <= 10); None when `spec` names no number type."""
+    head, arguments = _type_parts(spec)
+    if head in _ANY_NUMBER and not arguments:
+        return T
+    if value.sort == "int":
+        return _integer_type_condition(value, head, arguments)
+    if head == "REAL":
+        return _within(value, *_bounds(arguments))
+    if head in _NUMBER_TYPES:
+        raise IncompletePath(f"a type test ({head}) of a symbolic real here")
+    return None
+
+
+def _type_parts(spec: object) -> tuple[str | None, list[object]]:
+    """The name of a COMMON-LISP type specifier's head and its arguments (`*` as None)."""
+    from cram_sfi.lisp.data import COMMON_LISP, iter_list
+
+    head, arguments = (spec.car, list(iter_list(spec.cdr))) if isinstance(spec, Cons) \
+        else (spec, [])
+    if not isinstance(head, Symbol) or head.package is not COMMON_LISP:
+        return None, []
+    return head.name, [None if argument is _STAR else argument for argument in arguments]
+
+
+def _integer_type_condition(value: Sym, head: str | None, arguments: list[object]) -> object:
+    if head in ("INTEGER", "RATIONAL", "REAL"):
+        return _within(value, *_bounds(arguments))
+    size = arguments[0] if arguments else None
+    if head in ("SIGNED-BYTE", "UNSIGNED-BYTE", "MOD") and isinstance(size, int):
+        return _within(value, *{"MOD": (0, size - 1), "UNSIGNED-BYTE": (0, (1 << size) - 1),
+                                "SIGNED-BYTE": (-(1 << (size - 1)),
+                                                (1 << (size - 1)) - 1)}[head])
+    ranges = {"SIGNED-BYTE": (None, None), "UNSIGNED-BYTE": (0, None), "BIT": (0, 1),
+              "FIXNUM": _FIXNUM_RANGE}
+    if head in ranges:
+        return _within(value, *ranges[head])
+    if head == "BIGNUM":
+        return _not(_within(value, *_FIXNUM_RANGE))
+    if head in _NOT_INTEGERS:
+        return NIL
+    return None
+
+
+_NUMBER_TYPES = frozenset({"INTEGER", "RATIONAL", "MOD", "SIGNED-BYTE", "UNSIGNED-BYTE", "BIT",
+                           "FIXNUM", "BIGNUM", *_NOT_INTEGERS})
+
+
+def _bounds(arguments: list[object]) -> tuple[object, object]:
+    """(low, high) of a range type: None for none, a number, or (number) for an open bound."""
+    low, high = (arguments + [None, None])[:2]
+    return low, high
+
+
+def _within(value: Sym, low: object, high: object) -> object:
+    clauses = []
+    for bound, inclusive, exclusive in ((low, ">=", ">"), (high, "<=", "<")):
+        if bound is None:
+            continue
+        if isinstance(bound, Cons):
+            clauses.append(_comparison(exclusive)(value, bound.car))
+        else:
+            clauses.append(_comparison(inclusive)(value, bound))
+    if not clauses:
+        return T
+    if len(clauses) == 1:
+        return clauses[0]
+    return Sym(z3.And(*(clause.term for clause in clauses)), "bool", value.variables)
 
 
 SYMBOLIC = {
