@@ -39,6 +39,9 @@ def random(m, args, node) -> None:
         require_random_state(args[1])
     if type(limit) is Sym:
         raise IncompletePath("RANDOM of a symbolic limit")
+    if limit == 1 and type(limit) is int:
+        _deliver(m, 0)  # the only answer
+        return
     if type(limit) is int and limit > 0:
         sort = "int"
     elif isinstance(limit, float) and limit > 0:

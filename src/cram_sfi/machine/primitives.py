@@ -18,6 +18,7 @@ from cram_sfi.lisp.data import (
     iter_list,
     lisp_list,
 )
+from cram_sfi.machine.builtins.numbers import number_type_of
 from cram_sfi.machine.builtins.registry import LispError
 from cram_sfi.machine.constant_forms import is_constant_form
 from cram_sfi.machine.symbolic import numeric_type_condition
@@ -244,6 +245,9 @@ def _integer_type(value: int) -> object:
 def _other_type_name(value: object) -> object:
     if isinstance(value, Closure | NativeFunction):
         return cl_symbol("COMPILED-FUNCTION")
+    number_type = number_type_of(value)
+    if number_type is not None:
+        return number_type
     name = type(value).__name__
     return cl_symbol("HASH-TABLE") if name == "HashTable" else cl_symbol("T")
 

@@ -88,3 +88,50 @@
 (list (constantp '(car '(1))) (constantp '(length "abc")) (constantp '(byte 8 0))
       (constantp '(string-upcase "a")) (constantp '(reverse '(1))) (constantp '(/ 1 0))
       (constantp '(values 1)))
+
+;;; case: type-of-complex-numbers
+(list (type-of (complex 1 2)) (type-of (complex 1.0 2.0)) (type-of (complex 3d0 -1d0))
+      (type-of (complex 1/2 3)))
+
+;;; case: type-of-a-random-state
+(type-of (make-random-state t))
+
+;;; case: complex-arithmetic-through-the-machine
+(let ((z (* (complex 1 2) (complex 3 4))))
+  (list (realpart z) (imagpart z) (complexp z) (= z (complex -5 10)) (eql z (complex -5 10))
+        (abs (complex 3 4)) (zerop (- z z))))
+
+;;; case: sqrt-of-a-negative-number-is-complex
+(let ((root (sqrt -4)))
+  (list (realpart root) (imagpart root) (typep root '(complex single-float))))
+
+;;; case: complex-numbers-as-hash-keys
+(let ((table (make-hash-table :test 'eql)))
+  (setf (gethash (complex 1 2) table) :found)
+  (gethash (complex 1 2) table))
+
+;;; case: equalp-compares-complex-numbers-with-equal
+(list (equalp (complex 1 2) (complex 1.0 2.0)) (equal (complex 1 2) (complex 1 2))
+      (eql (complex 1.0 2.0) (complex 1.0d0 2.0d0)))
+
+;;; case: decoded-time-round-trip
+(multiple-value-bind (second minute hour date month year day daylight zone)
+    (decode-universal-time (encode-universal-time 30 15 10 24 12 2026 -1) -1)
+  (list second minute hour date month year day daylight zone))
+
+;;; case: random-of-one-is-zero
+(random 1)
+
+;;; case: ffloor-returns-a-float-quotient
+(multiple-value-list (ffloor 7 2))
+
+;;; case: decode-float-parts
+(multiple-value-list (decode-float -1.5d0))
+
+;;; case: bits-of-integers
+(list (logand #xff0 #x0ff) (logior 1 2 4) (logxor 5 3) (lognot 5) (ash 1 62) (ash -7 -1)
+      (logcount 255) (integer-length 1024) (logbitp 3 8) (ldb (byte 4 4) #xabcd)
+      (dpb 15 (byte 4 0) #xab00) (boole boole-andc2 12 10))
+
+;;; case: hyperbolic-functions
+(list (sinh 0) (cosh 0) (tanh 0) (sinh 1d0) (acosh 1) (atanh 0.5d0))

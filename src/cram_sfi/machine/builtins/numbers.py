@@ -25,7 +25,17 @@ from collections.abc import Callable
 from fractions import Fraction
 from itertools import pairwise
 
-from cram_sfi.lisp.data import NIL, Complex, SingleFloat, T, as_bool, cl_symbol, make_ratio
+from cram_sfi.lisp.data import (
+    NIL,
+    Complex,
+    SingleFloat,
+    T,
+    as_bool,
+    cl_symbol,
+    lisp_list,
+    make_ratio,
+)
+from cram_sfi.machine.builtins.random_states import RandomState
 from cram_sfi.machine.builtins.registry import Builtin, LispError, Values, builtin, type_error
 
 REAL_TYPES = (int, Fraction, float)
@@ -312,6 +322,21 @@ def to_python_complex(number: object) -> complex:
 def from_python_complex(value: complex, format_: type) -> Complex:
     """A computed complex result with its parts rounded to `format_` (always a complex)."""
     return Complex(finish(value.real, format_), finish(value.imag, format_))
+
+
+def number_type_of(value: object) -> object | None:
+    """TYPE-OF of a complex number or a random state as SBCL answers it, e.g.
+    (COMPLEX (INTEGER 1 2)) for #C(1 2); None for other values."""
+    if type(value) is RandomState:
+        return cl_symbol("RANDOM-STATE")
+    if type(value) is not Complex:
+        return None
+    part_types = {int: "INTEGER", Fraction: "RATIONAL", SingleFloat: "SINGLE-FLOAT",
+                  float: "DOUBLE-FLOAT"}
+    kind = part_types[type(value.real)] if type(value.real) is type(value.imag) \
+        else "RATIONAL"
+    low, high = sorted((value.real, value.imag))
+    return lisp_list([cl_symbol("COMPLEX"), lisp_list([cl_symbol(kind), low, high])])
 
 
 @builtin("COMPLEX")

@@ -30,6 +30,7 @@ from cram_sfi.machine.builtins.numbers import (
     FIXNUM_LIMIT,
     NUMBER_TYPES_PYTHON,
     REAL_TYPES,
+    number_equal,
     require_number,
 )
 from cram_sfi.machine.builtins.random_states import RandomState
@@ -83,8 +84,8 @@ def is_equalp(a: object, b: object) -> bool:
                 return False
             a, b = a.cdr, b.cdr
             continue
-        if isinstance(a, REAL_TYPES):
-            return isinstance(b, REAL_TYPES) and a == b
+        if isinstance(a, NUMBER_TYPES_PYTHON):
+            return isinstance(b, NUMBER_TYPES_PYTHON) and number_equal(a, b)
         if type(a) is Char:
             return type(b) is Char and char_equal_fold(a) == char_equal_fold(b)
         if type(a) is str and type(b) is str:
