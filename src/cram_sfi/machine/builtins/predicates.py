@@ -230,6 +230,12 @@ NUMBER_TYPES: dict[str, Callable[[object], bool]] = {
     "LONG-FLOAT": lambda value: type(value) is float,
     "COMPLEX": lambda value: type(value) is Complex,
     "RANDOM-STATE": lambda value: type(value) is RandomState,
+    # SBCL's own integer types named by CL symbols
+    "FLOAT-DIGITS": lambda value: type(value) is int and 0 <= value < 54,
+    "FLOAT-RADIX": lambda value: value == 2 and type(value) is int,
+    "ARRAY-RANK": lambda value: type(value) is int and 0 <= value < 129,
+    "ARRAY-TOTAL-SIZE": lambda value: type(value) is int and 0 <= value < FIXNUM_LIMIT - 3,
+    "CHAR-CODE": lambda value: type(value) is int and 0 <= value < 1114112,
 }
 
 ATOMIC_TYPES: dict[str, Callable[[object], bool]] = {
