@@ -16,6 +16,7 @@ import immutables
 from cram_sfi.lisp.data import (
     NIL,
     Char,
+    Complex,
     Cons,
     LispVector,
     SingleFloat,
@@ -26,6 +27,8 @@ from cram_sfi.lisp.data import (
     keyword,
     lisp_list,
 )
+from cram_sfi.machine.builtins.numbers import FIXNUM_LIMIT
+from cram_sfi.machine.builtins.random_states import RandomState
 from cram_sfi.machine.builtins.registry import LispError
 from cram_sfi.machine.values import (
     Closure,
@@ -302,7 +305,12 @@ def _builtin_precedence(value: object) -> list[str]:
     if isinstance(value, bool):
         return []
     if isinstance(value, int):
-        return ["INTEGER", "RATIONAL", "REAL", "NUMBER"]
+        size = "FIXNUM" if -FIXNUM_LIMIT <= value < FIXNUM_LIMIT else "BIGNUM"
+        return [size, "INTEGER", "RATIONAL", "REAL", "NUMBER"]
+    if isinstance(value, Complex):
+        return ["COMPLEX", "NUMBER"]
+    if isinstance(value, RandomState):
+        return ["RANDOM-STATE", "STRUCTURE-OBJECT"]
     if isinstance(value, Fraction):
         return ["RATIO", "RATIONAL", "REAL", "NUMBER"]
     if isinstance(value, float):

@@ -135,3 +135,13 @@
 
 ;;; case: hyperbolic-functions
 (list (sinh 0) (cosh 0) (tanh 0) (sinh 1d0) (acosh 1) (atanh 0.5d0))
+
+;;; case: methods-dispatch-on-number-classes
+(defgeneric kind-of-number (x))
+(defmethod kind-of-number ((x number)) :number)
+(defmethod kind-of-number ((x fixnum)) :fixnum)
+(defmethod kind-of-number ((x bignum)) :bignum)
+(defmethod kind-of-number ((x complex)) :complex)
+(defmethod kind-of-number ((x float)) :float)
+(list (kind-of-number 1) (kind-of-number (expt 2 80)) (kind-of-number (complex 1 2))
+      (kind-of-number 1.5) (kind-of-number 1/2))
