@@ -18,7 +18,10 @@ from cram_sfi.lisp.data import (
     iter_list,
     lisp_list,
 )
+from cram_sfi.machine.builtins.numbers import number_type_of
 from cram_sfi.machine.builtins.registry import LispError
+from cram_sfi.machine.constant_forms import is_constant_form
+from cram_sfi.machine.symbolic import numeric_type_condition
 from cram_sfi.machine.values import Closure, ConditionObject, NativeFunction
 from cram_sfi.solver.terms import Sym
 
@@ -142,6 +145,11 @@ def typep(m, args, node) -> None:
             and not _assumed_designator(m, value):
         _return(m, _symbolic_typep(m, value, type_spec))
         return
+    if type(value) is Sym and value.sort in ("int", "real"):
+        answer = numeric_type_condition(value, type_spec)
+        if answer is not None:
+            _return(m, answer)
+            return
     _return(m, T if m.image.typep(m, value, type_spec) else NIL)
 
 
@@ -237,6 +245,9 @@ def _integer_type(value: int) -> object:
 def _other_type_name(value: object) -> object:
     if isinstance(value, Closure | NativeFunction):
         return cl_symbol("COMPILED-FUNCTION")
+    number_type = number_type_of(value)
+    if number_type is not None:
+        return number_type
     name = type(value).__name__
     return cl_symbol("HASH-TABLE") if name == "HashTable" else cl_symbol("T")
 
@@ -272,6 +283,12 @@ def boundp(m, args, node) -> None:
     bound = m.special_is_bound(symbol) or symbol in m.image.constants \
         or symbol is NIL or symbol is T or symbol.is_keyword
     _return(m, T if bound else NIL)
+
+
+@primitive("CONSTANTP", 1, 2)
+def constantp(m, args, node) -> None:
+    """(constantp form [environment])"""
+    _return(m, T if is_constant_form(m.image, args[0]) else NIL)
 
 
 @primitive("MAKUNBOUND", 1, 1)
