@@ -10,7 +10,8 @@ import operator
 from dataclasses import dataclass
 
 from cram_sfi.lisp.data import NIL, Symbol, cl_symbol
-from cram_sfi.machine.builtins.registry import Builtin, LispError, Values
+from cram_sfi.machine.builtins.heap_arrays import HeapArray, snapshot
+from cram_sfi.machine.builtins.registry import Builtin, HeapArgument, LispError, Values
 from cram_sfi.machine.nodes import (
     HALT,
     CatchFrame,
@@ -335,7 +336,10 @@ class Machine:
             if type(arg) is Sym:
                 call_symbolic(self, builtin, args)
                 return
-        result = builtin.function(self, *args) if builtin.context else builtin.function(*args)
+        try:
+            result = builtin.function(self, *args) if builtin.context else builtin.function(*args)
+        except HeapArgument:
+            result = self.call_with_simple_arrays(builtin, args)
         if type(result) is Values:
             items = result.items
             self.value = items[0] if items else NIL
@@ -343,6 +347,12 @@ class Machine:
         else:
             self.value = result
             self.mv = None
+
+    def call_with_simple_arrays(self, builtin: Builtin, args: tuple) -> object:
+        """Call a builtin that does not take non-simple arrays with simple copies of them."""
+        args = tuple(snapshot(self.heap_get, arg) if type(arg) is HeapArray else arg
+                     for arg in args)
+        return builtin.function(self, *args) if builtin.context else builtin.function(*args)
 
     def call_primitive(self, primitive: Primitive, args: tuple, node: Node | None) -> None:
         count = len(args)

@@ -4,6 +4,7 @@ import importlib
 import importlib.util
 
 from cram_sfi.machine.builtins import (
+    arrays,
     hash_tables,
     lists,
     numbers,
@@ -21,5 +22,5 @@ for _module in OPTIONAL_MODULES:
     if importlib.util.find_spec(f"{__name__}.{_module}") is not None:
         importlib.import_module(f"{__name__}.{_module}")
 
-__all__ = ["hash_tables", "lists", "numbers", "places", "predicates", "sequences", "strings",
-           "symbols"]
+__all__ = ["arrays", "hash_tables", "lists", "numbers", "places", "predicates", "sequences",
+           "strings", "symbols"]

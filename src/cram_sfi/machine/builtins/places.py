@@ -1,13 +1,17 @@
 """Functional updates for the places SETF writes to (conses and vectors are immutable here).
 
 `(setf (car x) v)` is expanded into `(setq x (sfi-impl::with-car x v))`: each function returns a
-fresh structure equal to the old one except at the place (see cram_sfi.expander.places).
+fresh structure equal to the old one except at the place (see cram_sfi.expander.places). Arrays
+that are not simple are changed in place and returned (arrays.py: WITH-AREF).
 """
 
 from __future__ import annotations
 
-from cram_sfi.lisp.data import NIL, Cons, LispVector, iter_list, lisp_list
-from cram_sfi.machine.builtins.registry import builtin, type_error
+from cram_sfi.lisp.data import NIL, Cons, iter_list, lisp_list
+from cram_sfi.machine.builtins.arrays import is_vector, sequence_elements, with_aref
+from cram_sfi.machine.builtins.heap_arrays import HeapArray
+from cram_sfi.machine.builtins.registry import BuiltinContext, builtin, type_error
+from cram_sfi.machine.builtins.strings import index_error
 
 
 @builtin("SFI-IMPL:WITH-CAR")
@@ -57,30 +61,16 @@ def with_getf(plist: object, new: object, indicator: object) -> object:
     return Cons(indicator, Cons(new, plist))
 
 
-@builtin("SFI-IMPL:WITH-ELT")
-def with_elt(sequence: object, new: object, index: int) -> object:
-    if isinstance(sequence, str):
-        from cram_sfi.lisp.data import Char
-
-        if not isinstance(new, Char):
-            raise type_error(new, "CHARACTER")
-        return sequence[:index] + new.char + sequence[index + 1:]
-    if isinstance(sequence, LispVector):
-        return with_aref(sequence, new, index)
+@builtin("SFI-IMPL:WITH-ELT", context=True)
+def with_elt(ctx: BuiltinContext, sequence: object, new: object, index: object) -> object:
+    """The sequence with element `index` set to `new`: a list is rebuilt, a vector as by
+    WITH-AREF (an index at or beyond a fill pointer is out of bounds)."""
     if sequence is NIL or isinstance(sequence, Cons):
         return with_nth(sequence, new, index)
-    raise type_error(sequence, "SEQUENCE")
-
-
-@builtin("SFI-IMPL:WITH-AREF")
-def with_aref(array: object, new: object, *subscripts: int) -> object:
-    if isinstance(array, str) and len(subscripts) == 1:
-        return with_elt(array, new, subscripts[0])
-    if not isinstance(array, LispVector) or len(subscripts) != 1:
-        raise type_error(array, "SIMPLE-VECTOR")
-    (index,) = subscripts
-    if not 0 <= index < len(array.items):
-        raise type_error(index, "INDEX")
-    items = list(array.items)
-    items[index] = new
-    return LispVector(items)
+    if type(sequence) is HeapArray and sequence.rank == 1:
+        size = len(sequence_elements(ctx, sequence))
+        if type(index) is not int or not 0 <= index < size:
+            raise index_error(index, size)
+    elif not is_vector(sequence):
+        raise type_error(sequence, "SEQUENCE")
+    return with_aref(ctx, sequence, new, index)

@@ -22,6 +22,7 @@ from dataclasses import dataclass
 from typing import Protocol
 
 from cram_sfi.lisp.data import COMMON_LISP, NIL, Symbol
+from cram_sfi.machine.builtins.heap_arrays import HeapArray
 
 
 class LispError(Exception):
@@ -39,12 +40,18 @@ class LispError(Exception):
         self.slots = slots
 
 
+class HeapArgument(LispError):
+    """A TYPE-ERROR for a non-simple array (`heap_arrays.HeapArray`) given to a builtin that
+    does not take one: the machine calls the builtin again with a simple copy of the array."""
+
+
 def type_error(datum: object, expected_type: str) -> LispError:
     """The TYPE-ERROR for `datum` not being of `expected_type` (a CL type name)."""
     from cram_sfi.lisp.data import cl_symbol
     from cram_sfi.lisp.printer import prin1_to_string
 
-    return LispError(
+    error_class = HeapArgument if type(datum) is HeapArray else LispError
+    return error_class(
         "TYPE-ERROR",
         f"The value {prin1_to_string(datum, pretty=False)} is not of type {expected_type}",
         DATUM=datum,

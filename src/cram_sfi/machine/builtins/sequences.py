@@ -15,6 +15,7 @@ from collections.abc import Callable, Sequence
 from cram_sfi.lisp.data import (
     COMMON_LISP,
     NIL,
+    BitVector,
     Char,
     Cons,
     LispVector,
@@ -23,9 +24,17 @@ from cram_sfi.lisp.data import (
     cl_symbol,
     lisp_list,
 )
+from cram_sfi.machine.builtins.arrays import sequence_elements
+from cram_sfi.machine.builtins.heap_arrays import HeapArray
 from cram_sfi.machine.builtins.numbers import REAL_TYPES, to_double, to_single
 from cram_sfi.machine.builtins.predicates import ATOMIC_TYPES, builtin_typep, test_function
-from cram_sfi.machine.builtins.registry import LispError, builtin, parse_keywords, type_error
+from cram_sfi.machine.builtins.registry import (
+    BuiltinContext,
+    LispError,
+    builtin,
+    parse_keywords,
+    type_error,
+)
 from cram_sfi.machine.builtins.strings import bounding_indices, index_error, string_designator
 
 Test = Callable[[object, object], bool]
@@ -50,7 +59,7 @@ def sequence_items(value: object) -> Sequence[object]:
         return list_items(value)
     if type(value) is str:
         return [Char(ord(char)) for char in value]
-    if type(value) is LispVector:
+    if type(value) is LispVector or type(value) is BitVector:
         return value.items
     raise type_error(value, "SEQUENCE")
 
@@ -68,11 +77,13 @@ def like(sequence: object, items: Sequence[object]) -> object:
         return string_from_items(items)
     if type(sequence) is LispVector:
         return LispVector(items)
+    if type(sequence) is BitVector:
+        return BitVector(items)
     return lisp_list(items)
 
 
-@builtin("LENGTH")
-def length(sequence: object) -> int:
+@builtin("LENGTH", context=True)
+def length(ctx: BuiltinContext, sequence: object) -> int:
     if type(sequence) is str:
         return len(sequence)
     if type(sequence) is LispVector:
@@ -83,13 +94,17 @@ def length(sequence: object) -> int:
         count += 1
         cell = cell.cdr
     if cell is not NIL:
+        if count == 0 and (type(sequence) is BitVector or type(sequence) is HeapArray):
+            return len(sequence_elements(ctx, sequence))
         raise type_error(sequence, "LIST" if count else "SEQUENCE")
     return count
 
 
-@builtin("ELT")
-def elt(sequence: object, index: object) -> object:
-    items = sequence_items(sequence)
+@builtin("ELT", context=True)
+def elt(ctx: BuiltinContext, sequence: object, index: object) -> object:
+    """(elt sequence index): of a vector with a fill pointer, an active element."""
+    items = sequence_elements(ctx, sequence) if type(sequence) is HeapArray \
+        else sequence_items(sequence)
     if type(index) is not int or not 0 <= index < len(items):
         raise index_error(index, len(items))
     return items[index]
@@ -129,84 +144,22 @@ def vector(*items: object) -> LispVector:
     return LispVector(items)
 
 
-@builtin("VECTORP")
-def vectorp(value: object) -> object:
-    return as_bool(type(value) is str or type(value) is LispVector)
-
-
 @builtin("SIMPLE-VECTOR-P")
 def simple_vector_p(value: object) -> object:
     return as_bool(type(value) is LispVector)
-
-
-@builtin("ARRAYP")
-def arrayp(value: object) -> object:
-    return as_bool(type(value) is str or type(value) is LispVector)
-
-
-@builtin("AREF")
-def aref(array: object, *subscripts: object) -> object:
-    if type(array) is not str and type(array) is not LispVector:
-        raise type_error(array, "ARRAY")
-    if len(subscripts) != 1:
-        raise LispError("SIMPLE-ERROR", f"AREF: wrong number of subscripts, {len(subscripts)}, "
-                                        "for an array of rank 1")
-    return _vector_ref(array, subscripts[0])
 
 
 @builtin("SVREF")
 def svref(vector: object, index: object) -> object:
     if type(vector) is not LispVector:
         raise type_error(vector, "SIMPLE-VECTOR")
-    return _vector_ref(vector, index)
-
-
-def _vector_ref(vector: str | LispVector, index: object) -> object:
-    size = len(vector) if type(vector) is str else len(vector.items)
-    if type(index) is not int or not 0 <= index < size:
-        raise index_error(index, size)
-    return Char(ord(vector[index])) if type(vector) is str else vector.items[index]
+    items = vector.items
+    if type(index) is not int or not 0 <= index < len(items):
+        raise index_error(index, len(items))
+    return items[index]
 
 
 _STRING_ELEMENT_TYPES = {"CHARACTER", "BASE-CHAR", "STANDARD-CHAR"}
-
-
-@builtin("MAKE-ARRAY")
-def make_array(dimensions: object, *keywords: object) -> object:
-    """(make-array n &key element-type initial-element initial-contents) for simple vectors;
-    a character element type makes a string."""
-    options = parse_keywords(keywords, ("ELEMENT-TYPE", "INITIAL-ELEMENT", "INITIAL-CONTENTS",
-                                        "ADJUSTABLE", "FILL-POINTER", "DISPLACED-TO"),
-                             "MAKE-ARRAY")
-    size = _vector_size(dimensions)
-    for option in ("ADJUSTABLE", "FILL-POINTER", "DISPLACED-TO"):
-        if options.get(option, NIL) is not NIL:
-            raise LispError("SIMPLE-ERROR", f"MAKE-ARRAY: :{option} is not supported "
-                                            "(only simple vectors are)")
-    element_type = options.get("ELEMENT-TYPE", NIL)
-    is_string = isinstance(element_type, Symbol) and element_type.name in _STRING_ELEMENT_TYPES
-    items = _initial_items(options, size, Char(0) if is_string else 0)
-    return string_from_items(items) if is_string else LispVector(items)
-
-
-def _vector_size(dimensions: object) -> int:
-    if isinstance(dimensions, Cons) and dimensions.cdr is NIL:
-        dimensions = dimensions.car
-    if isinstance(dimensions, Cons):
-        raise LispError("SIMPLE-ERROR", "MAKE-ARRAY: only one-dimensional arrays are supported")
-    if type(dimensions) is not int or dimensions < 0:
-        raise type_error(dimensions, "UNSIGNED-BYTE")
-    return dimensions
-
-
-def _initial_items(options: dict[str, object], size: int, default: object) -> Sequence[object]:
-    if "INITIAL-CONTENTS" in options:
-        items = sequence_items(options["INITIAL-CONTENTS"])
-        if len(items) != size:
-            raise LispError("SIMPLE-ERROR", f"MAKE-ARRAY: :INITIAL-CONTENTS has {len(items)} "
-                                            f"elements, the array {size}")
-        return items
-    return [options.get("INITIAL-ELEMENT", default)] * size
 
 
 # --- conversion ---------------------------------------------------------------------------------
