@@ -11,6 +11,7 @@ not seen in the other.
 from __future__ import annotations
 
 import math
+import operator
 from collections.abc import Sequence
 
 from cram_sfi.lisp.data import (
@@ -34,7 +35,7 @@ from cram_sfi.machine.builtins.heap_arrays import (
     ArrayContents,
     HeapArray,
     element_default,
-    simple_copy,
+    snapshot,
 )
 from cram_sfi.machine.builtins.registry import (
     BuiltinContext,
@@ -511,6 +512,15 @@ def vector_pop(ctx: BuiltinContext, vector: object) -> object:
     return contents.items[fill - 1]
 
 
+def extend_string(ctx: BuiltinContext, string: object, text: str) -> None:
+    """Append `text` to a string with a fill pointer, as VECTOR-PUSH-EXTEND would."""
+    if type(string) is not HeapArray or not string.is_string:
+        raise LispError("TYPE-ERROR", "The value is not a string with a fill pointer.",
+                        DATUM=string, EXPECTED_TYPE=cl_symbol("STRING"))
+    for char in text:
+        vector_push_extend(ctx, Char(ord(char)), string)
+
+
 # --- adjusting ----------------------------------------------------------------------------------
 
 @builtin("ADJUST-ARRAY", context=True)
@@ -647,17 +657,23 @@ def bit_not(ctx: BuiltinContext, array: object, result: object = NIL) -> object:
     return _bit_result(ctx, array, result, dimensions, [1 - item for item in items])
 
 
-def resolved(ctx: BuiltinContext, value: object) -> object:
-    """`value` with each non-simple array in it, at any depth of conses and vectors, replaced
-    by a simple copy (for printing)."""
+def resolved(heap_get, value: object) -> object:
+    """`value` with each non-simple array in it, at any depth of conses and simple vectors,
+    replaced by a simple copy (for printing); `value` itself when it holds none. `heap_get`
+    reads the heap (a machine's `heap_get`)."""
     kind = type(value)
     if kind is HeapArray:
-        return resolved(ctx, simple_copy(value, _contents(ctx, value)))
+        return resolved(heap_get, snapshot(heap_get, value))
     if kind is Cons:
-        car, cdr = resolved(ctx, value.car), resolved(ctx, value.cdr)
-        return value if car is value.car and cdr is value.cdr else Cons(car, cdr)
+        cells, tail = [], value
+        while type(tail) is Cons:
+            cells.append(tail.car)
+            tail = tail.cdr
+        items = [resolved(heap_get, item) for item in cells]
+        new_tail = resolved(heap_get, tail)
+        unchanged = new_tail is tail and all(map(operator.is_, items, cells))
+        return value if unchanged else lisp_list(items, new_tail)
     if kind is LispVector:
-        items = tuple(resolved(ctx, item) for item in value.items)
-        unchanged = all(new is old for new, old in zip(items, value.items, strict=True))
-        return value if unchanged else LispVector(items)
+        items = [resolved(heap_get, item) for item in value.items]
+        return value if all(map(operator.is_, items, value.items)) else LispVector(items)
     return value

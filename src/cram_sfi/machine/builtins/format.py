@@ -27,6 +27,8 @@ from cram_sfi.lisp.printer import (
     integer_digits,
     write_to_string,
 )
+from cram_sfi.machine.builtins.arrays import extend_string, resolved
+from cram_sfi.machine.builtins.heap_arrays import HeapArray
 from cram_sfi.machine.builtins.registry import (
     BuiltinContext,
     LispError,
@@ -55,9 +57,15 @@ def lisp_format(ctx: BuiltinContext, destination: object, control: object, *args
     """(format destination control &rest args): destination NIL returns the string, T writes."""
     if not isinstance(control, str):
         raise type_error(control, "STRING")
+    args = tuple(resolved(ctx.heap_get, arg) for arg in args)
     if destination is NIL:
         return format_to_string(control, list(args), ctx.current_package(),
                                 pretty=print_pretty(ctx))
+    if type(destination) is HeapArray:  # a string with a fill pointer: appended to
+        extend_string(ctx, destination, format_to_string(control, list(args),
+                                                         ctx.current_package(),
+                                                         pretty=print_pretty(ctx)))
+        return NIL
     if destination is not T:
         raise type_error(destination, "STREAM")
     ctx.write_output(format_to_string(control, list(args), ctx.current_package(),
