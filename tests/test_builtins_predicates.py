@@ -18,7 +18,7 @@ def _type(text):
 
 @pytest.mark.parametrize("type_text", ["function", "(satisfies evenp)", "my-struct",
                                        "(or string (satisfies evenp))", "(not my-struct)",
-                                       "(and integer my-struct)", "(vector integer 3)",
+                                       "(and integer my-struct)",
                                        "compiled-function"])
 def test_typep_leaves_undecidable_types_to_the_machine(type_text):
     assert builtin_typep(1, _type(type_text)) is None

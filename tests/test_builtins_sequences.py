@@ -24,12 +24,6 @@ def test_function_object_names_a_known_test():
         ["values", [["string", "a"]]]
 
 
-@pytest.mark.parametrize("form", ["(make-array 2 :adjustable t)",
-                                  "(make-array 2 :fill-pointer 0)", "(make-array '(2 2))"])
-def test_only_simple_vectors_can_be_made(form):
-    assert python_outcome(form) == ["error", "SIMPLE-ERROR"]
-
-
 @pytest.mark.parametrize("form", ["(coerce '(1) 'my-type)", "(coerce 'car 'function)",
                                   "(concatenate 'cons-cell '(1))"])
 def test_unknown_result_types_are_unsupported(form):

@@ -14,8 +14,10 @@ from fractions import Fraction
 from cram_sfi.lisp.data import (
     COMMON_LISP,
     NIL,
+    BitVector,
     Char,
     Cons,
+    LispArray,
     LispVector,
     Package,
     SingleFloat,
@@ -23,8 +25,11 @@ from cram_sfi.lisp.data import (
     T,
     cl_symbol,
     iter_list,
+    lisp_list,
 )
+from cram_sfi.machine.builtins.arrays import is_array, is_vector, upgraded_element_type
 from cram_sfi.machine.builtins.hash_tables import HashTable
+from cram_sfi.machine.builtins.heap_arrays import HeapArray
 from cram_sfi.machine.builtins.numbers import FIXNUM_LIMIT, REAL_TYPES, require_number
 from cram_sfi.machine.builtins.registry import LispError, builtin
 from cram_sfi.machine.builtins.strings import (
@@ -203,6 +208,10 @@ def _is_standard_char(value: object) -> bool:
     return type(value) is Char and (31 < value.code < 127 or value.code == 10)
 
 
+def _is_string(value: object) -> bool:
+    return type(value) is str or (type(value) is HeapArray and value.is_string)
+
+
 ATOMIC_TYPES: dict[str, Callable[[object], bool]] = {
     "T": lambda value: True,
     "NIL": lambda value: False,
@@ -230,13 +239,16 @@ ATOMIC_TYPES: dict[str, Callable[[object], bool]] = {
     "CHARACTER": lambda value: type(value) is Char,
     "BASE-CHAR": lambda value: type(value) is Char and value.code < 128,
     "STANDARD-CHAR": _is_standard_char,
-    "STRING": lambda value: type(value) is str,
+    "STRING": _is_string,
     "SIMPLE-STRING": lambda value: type(value) is str,
-    "VECTOR": _is_vector,
-    "ARRAY": _is_vector,
-    "SIMPLE-ARRAY": _is_vector,
+    "VECTOR": is_vector,
+    "ARRAY": is_array,
+    "SIMPLE-ARRAY": lambda value: is_array(value) and type(value) is not HeapArray,
     "SIMPLE-VECTOR": lambda value: type(value) is LispVector,
-    "SEQUENCE": lambda value: _is_list(value) or _is_vector(value),
+    "BIT-VECTOR": lambda value: type(value) is BitVector or (type(value) is HeapArray
+                                                             and value.is_bit_vector),
+    "SIMPLE-BIT-VECTOR": lambda value: type(value) is BitVector,
+    "SEQUENCE": lambda value: _is_list(value) or is_vector(value),
     "HASH-TABLE": lambda value: type(value) is HashTable,
     "PACKAGE": lambda value: type(value) is Package,
 }
@@ -277,7 +289,62 @@ def _compound_typep(value: object, head: str, arguments: list[object]) -> bool |
         return type(value) is int and 0 <= value < arguments[0]
     if head in NUMERIC_RANGE_TYPES:
         return _range_typep(value, head, arguments)
+    if head in _ARRAY_TYPE_PARAMETERS:
+        return _array_typep(value, head, arguments)
     return None
+
+
+# (head element-type dimensions), (head size) or (head element-type size)
+_ARRAY_TYPE_PARAMETERS = {"ARRAY": "element dimensions", "SIMPLE-ARRAY": "element dimensions",
+                          "VECTOR": "element size", "SIMPLE-VECTOR": "size", "STRING": "size",
+                          "SIMPLE-STRING": "size", "BIT-VECTOR": "size",
+                          "SIMPLE-BIT-VECTOR": "size"}
+
+
+def _array_typep(value: object, head: str, arguments: list[object]) -> bool | None:
+    """Compound array types: (array element-type dimensions), (vector element-type size),
+    (string size), ...; None for the size of an array that is not simple (it is in the heap)."""
+    if not ATOMIC_TYPES[head](value):
+        return False
+    star = cl_symbol("*")
+    parameters = _ARRAY_TYPE_PARAMETERS[head].split()
+    given = dict(zip(parameters, arguments, strict=False))
+    element = given.get("element", star)
+    if element is not star and upgraded_element_type(element) != _element_type_of(value):
+        return False
+    shape = given.get("dimensions", star)
+    if "size" in given and given["size"] is not star:
+        shape = lisp_list([given["size"]])
+    if shape is star:
+        return True
+    rank = value.rank if type(value) is HeapArray else len(_simple_dimensions(value))
+    wanted = shape if type(shape) is int else len(list(iter_list(shape)))
+    if rank != wanted:
+        return False
+    if type(shape) is int:
+        return True
+    if type(value) is HeapArray:
+        return None
+    return all(size is star or size == actual
+               for size, actual in zip(iter_list(shape), _simple_dimensions(value), strict=True))
+
+
+def _element_type_of(array: object) -> object:
+    if type(array) is str:
+        return cl_symbol("CHARACTER")
+    if type(array) is BitVector:
+        return cl_symbol("BIT")
+    if type(array) is LispVector:
+        return T
+    return array.element_type
+
+
+def _simple_dimensions(array: object) -> tuple[int, ...]:
+    if type(array) is str:
+        return (len(array),)
+    if type(array) is LispArray:
+        return array.dimensions
+    return (len(array.items),)
 
 
 def _any_of(answers) -> bool | None:

@@ -23,6 +23,7 @@ from cram_sfi.lisp.data import (
     iter_list,
     lisp_list,
 )
+from cram_sfi.machine.builtins.heap_arrays import HeapArray
 from cram_sfi.machine.builtins.registry import (
     LispError,
     Values,
@@ -90,7 +91,7 @@ def lisp_string(value: object) -> str:
 
 @builtin("STRINGP")
 def stringp(value: object) -> object:
-    return as_bool(type(value) is str)
+    return as_bool(type(value) is str or (type(value) is HeapArray and value.is_string))
 
 
 @builtin("SIMPLE-STRING-P")
