@@ -28,7 +28,8 @@ QUOTE = cl_symbol("QUOTE")
 # The SFI-IMPL functions expansions call (places.py and loop.py say what each does).
 IMPL = {name: impl_symbol(name) for name in (
     "PUTHASH", "SET-SLOT-VALUE", "WITH-CAR", "WITH-CDR", "WITH-NTH", "WITH-NTHCDR",
-    "WITH-GETF", "WITH-ELT", "WITH-AREF", "HASH-TABLE-PAIRS")}
+    "WITH-GETF", "WITH-ELT", "WITH-AREF", "WITH-ROW-MAJOR-AREF", "WITHOUT-PROPERTY",
+    "HASH-TABLE-PAIRS")}
 
 
 def form(origin: object, *items: object, tail: object = NIL) -> object:

@@ -1,5 +1,5 @@
 """Places and the macros that assign them: SETF PSETF PSETQ SHIFTF ROTATEF PUSH PUSHNEW POP INCF
-DECF MULTIPLE-VALUE-SETQ.
+DECF REMF MULTIPLE-VALUE-SETQ.
 
 A place is analysed once into a `Place`, as CL's GET-SETF-EXPANSION does: temporaries that
 evaluate its subforms exactly once, left to right, a form that reads it and a way to write it.
@@ -22,7 +22,9 @@ Other accessors go through their SETF functions: `(setf (get s p) v)` is
 Helpers the machine implements (each returns a fresh structure, old first, new value second):
 `(with-car cons new)`, `(with-cdr cons new)`, `(with-nth list new n)`, `(with-nthcdr list new n)`,
 `(with-getf plist new indicator)`, `(with-elt sequence new index)`,
-`(with-aref array new subscript...)`; and the mutating stores `(puthash key table new)`,
+`(with-aref array new subscript...)`, `(with-row-major-aref array new index)` (these two change
+a non-simple array in place and return it); `(without-property plist indicator)` => the plist
+without its first `indicator` property, and whether it had one; and the mutating stores `(puthash key table new)`,
 `(set-slot-value object slot-name new)`, which return `new`.
 """
 
@@ -251,6 +253,9 @@ ACCESSORS: dict[Symbol, Callable[[Cons, MacroEnvironment], Place]] = {
     cl_symbol("SVREF"): Functional("WITH-AREF", keys=(1, 1)),
     cl_symbol("CHAR"): Functional("WITH-AREF", keys=(1, 1)),
     cl_symbol("SCHAR"): Functional("WITH-AREF", keys=(1, 1)),
+    cl_symbol("BIT"): Functional("WITH-AREF", keys=(0, None)),
+    cl_symbol("SBIT"): Functional("WITH-AREF", keys=(0, None)),
+    cl_symbol("ROW-MAJOR-AREF"): Functional("WITH-ROW-MAJOR-AREF", keys=(1, 1)),
     cl_symbol("FIRST"): _rewritten(lambda place: call(place, "CAR", _one_argument(place))),
     cl_symbol("REST"): _rewritten(lambda place: call(place, "CDR", _one_argument(place))),
     **{cl_symbol(name): _rewritten(_nth_alias(index + 1)) for index, name in enumerate(_ORDINALS)},
@@ -428,6 +433,23 @@ def pop(whole: Cons, env: MacroEnvironment) -> object:
     old = env.gensym("LIST")
     return let(whole, "LET*", [*place.bindings, (old, place.read)],
                [place.update(call(whole, "CDR", old)), call(whole, "CAR", old)])
+
+
+@macro("REMF")
+def remf(whole: Cons, env: MacroEnvironment) -> object:
+    """(remf place indicator)
+
+    Removes the first property `indicator` and its value from the plist in the place; yields
+    T if there was one, else NIL.
+    """
+    place_form, indicator = arguments(whole, 2, 2)
+    place = analyse_place(place_form, env)
+    indicator_bindings, (indicator_value,) = _temporaries(env, [indicator])
+    plist, found = env.gensym("PLIST"), env.gensym("FOUND")
+    without = form(whole, IMPL["WITHOUT-PROPERTY"], place.read, indicator_value)
+    return let(whole, "LET*", place.bindings + indicator_bindings,
+               [call(whole, "MULTIPLE-VALUE-BIND", form(whole, plist, found), without,
+                     place.update(plist), found)])
 
 
 @macro("MULTIPLE-VALUE-SETQ")

@@ -340,6 +340,16 @@ def with_aref(ctx: BuiltinContext, array: object, new: object, *subscripts: obje
     return with_row_major_aref(ctx, array, new, row_major_index(dimensions, subscripts))
 
 
+def store_active_items(ctx: BuiltinContext, vector: HeapArray, items: Sequence[object]) -> None:
+    """Replace the first elements of a non-simple vector by `items`."""
+    for item in items:
+        check_element(vector.element_type, item)
+    contents = _contents(ctx, vector)
+    changed = (*items, *contents.items[len(items):])
+    ctx.heap_set(vector.location, ArrayContents(contents.dimensions, changed,
+                                                contents.fill_pointer, contents.displaced))
+
+
 @builtin("ARRAY-ROW-MAJOR-INDEX", context=True)
 def array_row_major_index(ctx: BuiltinContext, array: object, *subscripts: object) -> int:
     dimensions, _, _ = array_view(ctx, array)

@@ -7,10 +7,10 @@ that are not simple are changed in place and returned (arrays.py: WITH-AREF).
 
 from __future__ import annotations
 
-from cram_sfi.lisp.data import NIL, Cons, iter_list, lisp_list
+from cram_sfi.lisp.data import NIL, Cons, T, iter_list, lisp_list
 from cram_sfi.machine.builtins.arrays import is_vector, sequence_elements, with_aref
 from cram_sfi.machine.builtins.heap_arrays import HeapArray
-from cram_sfi.machine.builtins.registry import BuiltinContext, builtin, type_error
+from cram_sfi.machine.builtins.registry import BuiltinContext, Values, builtin, type_error
 from cram_sfi.machine.builtins.strings import index_error
 
 
@@ -59,6 +59,17 @@ def with_getf(plist: object, new: object, indicator: object) -> object:
             items[index + 1] = new
             return lisp_list(items)
     return Cons(indicator, Cons(new, plist))
+
+
+@builtin("SFI-IMPL:WITHOUT-PROPERTY")
+def without_property(plist: object, indicator: object) -> Values:
+    """(remf place indicator): the plist without the first `indicator` and its value, and T if
+    there was one (else the plist itself and NIL)."""
+    items = list(iter_list(plist))
+    for index in range(0, len(items) - 1, 2):
+        if items[index] is indicator:
+            return Values((lisp_list(items[:index] + items[index + 2:]), T))
+    return Values((plist, NIL))
 
 
 @builtin("SFI-IMPL:WITH-ELT", context=True)

@@ -24,7 +24,7 @@ from cram_sfi.lisp.data import (
     cl_symbol,
     lisp_list,
 )
-from cram_sfi.machine.builtins.arrays import sequence_elements
+from cram_sfi.machine.builtins.arrays import sequence_elements, store_active_items
 from cram_sfi.machine.builtins.heap_arrays import HeapArray
 from cram_sfi.machine.builtins.numbers import REAL_TYPES, to_double, to_single
 from cram_sfi.machine.builtins.predicates import ATOMIC_TYPES, builtin_typep, test_function
@@ -460,3 +460,66 @@ def impl_mismatch(sequence1: object, sequence2: object, test: object = NIL,
     index = mismatch_index(sequence_items(sequence1), sequence_items(sequence2),
                            test_function(test, "MISMATCH"), from_end is not NIL)
     return NIL if index is None else index
+
+
+# --- destructive functions: a non-simple array is changed in place, others are rebuilt --------
+
+def _store_items(ctx: BuiltinContext, sequence: object, items: Sequence[object]) -> object:
+    """`sequence` holding `items` (as many as it has active elements): changed in place when it
+    is a non-simple vector, else a new sequence of its kind (conses and simple vectors are
+    immutable)."""
+    if type(sequence) is HeapArray:
+        store_active_items(ctx, sequence, items)
+        return sequence
+    return like(sequence, items)
+
+
+def _elements(ctx: BuiltinContext, sequence: object) -> Sequence[object]:
+    if type(sequence) is HeapArray:
+        return sequence_elements(ctx, sequence)
+    return sequence_items(sequence)
+
+
+@builtin("REPLACE", context=True)
+def replace(ctx: BuiltinContext, target: object, source: object, *keywords: object) -> object:
+    """(replace target source &key start1 end1 start2 end2): the elements of `target` in
+    [start1, end1) replaced by those of `source` from start2, as many as both have."""
+    options = parse_keywords(keywords, ("START1", "END1", "START2", "END2"), "REPLACE")
+    items, source_items = list(_elements(ctx, target)), _elements(ctx, source)
+    start1, end1 = bounding_indices(len(items), options.get("START1", 0),
+                                    options.get("END1", NIL))
+    start2, end2 = bounding_indices(len(source_items), options.get("START2", 0),
+                                    options.get("END2", NIL))
+    count = min(end1 - start1, end2 - start2)
+    items[start1:start1 + count] = source_items[start2:start2 + count]
+    return _store_items(ctx, target, items)
+
+
+@builtin("FILL", context=True)
+def fill(ctx: BuiltinContext, sequence: object, item: object, *keywords: object) -> object:
+    """(fill sequence item &key start end)"""
+    options = parse_keywords(keywords, ("START", "END"), "FILL")
+    items = list(_elements(ctx, sequence))
+    start, end = bounding_indices(len(items), options.get("START", 0), options.get("END", NIL))
+    items[start:end] = [item] * (end - start)
+    return _store_items(ctx, sequence, items)
+
+
+@builtin("SFI-IMPL:STORE-ELEMENTS", context=True)
+def store_elements(ctx: BuiltinContext, sequence: object, items: object) -> object:
+    """The sequence holding the elements of the list `items` (for SORT, NREVERSE, MAP-INTO):
+    see REPLACE."""
+    return _store_items(ctx, sequence, list_items(items))
+
+
+@builtin("MAKE-SEQUENCE")
+def make_sequence(result_type: object, size: object, *keywords: object) -> object:
+    """(make-sequence result-type size &key initial-element)"""
+    options = parse_keywords(keywords, ("INITIAL-ELEMENT",), "MAKE-SEQUENCE")
+    kind = _sequence_kind(result_type)
+    if kind is None:
+        raise _unsupported_type("MAKE-SEQUENCE", result_type)
+    if type(size) is not int or size < 0:
+        raise type_error(size, "UNSIGNED-BYTE")
+    default = Char(0) if kind == "string" else 0 if kind == "vector" else NIL
+    return _as_kind(kind, [options.get("INITIAL-ELEMENT", default)] * size)
