@@ -24,8 +24,8 @@ Helpers the machine implements (each returns a fresh structure, old first, new v
 `(with-getf plist new indicator)`, `(with-elt sequence new index)`,
 `(with-aref array new subscript...)`, `(with-row-major-aref array new index)` (these two change
 a non-simple array in place and return it); `(without-property plist indicator)` => the plist
-without its first `indicator` property, and whether it had one; and the mutating stores `(puthash key table new)`,
-`(set-slot-value object slot-name new)`, which return `new`.
+without its first `indicator` property, and whether it had one; and the mutating stores
+`(puthash key table new)`, `(set-slot-value object slot-name new)`, which return `new`.
 """
 
 from __future__ import annotations
