@@ -575,10 +575,27 @@ def unknown_function_primitive(name: object):
     return Primitive(label, call, 0, None)
 
 
+def _set_symbol_plist(m, args, node) -> None:
+    value, symbol = args[0], _symbol(args[1])
+    m.globals = m.globals.set(("plist", symbol), value)
+    _return(m, value)
+
+
+def _set_fdefinition(m, args, node) -> None:
+    """(setf (fdefinition name) function): defines the function, as DEFUN does."""
+    from cram_sfi.machine.compiler import function_key
+
+    m.image.define_function(function_key(args[1]), args[0])
+    _return(m, args[0])
+
+
 def _setf_primitives() -> dict[str, object]:
     from cram_sfi.machine.machine import Primitive
 
-    return {"GET": Primitive("(SETF GET)", _set_get, 3, 4)}
+    return {"GET": Primitive("(SETF GET)", _set_get, 3, 4),
+            "SYMBOL-PLIST": Primitive("(SETF SYMBOL-PLIST)", _set_symbol_plist, 2, 2),
+            "FDEFINITION": Primitive("(SETF FDEFINITION)", _set_fdefinition, 2, 2),
+            "SYMBOL-FUNCTION": Primitive("(SETF SYMBOL-FUNCTION)", _set_fdefinition, 2, 2)}
 
 
 # Functions named (setf NAME), by NAME in COMMON-LISP.

@@ -8,7 +8,10 @@ return their elements in SBCL's order.
 
 from __future__ import annotations
 
+import zlib
+
 from cram_sfi.lisp.data import NIL, Cons, T, as_bool, cl_symbol, lisp_list
+from cram_sfi.lisp.printer import prin1_to_string
 from cram_sfi.machine.builtins.predicates import is_eq, is_eql, test_function
 from cram_sfi.machine.builtins.registry import LispError, builtin, parse_keywords, type_error
 from cram_sfi.machine.builtins.sequences import Test, list_items, sequence_options
@@ -222,6 +225,26 @@ def copy_tree(value: object) -> object:
         return value
     cells, tail = _conses(value)
     return lisp_list((copy_tree(cell.car) for cell in cells), tail)
+
+
+@builtin("COPY-ALIST")
+def copy_alist(value: object) -> object:
+    """A new alist whose pairs are new conses (elements that are not conses are kept)."""
+    cells, tail = _conses(_require_list(value))
+    return lisp_list((Cons(cell.car.car, cell.car.cdr) if isinstance(cell.car, Cons)
+                      else cell.car for cell in cells), tail)
+
+
+@builtin("NBUTLAST")
+def nbutlast(value: object, count: object = 1) -> object:
+    return butlast(value, count)
+
+
+@builtin("SXHASH")
+def sxhash(value: object) -> int:
+    """A non-negative fixnum, equal for EQUAL objects (the same in every run: from the
+    printed form, which EQUAL objects share)."""
+    return zlib.crc32(prin1_to_string(value, pretty=False).encode("utf-8"))
 
 
 @builtin("LDIFF")

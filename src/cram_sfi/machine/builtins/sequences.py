@@ -5,7 +5,8 @@ The CL functions accept the keywords :TEST (one of the tests `predicates.test_fu
 :FROM-END, :START, :END and :COUNT (and :KEY NIL); any other test or key is signalled as
 unsupported, for the Lisp definitions to handle. The SFI-IMPL:%... forms take positional
 arguments, `(sfi-impl:%find item sequence &optional test from-end)`, for the Lisp fast path.
-DELETE and NREVERSE are REMOVE and REVERSE: conses are immutable.
+DELETE is REMOVE and NREVERSE is REVERSE, except on non-simple vectors, which NREVERSE, REPLACE
+and FILL change in place: conses and simple vectors are immutable.
 """
 
 from __future__ import annotations
@@ -35,7 +36,7 @@ from cram_sfi.machine.builtins.registry import (
     parse_keywords,
     type_error,
 )
-from cram_sfi.machine.builtins.strings import bounding_indices, index_error, string_designator
+from cram_sfi.machine.builtins.strings import bounding_indices, character, index_error
 
 Test = Callable[[object, object], bool]
 
@@ -132,8 +133,11 @@ def reverse(sequence: object) -> object:
     return like(sequence, sequence_items(sequence)[::-1])
 
 
-@builtin("NREVERSE")
-def nreverse(sequence: object) -> object:
+@builtin("NREVERSE", context=True)
+def nreverse(ctx: BuiltinContext, sequence: object) -> object:
+    """A non-simple vector is reversed in place; other sequences are immutable: REVERSE."""
+    if type(sequence) is HeapArray:
+        return _store_items(ctx, sequence, _elements(ctx, sequence)[::-1])
     return reverse(sequence)
 
 
@@ -223,17 +227,10 @@ def coerce(value: object, result_type: object) -> object:
             raise type_error(value, "REAL")
         return _FLOAT_CONVERSIONS[name](value)
     if name == "CHARACTER":
-        return _character_from(value)
+        return character(value)
     if name in ATOMIC_TYPES:
         raise type_error(value, name)
     raise _unsupported_type("COERCE", result_type)
-
-
-def _character_from(value: object) -> Char:
-    text = string_designator(value)
-    if len(text) != 1:
-        raise type_error(value, "CHARACTER")
-    return Char(ord(text))
 
 
 def _unsupported_type(function_name: str, type_spec: object) -> LispError:

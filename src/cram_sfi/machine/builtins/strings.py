@@ -23,6 +23,7 @@ from cram_sfi.lisp.data import (
     iter_list,
     lisp_list,
 )
+from cram_sfi.lisp.printer import char_name
 from cram_sfi.machine.builtins.heap_arrays import HeapArray
 from cram_sfi.machine.builtins.registry import (
     LispError,
@@ -208,6 +209,65 @@ def code_char(code: object) -> Char:
     if type(code) is not int or not 0 <= code < CHAR_CODE_LIMIT:
         raise type_error(code, "INTEGER")
     return Char(code)
+
+
+@builtin("CHAR-INT")
+def char_int(char: object) -> int:
+    return require_char(char).code
+
+
+@builtin("STANDARD-CHAR-P")
+def standard_char_p(char: object) -> object:
+    code = require_char(char).code
+    return as_bool(31 < code < 127 or code == 10)
+
+
+@builtin("CHARACTER")
+def character(value: object) -> Char:
+    """(character designator): a character, or the one character of a string or symbol name."""
+    text = string_designator(value)
+    if len(text) != 1:
+        raise type_error(value, "CHARACTER")
+    return Char(ord(text))
+
+
+@builtin("CHAR-NAME")
+def lisp_char_name(char: object) -> str:
+    """SBCL's name: a control character's short name (Nul, Tab, Rubout...), else the Unicode
+    name with underscores."""
+    return char_name(require_char(char).code)
+
+
+# Names NAME-CHAR knows besides those CHAR-NAME gives (SBCL's).
+_CHAR_NAME_ALIASES = {"LINEFEED": 10, "LF": 10, "NULL": 0, "ESCAPE": 27, "ALTMODE": 27,
+                      "DEL": 127, "DELETE": 127, "BS": 8, "CR": 13, "SP": 32}
+_LOW_CHAR_CODES = {char_name(code).upper(): code for code in range(256)}
+
+
+def _code_named(name: str) -> int | None:
+    upper = name.upper()
+    code = _CHAR_NAME_ALIASES.get(upper, _LOW_CHAR_CODES.get(upper))
+    if code is not None:
+        return code
+    if len(upper) > 1 and upper[0] == "U":
+        digits = upper[2:] if upper[1] == "+" else upper[1:]
+        if digits and all(digit in "0123456789ABCDEF" for digit in digits):
+            code = int(digits, 16)
+            return code if code < CHAR_CODE_LIMIT else None
+    if " " in name:
+        return None
+    try:
+        code = ord(unicodedata.lookup(name.replace("_", " ")))
+    except KeyError:
+        return None
+    return code if char_name(code).upper() == upper else None
+
+
+@builtin("NAME-CHAR")
+def name_char(name: object) -> object:
+    """(name-char name): the character of that name (case does not matter), else NIL."""
+    code = _code_named(string_designator(name))
+    return NIL if code is None else Char(code)
 
 
 # --- character comparison -----------------------------------------------------------------------

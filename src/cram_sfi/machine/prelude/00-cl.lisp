@@ -344,8 +344,8 @@
                                predicate key))))
 
 (defun stable-sort (sequence predicate &key key)
-  (sfi-impl::like-sequence sequence
-                           (sfi-impl::merge-sort (sfi-impl::seq-list sequence) predicate key)))
+  (let ((sorted (sfi-impl::merge-sort (sfi-impl::seq-list sequence) predicate key)))
+    (if (listp sequence) sorted (sfi-impl::store-elements sequence sorted))))
 
 (defun sort (sequence predicate &key key)
   (stable-sort sequence predicate :key key))
