@@ -61,8 +61,10 @@ def upgraded_element_type(spec: object) -> object:
     """The element type SBCL makes arrays of for `spec` (UPGRADED-ARRAY-ELEMENT-TYPE)."""
     if isinstance(spec, Symbol):
         name = spec.name if spec.package is cl_symbol("T").package else None
-        if name in ("CHARACTER", "STANDARD-CHAR"):
+        if name == "CHARACTER":
             return CHARACTER
+        if name == "STANDARD-CHAR":
+            return BASE_CHAR
         if name in ("BASE-CHAR", "BIT", "FIXNUM", "SINGLE-FLOAT", "DOUBLE-FLOAT"):
             return spec
         if name == "SHORT-FLOAT":
@@ -588,7 +590,11 @@ def _adjusted_fill_pointer(ctx: BuiltinContext, array: object, requested: object
     if requested is NIL:
         if not has_fill_pointer:
             return None
-        return min(_contents(ctx, array).fill_pointer, sizes[0])
+        fill = _contents(ctx, array).fill_pointer
+        if fill > sizes[0]:
+            raise LispError("SIMPLE-ERROR", f"The fill pointer, {fill}, is larger than the new "
+                                            f"length of the vector ({sizes[0]}).")
+        return fill
     if not has_fill_pointer:
         raise LispError("SIMPLE-ERROR", "Can't supply a fill pointer to ADJUST-ARRAY for an "
                                         "array without one.")

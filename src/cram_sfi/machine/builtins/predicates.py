@@ -31,7 +31,7 @@ from cram_sfi.machine.builtins.arrays import is_array, is_vector, upgraded_eleme
 from cram_sfi.machine.builtins.hash_tables import HashTable
 from cram_sfi.machine.builtins.heap_arrays import HeapArray
 from cram_sfi.machine.builtins.numbers import FIXNUM_LIMIT, REAL_TYPES, require_number
-from cram_sfi.machine.builtins.registry import LispError, builtin
+from cram_sfi.machine.builtins.registry import LispError, builtin, type_error
 from cram_sfi.machine.builtins.strings import (
     char_equal_fold,
     downcase,
@@ -86,6 +86,9 @@ def is_equalp(a: object, b: object) -> bool:
             return type(b) is Char and char_equal_fold(a) == char_equal_fold(b)
         if type(a) is str and type(b) is str:
             return len(a) == len(b) and _fold(a) == _fold(b)
+        if type(a) is HeapArray or type(b) is HeapArray:
+            # compared by contents: the machine calls EQUALP again with simple copies
+            raise type_error(a if type(a) is HeapArray else b, "SIMPLE-ARRAY")
         if _is_vector(a):
             return _is_vector(b) and _vectors_equalp(a, b)
         return is_eql(a, b)
