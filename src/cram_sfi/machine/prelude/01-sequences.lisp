@@ -103,10 +103,15 @@
       (return (values (car tail) (cadr tail) tail)))))
 
 (defun remprop (symbol indicator)
-  (let ((plist (symbol-plist symbol)))
-    (when (remf plist indicator)
-      (setf (symbol-plist symbol) plist)
-      t)))
+  "The tail of the plist that started with the property (as in SBCL), or NIL."
+  (let* ((plist (symbol-plist symbol))
+         (tail (do ((tail plist (cddr tail)))
+                   ((endp tail) nil)
+                 (when (eq (car tail) indicator) (return tail)))))
+    (when tail
+      (remf plist indicator)
+      (setf (symbol-plist symbol) plist))
+    tail))
 
 (defun copy-symbol (symbol &optional copy-properties)
   (let ((copy (make-symbol (symbol-name symbol))))
