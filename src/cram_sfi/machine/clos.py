@@ -320,6 +320,10 @@ def _builtin_precedence(value: object) -> list[str]:
         return ["FUNCTION"]
     if type(value).__name__ == "HashTable":
         return ["HASH-TABLE"]
+    from cram_sfi.machine.builtins.arrays import array_class_names, is_other_array
+
+    if is_other_array(value):
+        return array_class_names(value)
     return []
 
 

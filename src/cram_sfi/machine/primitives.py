@@ -177,12 +177,15 @@ def check_type(m, args, node) -> None:
 
 @primitive("TYPE-OF", 1, 1)
 def type_of(m, args, node) -> None:
+    from cram_sfi.machine.builtins.arrays import array_type_of, is_other_array
     from cram_sfi.machine.clos import Instance
     from cram_sfi.machine.values import ConditionObject
 
     value = args[0]
     if isinstance(value, ConditionObject | Instance):
         _return(m, value.cls.name)
+    elif is_other_array(value):
+        _return(m, array_type_of(m, value))
     else:
         _return(m, _type_of_builtin(value))
 

@@ -231,3 +231,21 @@
   (adjust-array v 3)
   (list (length v) (array-dimension v 0)
         (adjust-array v 6 :fill-pointer 5 :initial-element 0)))
+
+;;; case: type-of-arrays
+(list (type-of (make-array 3 :fill-pointer 0))
+      (type-of (make-array 3 :element-type 'character :adjustable t :fill-pointer 0))
+      (type-of (make-array '(2 3)))
+      (type-of (make-array '(2 2) :adjustable t))
+      (type-of (make-array 3 :element-type 'bit))
+      (type-of (make-array 0 :element-type 'bit :adjustable t :fill-pointer 0)))
+
+;;; case: methods-dispatch-on-non-simple-arrays
+(defgeneric kind-of (x))
+(defmethod kind-of ((x string)) 'string)
+(defmethod kind-of ((x vector)) 'vector)
+(defmethod kind-of ((x array)) 'array)
+(defmethod kind-of ((x t)) 'other)
+(list (kind-of (make-array 2 :fill-pointer 0))
+      (kind-of (make-array 2 :element-type 'character :adjustable t))
+      (kind-of (make-array '(2 2))) (kind-of (make-array 2 :element-type 'bit)) (kind-of 1))

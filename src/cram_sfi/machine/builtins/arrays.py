@@ -377,6 +377,12 @@ def is_array(value: object) -> bool:
     return type(value) in (str, LispVector, BitVector, LispArray, HeapArray)
 
 
+def is_other_array(value: object) -> bool:
+    """An array that is neither a string nor a simple vector."""
+    kind = type(value)
+    return kind is BitVector or kind is LispArray or kind is HeapArray
+
+
 def is_vector(value: object) -> bool:
     kind = type(value)
     return kind is str or kind is LispVector or kind is BitVector \
@@ -693,3 +699,37 @@ def resolved(heap_get, value: object) -> object:
         items = [resolved(heap_get, item) for item in value.items]
         return value if all(map(operator.is_, items, value.items)) else LispVector(items)
     return value
+
+
+def array_type_of(ctx: BuiltinContext, array: object) -> object:
+    """TYPE-OF of a bit vector, an array of rank other than 1 or a non-simple array, as
+    SBCL's: (SIMPLE-BIT-VECTOR 3), (SIMPLE-ARRAY T (2 3)), (VECTOR T 3), ..."""
+    dimensions, _, element_type = array_view(ctx, array)
+    if type(array) is BitVector:
+        return lisp_list([cl_symbol("SIMPLE-BIT-VECTOR"), dimensions[0]])
+    if type(array) is LispArray:
+        return lisp_list([cl_symbol("SIMPLE-ARRAY"), element_type, lisp_list(dimensions)])
+    if array.rank != 1:
+        return lisp_list([cl_symbol("ARRAY"), element_type, lisp_list(dimensions)])
+    if element_type is BIT:
+        return lisp_list([cl_symbol("BIT-VECTOR"), dimensions[0]])
+    if element_type is BASE_CHAR:
+        return lisp_list([cl_symbol("BASE-STRING"), dimensions[0]])
+    return lisp_list([cl_symbol("VECTOR"), element_type, dimensions[0]])
+
+
+def array_class_names(array: object) -> list[str]:
+    """The built-in classes of a bit vector, an array of rank other than 1 or a non-simple
+    array, most specific first (for method dispatch)."""
+    if type(array) is BitVector:
+        return ["SIMPLE-BIT-VECTOR", "BIT-VECTOR", "VECTOR", "SIMPLE-ARRAY", "ARRAY",
+                "SEQUENCE"]
+    if type(array) is LispArray:
+        return ["SIMPLE-ARRAY", "ARRAY"]
+    if array.rank != 1:
+        return ["ARRAY"]
+    if array.is_string:
+        return ["STRING", "VECTOR", "ARRAY", "SEQUENCE"]
+    if array.is_bit_vector:
+        return ["BIT-VECTOR", "VECTOR", "ARRAY", "SEQUENCE"]
+    return ["VECTOR", "ARRAY", "SEQUENCE"]
