@@ -88,12 +88,23 @@ def test_an_unknown_global_variable_is_assumed_the_same_at_every_read():
 
 
 def test_an_assumed_global_keeps_an_assigned_value():
-    result = evaluate_source("(progn (setq *frame* 1) *frame*)")
+    result = evaluate_source("(progn (setq cram-tf:*frame* 1) cram-tf:*frame*)")
     assert [o.printed for o in result.outcomes] == ["1"] and result.complete
 
 
+def test_a_variable_of_a_built_in_substitute_nobody_defines_is_assumed():
+    result = evaluate_source("cpl:*no-such-cpl-variable*")
+    assert result.incomplete_reasons == ["unknown global variables assumed to have any value: "
+                                         "CRAM-LANGUAGE:*NO-SUCH-CPL-VARIABLE*"]
+
+
+def test_an_unbound_variable_of_loaded_code_is_unbound_as_in_sbcl():
+    result = evaluate_source("(progn (defpackage :mine (:use :cl)) (in-package :mine) *typo*)")
+    assert [o.printed for o in result.outcomes] == ["COMMON-LISP:UNBOUND-VARIABLE"]
+
+
 def test_a_declared_but_unbound_variable_is_still_unbound():
-    result = evaluate_source("(progn (defvar *declared*) *declared*)")
+    result = evaluate_source("(progn (defvar cram-tf:*declared*) cram-tf:*declared*)")
     assert [o.printed for o in result.outcomes] == ["COMMON-LISP:UNBOUND-VARIABLE"]
 
 

@@ -30,8 +30,8 @@ from cram_sfi.machine.values import (
 class Image:
     def __init__(self, registry: PackageRegistry | None = None):
         import cram_sfi.machine.builtins  # noqa: F401  (fills BUILTINS)
-        import cram_sfi.machine.reading  # noqa: F401  (its primitives)
         import cram_sfi.machine.host  # noqa: F401  (registers the host's primitives)
+        import cram_sfi.machine.reading  # noqa: F401  (its primitives)
         from cram_sfi.machine.primitives import PRIMITIVES, SETF_PRIMITIVES
 
         self.registry = registry or PackageRegistry()
@@ -62,6 +62,8 @@ class Image:
         self.unknown_calls: dict[object, int] = {}
         # Global variables nobody defines, read unbound (each got an assumed value), by name.
         self.assumed_globals: dict[Symbol, int] = {}
+        # cram-sfi's own packages (its substitutes of CRAM's systems), once the prelude is in.
+        self.builtin_packages: frozenset = frozenset()
         # Whether code has asked a designator for an older member of its chain (first-desig,
         # newest-effective-designator): until then the state cache need not tell apart what
         # only those could show (cram_sfi.model.designators.chain_view).
@@ -112,6 +114,13 @@ class Image:
         if isinstance(function, Closure) and function.info.name is None:
             function.info.name = name
         self.functions[name] = function
+
+    def assumable_global(self, symbol: Symbol) -> bool:
+        """Whether an unbound global variable belongs to code that is not loaded, so that its
+        value is assumed: its package was never defined (a system not found) or is one of
+        cram-sfi's substitutes. A variable of loaded code that is unbound is unbound."""
+        package = symbol.package
+        return package is not None and (package.placeholder or package in self.builtin_packages)
 
     def action_property_keys(self, action_type: str) -> list[Symbol]:
         """The properties the grounding rules of an action type read (model/groundings.py)."""

@@ -10,7 +10,8 @@ import operator
 from dataclasses import dataclass
 
 from cram_sfi.lisp.data import NIL, Symbol, cl_symbol
-from cram_sfi.machine.builtins.registry import Builtin, LispError, Values
+from cram_sfi.machine.builtins.heap_arrays import HeapArray, snapshot
+from cram_sfi.machine.builtins.registry import Builtin, HeapArgument, LispError, Values
 from cram_sfi.machine.nodes import (
     HALT,
     CatchFrame,
@@ -206,15 +207,15 @@ class Machine:
             constant = self.image.constant_value(symbol)
             if constant is not None:
                 return constant
-            if symbol not in self.image.specials:
+            if symbol not in self.image.specials and self.image.assumable_global(symbol):
                 return self.assume_global(symbol)
             raise LispError("UNBOUND-VARIABLE", f"The variable {symbol.name} is unbound.",
                             NAME=symbol) from None
 
     def assume_global(self, symbol: Symbol) -> Sym:
-        """A global variable nobody defines (a system not loaded): the worst case is any
-        value, the same at every read of the path until it is assigned (listed in the
-        result, like unknown functions)."""
+        """A global variable of code that is not loaded: the worst case is any value, the same
+        at every read of the path until it is assigned (listed in the result, like unknown
+        functions)."""
         assumed = self.image.assumed_globals
         assumed[symbol] = assumed.get(symbol, 0) + 1
         value = self.fresh("object", symbol.name)
@@ -347,7 +348,10 @@ class Machine:
             if type(arg) is Sym:
                 call_symbolic(self, builtin, args)
                 return
-        result = builtin.function(self, *args) if builtin.context else builtin.function(*args)
+        try:
+            result = builtin.function(self, *args) if builtin.context else builtin.function(*args)
+        except HeapArgument:
+            result = self.call_with_simple_arrays(builtin, args)
         if type(result) is Values:
             items = result.items
             self.value = items[0] if items else NIL
@@ -355,6 +359,12 @@ class Machine:
         else:
             self.value = result
             self.mv = None
+
+    def call_with_simple_arrays(self, builtin: Builtin, args: tuple) -> object:
+        """Call a builtin that does not take non-simple arrays with simple copies of them."""
+        args = tuple(snapshot(self.heap_get, arg) if type(arg) is HeapArray else arg
+                     for arg in args)
+        return builtin.function(self, *args) if builtin.context else builtin.function(*args)
 
     def call_primitive(self, primitive: Primitive, args: tuple, node: Node | None) -> None:
         count = len(args)

@@ -4,6 +4,7 @@ import importlib
 import importlib.util
 
 from cram_sfi.machine.builtins import (
+    arrays,
     bits,
     floats,
     hash_tables,
@@ -25,5 +26,5 @@ for _module in OPTIONAL_MODULES:
     if importlib.util.find_spec(f"{__name__}.{_module}") is not None:
         importlib.import_module(f"{__name__}.{_module}")
 
-__all__ = ["bits", "floats", "hash_tables", "lists", "numbers", "places", "predicates",
-           "random_states", "sequences", "strings", "symbols", "times"]
+__all__ = ["arrays", "bits", "floats", "hash_tables", "lists", "numbers", "places",
+           "predicates", "random_states", "sequences", "strings", "symbols", "times"]

@@ -5,7 +5,8 @@ The CL functions accept the keywords :TEST (one of the tests `predicates.test_fu
 :FROM-END, :START, :END and :COUNT (and :KEY NIL); any other test or key is signalled as
 unsupported, for the Lisp definitions to handle. The SFI-IMPL:%... forms take positional
 arguments, `(sfi-impl:%find item sequence &optional test from-end)`, for the Lisp fast path.
-DELETE and NREVERSE are REMOVE and REVERSE: conses are immutable.
+DELETE is REMOVE and NREVERSE is REVERSE, except on non-simple vectors, which NREVERSE, REPLACE
+and FILL change in place: conses and simple vectors are immutable.
 """
 
 from __future__ import annotations
@@ -15,6 +16,7 @@ from collections.abc import Callable, Sequence
 from cram_sfi.lisp.data import (
     COMMON_LISP,
     NIL,
+    BitVector,
     Char,
     Cons,
     LispVector,
@@ -23,10 +25,18 @@ from cram_sfi.lisp.data import (
     cl_symbol,
     lisp_list,
 )
+from cram_sfi.machine.builtins.arrays import sequence_elements, store_active_items
+from cram_sfi.machine.builtins.heap_arrays import HeapArray
 from cram_sfi.machine.builtins.numbers import REAL_TYPES, to_double, to_single
 from cram_sfi.machine.builtins.predicates import ATOMIC_TYPES, builtin_typep, test_function
-from cram_sfi.machine.builtins.registry import LispError, builtin, parse_keywords, type_error
-from cram_sfi.machine.builtins.strings import bounding_indices, index_error, string_designator
+from cram_sfi.machine.builtins.registry import (
+    BuiltinContext,
+    LispError,
+    builtin,
+    parse_keywords,
+    type_error,
+)
+from cram_sfi.machine.builtins.strings import bounding_indices, character, index_error
 
 Test = Callable[[object, object], bool]
 
@@ -50,7 +60,7 @@ def sequence_items(value: object) -> Sequence[object]:
         return list_items(value)
     if type(value) is str:
         return [Char(ord(char)) for char in value]
-    if type(value) is LispVector:
+    if type(value) is LispVector or type(value) is BitVector:
         return value.items
     raise type_error(value, "SEQUENCE")
 
@@ -68,11 +78,13 @@ def like(sequence: object, items: Sequence[object]) -> object:
         return string_from_items(items)
     if type(sequence) is LispVector:
         return LispVector(items)
+    if type(sequence) is BitVector:
+        return BitVector(items)
     return lisp_list(items)
 
 
-@builtin("LENGTH")
-def length(sequence: object) -> int:
+@builtin("LENGTH", context=True)
+def length(ctx: BuiltinContext, sequence: object) -> int:
     if type(sequence) is str:
         return len(sequence)
     if type(sequence) is LispVector:
@@ -83,13 +95,17 @@ def length(sequence: object) -> int:
         count += 1
         cell = cell.cdr
     if cell is not NIL:
+        if count == 0 and (type(sequence) is BitVector or type(sequence) is HeapArray):
+            return len(sequence_elements(ctx, sequence))
         raise type_error(sequence, "LIST" if count else "SEQUENCE")
     return count
 
 
-@builtin("ELT")
-def elt(sequence: object, index: object) -> object:
-    items = sequence_items(sequence)
+@builtin("ELT", context=True)
+def elt(ctx: BuiltinContext, sequence: object, index: object) -> object:
+    """(elt sequence index): of a vector with a fill pointer, an active element."""
+    items = sequence_elements(ctx, sequence) if type(sequence) is HeapArray \
+        else sequence_items(sequence)
     if type(index) is not int or not 0 <= index < len(items):
         raise index_error(index, len(items))
     return items[index]
@@ -117,8 +133,11 @@ def reverse(sequence: object) -> object:
     return like(sequence, sequence_items(sequence)[::-1])
 
 
-@builtin("NREVERSE")
-def nreverse(sequence: object) -> object:
+@builtin("NREVERSE", context=True)
+def nreverse(ctx: BuiltinContext, sequence: object) -> object:
+    """A non-simple vector is reversed in place; other sequences are immutable: REVERSE."""
+    if type(sequence) is HeapArray:
+        return _store_items(ctx, sequence, _elements(ctx, sequence)[::-1])
     return reverse(sequence)
 
 
@@ -129,84 +148,22 @@ def vector(*items: object) -> LispVector:
     return LispVector(items)
 
 
-@builtin("VECTORP")
-def vectorp(value: object) -> object:
-    return as_bool(type(value) is str or type(value) is LispVector)
-
-
 @builtin("SIMPLE-VECTOR-P")
 def simple_vector_p(value: object) -> object:
     return as_bool(type(value) is LispVector)
-
-
-@builtin("ARRAYP")
-def arrayp(value: object) -> object:
-    return as_bool(type(value) is str or type(value) is LispVector)
-
-
-@builtin("AREF")
-def aref(array: object, *subscripts: object) -> object:
-    if type(array) is not str and type(array) is not LispVector:
-        raise type_error(array, "ARRAY")
-    if len(subscripts) != 1:
-        raise LispError("SIMPLE-ERROR", f"AREF: wrong number of subscripts, {len(subscripts)}, "
-                                        "for an array of rank 1")
-    return _vector_ref(array, subscripts[0])
 
 
 @builtin("SVREF")
 def svref(vector: object, index: object) -> object:
     if type(vector) is not LispVector:
         raise type_error(vector, "SIMPLE-VECTOR")
-    return _vector_ref(vector, index)
-
-
-def _vector_ref(vector: str | LispVector, index: object) -> object:
-    size = len(vector) if type(vector) is str else len(vector.items)
-    if type(index) is not int or not 0 <= index < size:
-        raise index_error(index, size)
-    return Char(ord(vector[index])) if type(vector) is str else vector.items[index]
+    items = vector.items
+    if type(index) is not int or not 0 <= index < len(items):
+        raise index_error(index, len(items))
+    return items[index]
 
 
 _STRING_ELEMENT_TYPES = {"CHARACTER", "BASE-CHAR", "STANDARD-CHAR"}
-
-
-@builtin("MAKE-ARRAY")
-def make_array(dimensions: object, *keywords: object) -> object:
-    """(make-array n &key element-type initial-element initial-contents) for simple vectors;
-    a character element type makes a string."""
-    options = parse_keywords(keywords, ("ELEMENT-TYPE", "INITIAL-ELEMENT", "INITIAL-CONTENTS",
-                                        "ADJUSTABLE", "FILL-POINTER", "DISPLACED-TO"),
-                             "MAKE-ARRAY")
-    size = _vector_size(dimensions)
-    for option in ("ADJUSTABLE", "FILL-POINTER", "DISPLACED-TO"):
-        if options.get(option, NIL) is not NIL:
-            raise LispError("SIMPLE-ERROR", f"MAKE-ARRAY: :{option} is not supported "
-                                            "(only simple vectors are)")
-    element_type = options.get("ELEMENT-TYPE", NIL)
-    is_string = isinstance(element_type, Symbol) and element_type.name in _STRING_ELEMENT_TYPES
-    items = _initial_items(options, size, Char(0) if is_string else 0)
-    return string_from_items(items) if is_string else LispVector(items)
-
-
-def _vector_size(dimensions: object) -> int:
-    if isinstance(dimensions, Cons) and dimensions.cdr is NIL:
-        dimensions = dimensions.car
-    if isinstance(dimensions, Cons):
-        raise LispError("SIMPLE-ERROR", "MAKE-ARRAY: only one-dimensional arrays are supported")
-    if type(dimensions) is not int or dimensions < 0:
-        raise type_error(dimensions, "UNSIGNED-BYTE")
-    return dimensions
-
-
-def _initial_items(options: dict[str, object], size: int, default: object) -> Sequence[object]:
-    if "INITIAL-CONTENTS" in options:
-        items = sequence_items(options["INITIAL-CONTENTS"])
-        if len(items) != size:
-            raise LispError("SIMPLE-ERROR", f"MAKE-ARRAY: :INITIAL-CONTENTS has {len(items)} "
-                                            f"elements, the array {size}")
-        return items
-    return [options.get("INITIAL-ELEMENT", default)] * size
 
 
 # --- conversion ---------------------------------------------------------------------------------
@@ -270,17 +227,10 @@ def coerce(value: object, result_type: object) -> object:
             raise type_error(value, "REAL")
         return _FLOAT_CONVERSIONS[name](value)
     if name == "CHARACTER":
-        return _character_from(value)
+        return character(value)
     if name in ATOMIC_TYPES:
         raise type_error(value, name)
     raise _unsupported_type("COERCE", result_type)
-
-
-def _character_from(value: object) -> Char:
-    text = string_designator(value)
-    if len(text) != 1:
-        raise type_error(value, "CHARACTER")
-    return Char(ord(text))
 
 
 def _unsupported_type(function_name: str, type_spec: object) -> LispError:
@@ -507,3 +457,66 @@ def impl_mismatch(sequence1: object, sequence2: object, test: object = NIL,
     index = mismatch_index(sequence_items(sequence1), sequence_items(sequence2),
                            test_function(test, "MISMATCH"), from_end is not NIL)
     return NIL if index is None else index
+
+
+# --- destructive functions: a non-simple array is changed in place, others are rebuilt --------
+
+def _store_items(ctx: BuiltinContext, sequence: object, items: Sequence[object]) -> object:
+    """`sequence` holding `items` (as many as it has active elements): changed in place when it
+    is a non-simple vector, else a new sequence of its kind (conses and simple vectors are
+    immutable)."""
+    if type(sequence) is HeapArray:
+        store_active_items(ctx, sequence, items)
+        return sequence
+    return like(sequence, items)
+
+
+def _elements(ctx: BuiltinContext, sequence: object) -> Sequence[object]:
+    if type(sequence) is HeapArray:
+        return sequence_elements(ctx, sequence)
+    return sequence_items(sequence)
+
+
+@builtin("REPLACE", context=True)
+def replace(ctx: BuiltinContext, target: object, source: object, *keywords: object) -> object:
+    """(replace target source &key start1 end1 start2 end2): the elements of `target` in
+    [start1, end1) replaced by those of `source` from start2, as many as both have."""
+    options = parse_keywords(keywords, ("START1", "END1", "START2", "END2"), "REPLACE")
+    items, source_items = list(_elements(ctx, target)), _elements(ctx, source)
+    start1, end1 = bounding_indices(len(items), options.get("START1", 0),
+                                    options.get("END1", NIL))
+    start2, end2 = bounding_indices(len(source_items), options.get("START2", 0),
+                                    options.get("END2", NIL))
+    count = min(end1 - start1, end2 - start2)
+    items[start1:start1 + count] = source_items[start2:start2 + count]
+    return _store_items(ctx, target, items)
+
+
+@builtin("FILL", context=True)
+def fill(ctx: BuiltinContext, sequence: object, item: object, *keywords: object) -> object:
+    """(fill sequence item &key start end)"""
+    options = parse_keywords(keywords, ("START", "END"), "FILL")
+    items = list(_elements(ctx, sequence))
+    start, end = bounding_indices(len(items), options.get("START", 0), options.get("END", NIL))
+    items[start:end] = [item] * (end - start)
+    return _store_items(ctx, sequence, items)
+
+
+@builtin("SFI-IMPL:STORE-ELEMENTS", context=True)
+def store_elements(ctx: BuiltinContext, sequence: object, items: object) -> object:
+    """The sequence holding the elements of the list `items` (for SORT, NREVERSE, MAP-INTO):
+    see REPLACE."""
+    return _store_items(ctx, sequence, list_items(items))
+
+
+@builtin("MAKE-SEQUENCE")
+def make_sequence(result_type: object, size: object, *keywords: object) -> object:
+    """(make-sequence result-type size &key initial-element)"""
+    options = parse_keywords(keywords, ("INITIAL-ELEMENT",), "MAKE-SEQUENCE")
+    kind = _sequence_kind(result_type)
+    if kind is None:
+        raise _unsupported_type("MAKE-SEQUENCE", result_type)
+    if type(size) is not int or size < 0:
+        raise type_error(size, "UNSIGNED-BYTE")
+    default = Char(0) if kind == "string" else 0 if kind == "vector" else NIL
+    return _as_kind(kind, [options.get("INITIAL-ELEMENT", default)] * size)
