@@ -251,6 +251,9 @@ class ExpansionEnvironment:
         self.counter += 1
         return Symbol(f"{prefix}{self.counter}")
 
+    def setf_expansion(self, place: object) -> object:
+        return None
+
     def macroexpand_1(self, form: object) -> tuple[object, bool]:
         if isinstance(form, Symbol):
             for scope in reversed(self.symbol_macros):

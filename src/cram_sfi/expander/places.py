@@ -90,10 +90,32 @@ def analyse_place(place: object, env: MacroEnvironment) -> Place:
     accessor = ACCESSORS.get(operator) or _cxr_accessor(operator)
     if accessor is not None:
         return accessor(place, env)
+    user = _user_place(place, env)
+    if user is not None:
+        return user
     expansion, expanded = env.macroexpand_1(place)
     if expanded:
         return analyse_place(expansion, env)
     return _setf_function_place(place, env)
+
+
+def _user_place(place: Cons, env: MacroEnvironment) -> Place | None:
+    """A place defined by the program (DEFSETF, DEFINE-SETF-EXPANDER, a typed structure's
+    accessor), or None."""
+    expansion = env.setf_expansion(place)
+    if expansion is None:
+        return None
+    if isinstance(expansion, Cons):  # an alias: the place is this other place
+        return analyse_place(expansion, env)
+    temporaries, values, stores, store_form, access_form = expansion
+    bindings = list(zip(temporaries, values, strict=True))
+    if len(stores) == 1:
+        def update(value: object) -> object:
+            return let(place, "LET", [(stores[0], value)], [store_form])
+    else:
+        def update(value: object) -> object:
+            return call(place, "MULTIPLE-VALUE-BIND", form(place, *stores), value, store_form)
+    return Place(bindings, access_form, update, True)
 
 
 def _temporaries(env: MacroEnvironment, forms: list[object]

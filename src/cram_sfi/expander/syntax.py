@@ -22,6 +22,12 @@ class MacroEnvironment(Protocol):
         """A fresh uninterned symbol."""
         ...
 
+    def setf_expansion(self, place: Cons) -> object:
+        """How the program defines the place `place` (DEFSETF, DEFINE-SETF-EXPANDER): None
+        (it does not), another place form it stands for, or the five values of
+        GET-SETF-EXPANSION as a tuple (temporaries, values, stores, store form, access form)."""
+        ...
+
 
 Transformer = Callable[[Cons, MacroEnvironment], object]
 

@@ -175,10 +175,11 @@ def condition_name(condition: object) -> str:
 
 def to_outcome(result: RunResult, registry: PackageRegistry) -> Outcome:
     from cram_sfi.lisp.printer import prin1_to_string
+    from cram_sfi.machine.structures import printable
 
     if result.kind == "value":
-        return Outcome("value", prin1_to_string(result.value, registry.cl_user, pretty=False),
-                       result)
+        value = printable(result.state.heap, result.value, registry.cl_user)
+        return Outcome("value", prin1_to_string(value, registry.cl_user, pretty=False), result)
     if result.kind == "escaped":
         return Outcome("condition", condition_name(result.condition), result)
     return Outcome("incomplete", result.reason, result)

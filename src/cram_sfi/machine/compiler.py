@@ -748,6 +748,19 @@ class Compiler:
         expander = self.make_macro_function(args[0], args[1], args[2:], form)
         return n.Call(impl_symbol("%DEFMACRO"), (n.Const(args[0]), n.Const(expander)), form)
 
+    def form_macro_lambda(self, form: Cons, scope) -> n.Node:
+        """(sfi-impl::%macro-lambda name lambda-list body...): the expander function
+        (lambda (form env) ...) of a macro with this lambda list (for DEFINE-SETF-EXPANDER,
+        DEFINE-COMPILER-MACRO, DEFTYPE)."""
+        from cram_sfi.machine.destructuring import macro_lambda
+
+        args = _proper(form.cdr, form)
+        if len(args) < 2 or not isinstance(args[0], Symbol):
+            raise CompileError(f"expected (%macro-lambda name lambda-list body...), "
+                               f"got {_show(form)}")
+        lambda_form = macro_lambda(args[0], args[1], args[2:], self.gensym)
+        return self.compile_function_form(lambda_form, scope, args[0])
+
     def make_macro_function(self, name: Symbol, lambda_list: object, body: list,
                             form: object) -> Closure:
         from cram_sfi.machine.destructuring import macro_lambda
@@ -812,6 +825,12 @@ class Compiler:
 
         return self.compile(expand_defmethod(form, self.gensym), scope)
 
+    def form_defstruct(self, form: Cons, scope) -> n.Node:
+        """(defstruct name-and-options [doc] slot-description...)"""
+        from cram_sfi.machine.structures import compile_defstruct
+
+        return self.compile(compile_defstruct(self, form, scope), scope)
+
     def form_in_package(self, form: Cons, scope) -> n.Node:
         """(in-package name)"""
         (name,) = _exactly(form, 1, "(in-package name)")
@@ -842,6 +861,11 @@ class MacroEnvironment:
 
     def gensym(self, prefix: str = "G") -> Symbol:
         return self.compiler.gensym(prefix)
+
+    def setf_expansion(self, place: Cons) -> object:
+        from cram_sfi.machine.setf import setf_expansion
+
+        return setf_expansion(self.compiler, place, self.scope)
 
 
 class _PlainBinding:
@@ -957,10 +981,9 @@ _SPECIAL_FORMS = {
     "DEFPARAMETER": "form_defparameter", "DEFCONSTANT": "form_defconstant",
     "DECLAIM": "form_declaim", "DEFINE-CONDITION": "form_define_condition",
     "IN-PACKAGE": "form_in_package", "DEFPACKAGE": "form_defpackage",
-    "DEFSTRUCT": "form_unsupported", "DEFTYPE": "form_unsupported",
+    "DEFSTRUCT": "form_defstruct", "DEFTYPE": "form_unsupported",
     "DEFCLASS": "form_defclass", "DEFGENERIC": "form_defgeneric",
     "DEFMETHOD": "form_defmethod", "DEFINE-METHOD-COMBINATION": "form_unsupported",
-    "DEFINE-SETF-EXPANDER": "form_unsupported", "DEFSETF": "form_unsupported",
 }
 
-_IMPL_FORMS: dict[str, str] = {}
+_IMPL_FORMS: dict[str, str] = {"%MACRO-LAMBDA": "form_macro_lambda"}

@@ -30,6 +30,7 @@ from cram_sfi.machine.values import (
 class Image:
     def __init__(self, registry: PackageRegistry | None = None):
         import cram_sfi.machine.builtins  # noqa: F401  (fills BUILTINS)
+        import cram_sfi.machine.definitions  # noqa: F401  (fills PRIMITIVES with its own)
         from cram_sfi.machine.primitives import PRIMITIVES, SETF_PRIMITIVES
 
         self.registry = registry or PackageRegistry()
@@ -54,6 +55,18 @@ class Image:
         self.model = None     # the worst-case model (cram_sfi.model), once installed
         self.classes: dict[Symbol, object] = {}     # defclass name -> clos.StandardClass
         self.generics: dict[object, object] = {}    # function name -> clos.GenericFunction
+        # defstruct :type list/vector name -> structures.StructureClass (no class, a type)
+        self.typed_structures: dict[Symbol, object] = {}
+        # accessor -> (template, variable): (accessor x) is the place `template` with x for
+        # `variable` (typed structures' slots)
+        self.place_aliases: dict[Symbol, tuple] = {}
+        # accessor -> function of (form env) returning the list of the five values of
+        # GET-SETF-EXPANSION (defsetf, define-setf-expander)
+        self.setf_expanders: dict[Symbol, object] = {}
+        self.symbol_macros: dict[Symbol, object] = {}    # define-symbol-macro
+        self.compiler_macros: dict[object, object] = {}  # define-compiler-macro (never run)
+        self.type_expanders: dict[Symbol, object] = {}   # deftype name -> expander function
+        self.documentation: dict[tuple, object] = {}     # (name, doc-type) -> string
         # def-fact-group name -> (predicates, rules), as written (for action groundings)
         self.fact_groups: dict[Symbol, tuple] = {}
         # Calls of functions nobody defined, by name, over everything explored.

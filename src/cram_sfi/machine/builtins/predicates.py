@@ -120,9 +120,13 @@ def lisp_equal(a: object, b: object) -> object:
     return T if is_equal(a, b) else NIL
 
 
-@builtin("EQUALP")
-def lisp_equalp(a: object, b: object) -> object:
-    return T if is_equalp(a, b) else NIL
+@builtin("EQUALP", context=True)
+def lisp_equalp(ctx, a: object, b: object) -> object:
+    """Structures are EQUALP when of the same class with EQUALP slots (which live in the heap:
+    see structures.comparable)."""
+    from cram_sfi.machine.structures import comparable
+
+    return T if is_equalp(comparable(ctx.heap, a), comparable(ctx.heap, b)) else NIL
 
 
 @builtin("NOT")
