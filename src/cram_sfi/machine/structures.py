@@ -53,7 +53,7 @@ class StructureClass:
     descriptions: tuple[StructureSlot, ...] = ()
     constructor: Symbol | None = None  # the keyword constructor (#S uses it), if any
     representation: object = None      # None (a structure object), LIST or VECTOR
-    # A typed structure's elements: NIL (an :initial-offset place), a name (:named), or the
+    # A typed structure's elements: NIL or 0 (an :initial-offset place), a name (:named), or the
     # StructureSlot stored there.
     layout: tuple = ()
 
@@ -208,7 +208,7 @@ def _make_class(image, options: _Options, descriptions: list) -> StructureClass:
         inherited = [replaced[id(s)] for s in parent.descriptions]
         layout = [replaced.get(id(e), e) for e in parent.layout]
     own = [_slot_description(d) for d in descriptions]
-    layout += [NIL] * options.offset
+    layout += [0 if options.representation is VECTOR else NIL] * options.offset  # as SBCL
     if options.named and options.representation is not None:
         layout.append(options.name)
     layout += own
@@ -285,7 +285,8 @@ def _constructor(cls: StructureClass, name: Symbol, boa: object) -> Cons:
         body = lisp_list([impl_symbol("%MAKE-STRUCTURE"), _quote(cls),
                           lisp_list([LIST, *values.values()])])
     else:
-        items = [_quote(e) if isinstance(e, Symbol) else values[e.name] for e in cls.layout]
+        items = [e if isinstance(e, int) else _quote(e) if isinstance(e, Symbol)
+                 else values[e.name] for e in cls.layout]
         body = lisp_list([LIST if cls.representation is LIST else VECTOR, *items])
     return _defun(name, lambda_list, body)
 

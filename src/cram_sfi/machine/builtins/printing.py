@@ -76,8 +76,8 @@ def lisp_print(ctx: BuiltinContext, obj: object, stream: object = NIL) -> object
     """(print object): a newline, the object as by PRIN1, then a space."""
     _check_stream(stream)
     ctx.write_output("\n")
-    ctx.write_output(write_to_string(_printable(ctx, obj), escape=True, package=ctx.current_package(),
-                                     pretty=print_pretty(ctx)))
+    ctx.write_output(write_to_string(_printable(ctx, obj), escape=True,
+                                     package=ctx.current_package(), pretty=print_pretty(ctx)))
     ctx.write_output(" ")
     return obj
 
