@@ -94,6 +94,56 @@ class GenericFunction:
 STANDARD_OBJECT = cl_symbol("STANDARD-OBJECT")
 
 
+@dataclass(eq=False)
+class BuiltInClass:
+    """A class of the standard that is no defclass: INTEGER, CONS, HASH-TABLE, STANDARD-CLASS...
+    (`metaclass` is the name of the class it is an instance of)."""
+
+    name: Symbol
+    metaclass: str = "BUILT-IN-CLASS"
+
+    def lisp_print(self, escape: bool) -> str:
+        from cram_sfi.lisp.printer import prin1_to_string
+
+        return f"#<{self.metaclass} {prin1_to_string(self.name)}>"
+
+
+# The classes of COMMON-LISP that FIND-CLASS knows besides the condition types, defclasses
+# and STRUCTURE-OBJECT, with their metaclass (BUILT-IN-CLASS unless said).
+_STANDARD_CLASSES = {
+    **dict.fromkeys(
+        "ARRAY BASE-STRING BIGNUM BIT-VECTOR BROADCAST-STREAM CHARACTER COMPLEX "
+        "CONCATENATED-STREAM CONS DOUBLE-FLOAT ECHO-STREAM FILE-STREAM FIXNUM FLOAT FUNCTION "
+        "HASH-TABLE INTEGER LIST LOGICAL-PATHNAME NULL NUMBER PACKAGE PATHNAME RANDOM-STATE "
+        "RATIO RATIONAL READTABLE REAL SEQUENCE SIMPLE-ARRAY SIMPLE-BASE-STRING "
+        "SIMPLE-BIT-VECTOR SIMPLE-STRING SIMPLE-VECTOR SINGLE-FLOAT STREAM STRING "
+        "STRING-STREAM SYMBOL SYNONYM-STREAM T TWO-WAY-STREAM VECTOR".split(),
+        "BUILT-IN-CLASS"),
+    **dict.fromkeys("BUILT-IN-CLASS CLASS METHOD METHOD-COMBINATION STANDARD-CLASS "
+                    "STANDARD-METHOD STRUCTURE-CLASS".split(), "STANDARD-CLASS"),
+    **dict.fromkeys("GENERIC-FUNCTION STANDARD-GENERIC-FUNCTION".split(),
+                    "FUNCALLABLE-STANDARD-CLASS"),
+    "RESTART": "STRUCTURE-CLASS",
+}
+
+
+def define_standard_classes(image) -> None:
+    """FIND-CLASS of every class of the standard gives a class object."""
+    from cram_sfi.machine.structures import structure_object_class
+
+    for name, metaclass in _STANDARD_CLASSES.items():
+        image.classes[cl_symbol(name)] = BuiltInClass(cl_symbol(name), metaclass)
+    _standard_object(image)
+    structure_object_class(image)
+
+
+def class_typep(image, value: object, cls: object) -> bool:
+    """Is `value` an instance of the class `cls` (or of a subclass)?"""
+    if isinstance(cls, BuiltInClass):
+        return cls.name in class_precedence_names(image, value)
+    return isinstance(value, Instance) and cls in value.cls.precedence
+
+
 # -- classes ------------------------------------------------------------------------------------
 
 def define_class(image, form: Cons, thunks: tuple) -> Symbol:
@@ -297,12 +347,16 @@ def class_precedence_names(image, value: object) -> list[Symbol]:
 
 
 def _builtin_precedence(value: object) -> list[str]:
+    metaclass = _metaclass(value)
+    if metaclass is not None:
+        return [metaclass, "CLASS", "STANDARD-OBJECT"]
     if isinstance(value, Symbol):
         return ["NULL", "SYMBOL", "LIST", "SEQUENCE"] if value is NIL else ["SYMBOL"]
     if isinstance(value, bool):
         return []
     if isinstance(value, int):
-        return ["INTEGER", "RATIONAL", "REAL", "NUMBER"]
+        size = "FIXNUM" if -2**62 <= value < 2**62 else "BIGNUM"
+        return [size, "INTEGER", "RATIONAL", "REAL", "NUMBER"]
     if isinstance(value, Fraction):
         return ["RATIO", "RATIONAL", "REAL", "NUMBER"]
     if isinstance(value, float):
@@ -321,6 +375,19 @@ def _builtin_precedence(value: object) -> list[str]:
     if type(value).__name__ == "HashTable":
         return ["HASH-TABLE"]
     return []
+
+
+def _metaclass(value: object) -> str | None:
+    """The name of the class of a class object, or None for other values."""
+    from cram_sfi.machine.structures import StructureClass
+
+    if isinstance(value, StandardClass):
+        return "STANDARD-CLASS"
+    if isinstance(value, BuiltInClass):
+        return value.metaclass
+    if isinstance(value, StructureClass):
+        return "STRUCTURE-CLASS"
+    return None
 
 
 def add_method(image, name: object, qualifiers: list, specializers: list,

@@ -831,6 +831,12 @@ class Compiler:
 
         return self.compile(compile_defstruct(self, form, scope), scope)
 
+    def form_deftype(self, form: Cons, scope) -> n.Node:
+        """(deftype name lambda-list [doc] body...)"""
+        from cram_sfi.machine.types import expand_deftype
+
+        return self.compile(expand_deftype(form), scope)
+
     def form_in_package(self, form: Cons, scope) -> n.Node:
         """(in-package name)"""
         (name,) = _exactly(form, 1, "(in-package name)")
@@ -981,7 +987,7 @@ _SPECIAL_FORMS = {
     "DEFPARAMETER": "form_defparameter", "DEFCONSTANT": "form_defconstant",
     "DECLAIM": "form_declaim", "DEFINE-CONDITION": "form_define_condition",
     "IN-PACKAGE": "form_in_package", "DEFPACKAGE": "form_defpackage",
-    "DEFSTRUCT": "form_defstruct", "DEFTYPE": "form_unsupported",
+    "DEFSTRUCT": "form_defstruct", "DEFTYPE": "form_deftype",
     "DEFCLASS": "form_defclass", "DEFGENERIC": "form_defgeneric",
     "DEFMETHOD": "form_defmethod", "DEFINE-METHOD-COMBINATION": "form_unsupported",
 }

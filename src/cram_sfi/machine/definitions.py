@@ -1,4 +1,17 @@
-"""The modules whose primitives the image installs besides primitives.py's: importing this
-module registers them in PRIMITIVES."""
+"""Primitives of the definition forms that primitives.py does not have (DEFTYPE, global symbol
+macros, compiler macros, documentation); importing this module also registers those of the
+modules it names."""
 
-from cram_sfi.machine import setf, structures  # noqa: F401
+from __future__ import annotations
+
+from cram_sfi.machine import setf, structures  # noqa: F401  (their primitives)
+from cram_sfi.machine.primitives import primitive
+
+
+@primitive("SFI-IMPL:%DEFTYPE", 2, 2)
+def define_type(m, args, node) -> None:
+    """(%deftype 'name expander)"""
+    name, expander = args
+    m.image.type_expanders[name] = expander
+    m.image.type_expansions.clear()
+    m.deliver(name)

@@ -66,7 +66,11 @@ class Image:
         self.symbol_macros: dict[Symbol, object] = {}    # define-symbol-macro
         self.compiler_macros: dict[object, object] = {}  # define-compiler-macro (never run)
         self.type_expanders: dict[Symbol, object] = {}   # deftype name -> expander function
+        self.type_expansions: dict[Symbol, object] = {}  # deftype name -> what it stands for
         self.documentation: dict[tuple, object] = {}     # (name, doc-type) -> string
+        from cram_sfi.machine.clos import define_standard_classes
+
+        define_standard_classes(self)
         # def-fact-group name -> (predicates, rules), as written (for action groundings)
         self.fact_groups: dict[Symbol, tuple] = {}
         # Calls of functions nobody defined, by name, over everything explored.
@@ -217,9 +221,9 @@ class Image:
         cls = self.classes.get(spec)
         if cls is None:
             return None
-        from cram_sfi.machine.clos import Instance
+        from cram_sfi.machine.clos import class_typep
 
-        return isinstance(value, Instance) and cls in value.cls.precedence
+        return class_typep(self, value, cls)
 
     def typep(self, m, value: object, spec: object) -> bool:
         return typep(self, m, value, spec)

@@ -1,15 +1,20 @@
-"""typep over built-in types, condition classes and compound type specifiers."""
+"""typep over built-in types, condition classes, classes, DEFTYPE'd types and compound type
+specifiers.
+
+A DEFTYPE is an expander function like a macro's (of the type specifier as a form, and an
+environment); its expansion of a specifier without arguments is kept, as types do not change
+while the program runs (redefining the type forgets it)."""
 
 from __future__ import annotations
 
-from cram_sfi.lisp.data import NIL, Cons, Symbol, T, cl_symbol, iter_list
+from cram_sfi.lisp.data import NIL, Cons, Symbol, T, cl_symbol, impl_symbol, iter_list, lisp_list
 from cram_sfi.machine.builtins.registry import LispError
 from cram_sfi.machine.values import Closure, ConditionObject, IncompletePath, NativeFunction
 from cram_sfi.solver.terms import Sym
 
 OR, AND, NOT, MEMBER, EQL, SATISFIES = (cl_symbol(name) for name in
                                         ("OR", "AND", "NOT", "MEMBER", "EQL", "SATISFIES"))
-FUNCTION = cl_symbol("FUNCTION")
+FUNCTION, CONS, STAR = cl_symbol("FUNCTION"), cl_symbol("CONS"), cl_symbol("*")
 COMPILED_FUNCTION = cl_symbol("COMPILED-FUNCTION")
 _NUMBER_TYPES = {cl_symbol(n) for n in ("NUMBER", "REAL", "ATOM", "T")}
 _INTEGER_TYPES = _NUMBER_TYPES | {cl_symbol(n) for n in ("INTEGER", "RATIONAL", "FIXNUM")}
@@ -24,6 +29,8 @@ def typep(image, m, value: object, spec: object) -> bool:
         return True
     if spec is NIL:
         return False
+    if spec in image.type_expanders:
+        return typep(image, m, value, expand_type(image, m, spec))
     if type(value) is Sym:
         from cram_sfi.model.assumed_designators import known_designator
 
@@ -47,9 +54,31 @@ def typep(image, m, value: object, spec: object) -> bool:
     return answer
 
 
+def expand_type(image, m, spec: object) -> object:
+    """The type a DEFTYPE'd specifier (a name, or a list headed by one) stands for."""
+    name = spec.car if isinstance(spec, Cons) else spec
+    cached = image.type_expansions.get(spec) if isinstance(spec, Symbol) else None
+    if cached is not None:
+        return cached
+    form = spec if isinstance(spec, Cons) else lisp_list([spec])
+    expansion = image.run_concretely(m, image.type_expanders[name], (form, NIL),
+                                     f"expanding the type {_name(name)}")
+    if isinstance(spec, Symbol):
+        image.type_expansions[spec] = expansion
+    return expansion
+
+
 def _compound_typep(image, m, value: object, spec: Cons) -> bool:
     head = spec.car
+    if head in image.type_expanders:
+        return typep(image, m, value, expand_type(image, m, spec))
     parts = list(iter_list(spec.cdr))
+    if head is SATISFIES:
+        return _satisfies(image, m, value, parts[0])
+    if head is CONS:
+        return isinstance(value, Cons) and all(
+            part is STAR or typep(image, m, element, part)
+            for element, part in zip((value.car, value.cdr), parts, strict=False))
     if head is OR:
         return any(typep(image, m, value, part) for part in parts)
     if head is AND:
@@ -72,6 +101,18 @@ def _compound_typep(image, m, value: object, spec: Cons) -> bool:
     return answer
 
 
+def _satisfies(image, m, value: object, predicate: object) -> bool:
+    """(satisfies predicate): the predicate, a global function's name, is true of the value."""
+    if type(value) is Sym:
+        raise IncompletePath(f"a type test (satisfies {_name(predicate)}) on a symbolic value")
+    function = image.functions.get(predicate)
+    if function is None:
+        raise LispError("UNDEFINED-FUNCTION", f"The function {_name(predicate)} is undefined.",
+                        NAME=predicate)
+    answer = image.run_concretely(m, function, (value,), f"(satisfies {_name(predicate)})")
+    return answer is not NIL
+
+
 def _symbolic_typep(value: Sym, spec: object) -> bool:
     if value.sort == "int":
         return spec in _INTEGER_TYPES
@@ -84,3 +125,35 @@ def _symbolic_typep(value: Sym, spec: object) -> bool:
 
 def _name(spec: object) -> str:
     return spec.qualified_name() if isinstance(spec, Symbol) else repr(spec)
+
+
+# -- deftype ----------------------------------------------------------------------------------
+
+_OPTIONAL_MARKERS = {cl_symbol("&OPTIONAL"), cl_symbol("&KEY")}
+_OTHER_MARKERS = {cl_symbol(k) for k in ("&REST", "&BODY", "&AUX", "&WHOLE", "&ENVIRONMENT",
+                                         "&ALLOW-OTHER-KEYS")}
+
+
+def expand_deftype(form: Cons) -> object:
+    """(deftype name lambda-list [doc] body...) -> (%deftype 'name expander): the expander is
+    a macro function over the type's arguments, its optional ones defaulting to *."""
+    from cram_sfi.machine.compiler import CompileError, _proper
+
+    parts = _proper(form.cdr, form)
+    if len(parts) < 2 or not isinstance(parts[0], Symbol):
+        raise CompileError("DEFTYPE: expected (deftype name lambda-list body...)")
+    name, lambda_list, body = parts[0], _proper(parts[1], form), parts[2:]
+    expander = lisp_list([impl_symbol("%MACRO-LAMBDA"), name,
+                          lisp_list(_star_defaults(lambda_list)), *body])
+    return lisp_list([impl_symbol("%DEFTYPE"), lisp_list([cl_symbol("QUOTE"), name]), expander])
+
+
+def _star_defaults(lambda_list: list) -> list:
+    result, optional = [], False
+    for item in lambda_list:
+        if item in _OPTIONAL_MARKERS or item in _OTHER_MARKERS:
+            optional = item in _OPTIONAL_MARKERS
+        elif optional and isinstance(item, Symbol):
+            item = lisp_list([item, lisp_list([cl_symbol("QUOTE"), cl_symbol("*")])])
+        result.append(item)
+    return result
