@@ -235,6 +235,9 @@ class Compiler:
                 if ("special", symbol) in entries:
                     return ("special",)
             scope = scope.parent
+        expansion = self.image.symbol_macros.get(symbol)
+        if expansion is not None:  # define-symbol-macro
+            return ("symbol-macro", expansion)
         return ("special",)
 
     def lookup_rib_entry(self, key: tuple, scope: Scope | None) -> tuple | None:

@@ -1,10 +1,10 @@
 """Primitives of the definition forms that primitives.py does not have (DEFTYPE, global symbol
-macros, compiler macros, documentation); importing this module also registers those of the
+macros: language.py); importing this module also registers those of the
 modules it names."""
 
 from __future__ import annotations
 
-from cram_sfi.machine import setf, structures  # noqa: F401  (their primitives)
+from cram_sfi.machine import language, setf, structures  # noqa: F401  (their primitives)
 from cram_sfi.machine.primitives import primitive
 
 

@@ -285,8 +285,9 @@ def makunbound(m, args, node) -> None:
 def fboundp(m, args, node) -> None:
     from cram_sfi.machine.compiler import function_key
 
-    key = function_key(args[0])
-    _return(m, T if key in m.image.functions or key in m.image.macros else NIL)
+    from cram_sfi.machine.language import is_fbound
+
+    _return(m, T if is_fbound(m.image, function_key(args[0])) else NIL)
 
 
 @primitive("FDEFINITION", 1, 1)
@@ -317,7 +318,9 @@ def functionp(m, args, node) -> None:
 
 @primitive("MACRO-FUNCTION", 1, 2)
 def macro_function(m, args, node) -> None:
-    _return(m, m.image.macros.get(args[0], NIL))
+    from cram_sfi.machine.language import macro_function as lookup
+
+    _return(m, lookup(m.image, args[0]))
 
 
 @primitive("MACROEXPAND-1", 1, 2)

@@ -94,3 +94,10 @@ for itself, anything else for a fresh temporary), and the temporaries with their
     `(let* (,@(mapcar #'list temporaries forms)
             (,(first stores) (,function ,access-form ,@arguments)))
        ,store-form)))
+
+(defmacro define-symbol-macro (symbol expansion)
+  `(sfi-impl::%define-symbol-macro ',symbol ',expansion))
+
+(defmacro define-compiler-macro (name lambda-list &body body)
+  `(sfi-impl::%define-compiler-macro
+    ',name (sfi-impl::%macro-lambda ,(if (consp name) (second name) name) ,lambda-list ,@body)))
