@@ -67,7 +67,7 @@ class Image:
         self.compiler_macros: dict[object, object] = {}  # define-compiler-macro (never run)
         self.standard_macro_functions: dict[Symbol, object] = {}  # see language.macro_function
         self.type_expanders: dict[Symbol, object] = {}   # deftype name -> expander function
-        self.type_expansions: dict[Symbol, object] = {}  # deftype name -> what it stands for
+        self.type_expansions: dict[object, object] = {}  # type specifier -> what it stands for
         self.documentation: dict[tuple, object] = {}     # (name, doc-type) -> string
         from cram_sfi.machine.clos import define_standard_classes
 

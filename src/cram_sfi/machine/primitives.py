@@ -284,7 +284,6 @@ def makunbound(m, args, node) -> None:
 @primitive("FBOUNDP", 1, 1)
 def fboundp(m, args, node) -> None:
     from cram_sfi.machine.compiler import function_key
-
     from cram_sfi.machine.language import is_fbound
 
     _return(m, T if is_fbound(m.image, function_key(args[0])) else NIL)

@@ -2,8 +2,8 @@
 specifiers.
 
 A DEFTYPE is an expander function like a macro's (of the type specifier as a form, and an
-environment); its expansion of a specifier without arguments is kept, as types do not change
-while the program runs (redefining the type forgets it)."""
+environment); the expansion of each specifier (a symbol, or a list by identity) is kept, as
+types do not change while the program runs (defining a type forgets them all)."""
 
 from __future__ import annotations
 
@@ -56,15 +56,14 @@ def typep(image, m, value: object, spec: object) -> bool:
 
 def expand_type(image, m, spec: object) -> object:
     """The type a DEFTYPE'd specifier (a name, or a list headed by one) stands for."""
-    name = spec.car if isinstance(spec, Cons) else spec
-    cached = image.type_expansions.get(spec) if isinstance(spec, Symbol) else None
+    cached = image.type_expansions.get(spec)
     if cached is not None:
         return cached
+    name = spec.car if isinstance(spec, Cons) else spec
     form = spec if isinstance(spec, Cons) else lisp_list([spec])
     expansion = image.run_concretely(m, image.type_expanders[name], (form, NIL),
                                      f"expanding the type {_name(name)}")
-    if isinstance(spec, Symbol):
-        image.type_expansions[spec] = expansion
+    image.type_expansions[spec] = expansion
     return expansion
 
 
