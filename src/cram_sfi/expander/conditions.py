@@ -1,5 +1,7 @@
-"""Condition macros: HANDLER-CASE IGNORE-ERRORS ASSERT CHECK-TYPE (the machine offers no restarts,
-so ASSERT and CHECK-TYPE signal and do not offer to retry)."""
+"""Condition macros: HANDLER-CASE IGNORE-ERRORS ASSERT CHECK-TYPE. ASSERT offers a CONTINUE
+restart that tests again, CHECK-TYPE a STORE-VALUE restart that stores its value in the place
+and checks again (RESTART-CASE is a macro of the prelude, prelude/02-restarts.lisp); neither
+asks the user for new values (there is no user)."""
 
 from __future__ import annotations
 
@@ -106,7 +108,7 @@ def assert_(whole: Cons, env: MacroEnvironment) -> object:
     """(assert test-form [(place...) [datum-form argument-form...]])
 
     NIL if test-form is true, else signals: `(error datum-form argument-form...)` when a datum
-    is given, else a SIMPLE-ERROR "The assertion ~S failed.".
+    is given, else a SIMPLE-ERROR "The assertion ~S failed."; its CONTINUE restart tests again.
     """
     test, *rest = arguments(whole, 1)
     if rest:
@@ -117,18 +119,34 @@ def assert_(whole: Cons, env: MacroEnvironment) -> object:
         failure = _error_call(whole, "SIMPLE-ERROR",
                               "FORMAT-CONTROL", "The assertion ~S failed.",
                               "FORMAT-ARGUMENTS", call(whole, "LIST", quoted(whole, test)))
-    return call(whole, "IF", test, NIL, failure)
+    return _until(whole, env, [], test, failure, ("CONTINUE", [], [], "Retry assertion."))
+
+
+def _until(whole: Cons, env: MacroEnvironment, bindings: list, test: object, failure: object,
+           restart: tuple) -> object:
+    """NIL once `test` is true (with `bindings` made before each test); until then, `failure`
+    is signalled with the restart (name, lambda list, body, report) that runs its body and
+    tests again."""
+    name, lambda_list, body, report = restart
+    again = env.gensym("AGAIN")
+    clause = form(whole, cl_symbol(name), form(whole, *lambda_list), keyword("REPORT"), report,
+                  *body, call(whole, "GO", again))
+    attempt = [call(whole, "WHEN", test, call(whole, "RETURN", NIL)),
+               call(whole, "RESTART-CASE", failure, clause)]
+    return call(whole, "BLOCK", NIL,
+                call(whole, "TAGBODY", again, let(whole, "LET", bindings, attempt)))
 
 
 @macro("CHECK-TYPE")
 def check_type(whole: Cons, env: MacroEnvironment) -> object:
     """(check-type place typespec [string])
 
-    NIL if the place's value is of the type, else signals a SIMPLE-TYPE-ERROR.
+    NIL if the place's value is of the type, else signals a SIMPLE-TYPE-ERROR, whose
+    STORE-VALUE restart stores its argument in the place and checks again.
     """
     place, type_spec, *description = arguments(whole, 2, 3)
     expect(not description or isinstance(description[0], str), whole)
-    value = env.gensym("VALUE")
+    value, new = env.gensym("VALUE"), env.gensym("NEW")
     if description:
         control, what = "The value of ~S is ~S, which is not ~A.", description[0]
     else:
@@ -138,4 +156,6 @@ def check_type(whole: Cons, env: MacroEnvironment) -> object:
                           "DATUM", value, "EXPECTED-TYPE", quoted(whole, type_spec),
                           "FORMAT-CONTROL", control, "FORMAT-ARGUMENTS", arguments_list)
     test = call(whole, "TYPEP", value, quoted(whole, type_spec))
-    return let(whole, "LET", [(value, place)], [call(whole, "IF", test, NIL, failure)])
+    store = call(whole, "SETF", place, new)
+    return _until(whole, env, [(value, place)], test, failure,
+                  ("STORE-VALUE", [new], [store], "Supply a new value."))

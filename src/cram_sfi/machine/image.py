@@ -212,7 +212,11 @@ class Image:
                              if result.kind != "budget" else "step limit reached"))
 
     def on_unhandled_error(self, m, condition: ConditionObject) -> None:
-        """No handler took a non-local exit: the debugger. For us: the error escapes."""
+        """No handler took a non-local exit: the debugger (INVOKE-DEBUGGER when a
+        *debugger-hook* is set). For us: the error escapes."""
+        if m.special_is_bound(_DEBUGGER_HOOK) and m.special_value(_DEBUGGER_HOOK) is not NIL:
+            m.apply(self.functions[cl_symbol("INVOKE-DEBUGGER")], (condition,))
+            return
         m.stop_escaped(condition)
 
     # -- types ----------------------------------------------------------------------------------
@@ -231,6 +235,7 @@ class Image:
 
 
 EXPANSION_STEP_LIMIT = 10_000_000
+_DEBUGGER_HOOK = cl_symbol("*DEBUGGER-HOOK*")
 
 
 class ExpansionError(Exception):

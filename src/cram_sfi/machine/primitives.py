@@ -122,8 +122,10 @@ def warn(m, args, node) -> None:
                         lambda m, c: m.signal(c, False))
 
 
-@primitive("INVOKE-DEBUGGER", 1, 1)
-def invoke_debugger(m, args, node) -> None:
+@primitive("SFI-IMPL:%ENTER-DEBUGGER", 1, 1)
+def enter_debugger(m, args, node) -> None:
+    """The debugger (INVOKE-DEBUGGER, in the prelude, calls it after the hook): the condition
+    escapes."""
     m.stop_escaped(args[0])
 
 
