@@ -72,23 +72,52 @@ class Instance:
         return f"#<{prin1_to_string(self.cls.name)} {{{self.location}}}>"
 
 
-@dataclass(frozen=True)
+@dataclass(frozen=True, eq=False)
 class Method:
-    qualifier: str                  # "primary" "before" "after" "around"
+    qualifier: str                  # "primary" "before" "after" "around", or "other"
     specializers: tuple             # per required argument: a class name symbol or ("eql", x)
     function: object                # (lambda (args next) ...)
+    qualifiers: tuple = ()          # as written (for other method combinations)
+    generic: object = None          # the name of its generic function, once added
+    lambda_list: object = NIL       # without specializers
+
+    def lisp_print(self, escape: bool) -> str:
+        from cram_sfi.lisp.printer import prin1_to_string
+
+        name = self.generic[1] if isinstance(self.generic, tuple) else self.generic
+        specializers = " ".join(prin1_to_string(s if isinstance(s, Symbol) else
+                                                lisp_list([cl_symbol("EQL"), s[1]]))
+                                for s in self.specializers)
+        return f"#<STANDARD-METHOD {prin1_to_string(name)} ({specializers})>"
 
 
 @dataclass(eq=False)
 class GenericFunction:
     name: object
     methods: list[Method] = field(default_factory=list)
+    # None: the standard method combination; else (name, options) of DEFINE-METHOD-COMBINATION
+    combination: tuple | None = None
 
     def add(self, method: Method) -> None:
-        self.methods = [m for m in self.methods
-                        if (m.qualifier, m.specializers) != (method.qualifier,
-                                                             method.specializers)]
+        self.remove(method.qualifiers, method.specializers)
         self.methods.append(method)
+
+    def remove(self, qualifiers: tuple, specializers: tuple) -> None:
+        self.methods = [m for m in self.methods
+                        if not (m.qualifiers == qualifiers
+                                and _same_specializers(m.specializers, specializers))]
+
+    def find(self, qualifiers: tuple, specializers: tuple) -> Method | None:
+        return next((m for m in self.methods if m.qualifiers == qualifiers
+                     and _same_specializers(m.specializers, specializers)), None)
+
+
+def _same_specializers(these: tuple, those: tuple) -> bool:
+    from cram_sfi.machine.builtins.predicates import is_eql
+
+    return len(these) == len(those) and all(
+        a is b or (isinstance(a, tuple) and isinstance(b, tuple) and is_eql(a[1], b[1]))
+        for a, b in zip(these, those, strict=True))
 
 
 STANDARD_OBJECT = cl_symbol("STANDARD-OBJECT")
@@ -298,18 +327,43 @@ def generic_function(image, name: object) -> GenericFunction:
 
 
 def _dispatch(generic: GenericFunction, m, args, node) -> None:
-    applicable = [(method, _specificity(m.image, method, args)) for method in generic.methods]
-    applicable = [(method, rank) for method, rank in applicable if rank is not None]
-    applicable.sort(key=lambda pair: pair[1])
-    by_kind = {kind: [method.function for method, _ in applicable if method.qualifier == kind]
+    applicable = applicable_methods(m.image, generic, args)
+    if generic.combination is not None:
+        runner = m.image.functions[m.image.symbol_for("SFI-IMPL:RUN-METHOD-COMBINATION")]
+        name, options = generic.combination
+        m.apply(runner, (m.image.functions[generic.name], lisp_list(applicable), name,
+                         options, lisp_list(args)), node)
+        return
+    by_kind = {kind: [method.function for method in applicable if method.qualifier == kind]
                for kind in ("around", "before", "primary", "after")}
     if not by_kind["primary"] and not by_kind["around"]:
-        raise LispError("ERROR", f"no applicable method for {_label(generic.name)} "
-                        f"on these arguments")
+        no_applicable_method(m, generic, args, node)
+        return
     by_kind["after"].reverse()
     runner = m.image.functions[m.image.symbol_for("SFI-IMPL:RUN-STANDARD-COMBINATION")]
     m.apply(runner, tuple(lisp_list(by_kind[kind]) for kind in
                           ("around", "before", "primary", "after")) + (lisp_list(args),), node)
+
+
+def no_applicable_method(m, generic: GenericFunction, args: tuple, node) -> None:
+    """(apply #'no-applicable-method generic-function args); its default method signals."""
+    if generic.name is _NO_APPLICABLE_METHOD:
+        raise LispError("ERROR", f"no applicable method for {_label(args[0].name)} "
+                        f"on these arguments" if isinstance(args[0], NativeFunction) else
+                        "no applicable method")
+    m.apply(m.image.functions[_NO_APPLICABLE_METHOD], (m.image.functions[generic.name], *args),
+            node)
+
+
+_NO_APPLICABLE_METHOD = cl_symbol("NO-APPLICABLE-METHOD")
+
+
+def applicable_methods(image, generic: GenericFunction, args: tuple) -> list[Method]:
+    """The methods of `generic` applicable to `args`, most specific first."""
+    ranked = [(method, _specificity(image, method, args)) for method in generic.methods]
+    ranked = [(method, rank) for method, rank in ranked if rank is not None]
+    ranked.sort(key=lambda pair: pair[1])
+    return [method for method, _ in ranked]
 
 
 def _specificity(image, method: Method, args: tuple) -> tuple | None:
@@ -347,6 +401,8 @@ def class_precedence_names(image, value: object) -> list[Symbol]:
 
 
 def _builtin_precedence(value: object) -> list[str]:
+    if isinstance(value, Method):
+        return ["STANDARD-METHOD", "METHOD", "STANDARD-OBJECT"]
     metaclass = _metaclass(value)
     if metaclass is not None:
         return [metaclass, "CLASS", "STANDARD-OBJECT"]
@@ -391,11 +447,23 @@ def _metaclass(value: object) -> str | None:
 
 
 def add_method(image, name: object, qualifiers: list, specializers: list,
-               function: object) -> None:
-    qualifier = {"BEFORE": "before", "AFTER": "after", "AROUND": "around"}.get(
-        qualifiers[0].name if qualifiers else "", "primary")
-    if len(qualifiers) > 1 or (qualifiers and qualifier == "primary"):
-        raise LispError("SIMPLE-ERROR", f"unsupported method qualifiers {qualifiers!r} "
-                        "(only the standard method combination is supported)")
+               function: object, lambda_list: object = NIL) -> Method:
+    generic = generic_function(image, name)
+    qualifier = _standard_role(qualifiers)
+    if generic.combination is None and qualifier == "other":
+        raise LispError("SIMPLE-ERROR", f"invalid method qualifiers {qualifiers!r} for the "
+                        "standard method combination")
     specs = tuple(("eql", s.cdr.car) if isinstance(s, Cons) else s for s in specializers)
-    generic_function(image, name).add(Method(qualifier, specs, function))
+    method = Method(qualifier, specs, function, tuple(qualifiers), name, lambda_list)
+    generic.add(method)
+    return method
+
+
+def _standard_role(qualifiers: list) -> str:
+    """The method's role in the standard method combination ("other": it has none)."""
+    if not qualifiers:
+        return "primary"
+    if len(qualifiers) == 1 and isinstance(qualifiers[0], Symbol) and qualifiers[0].is_keyword:
+        return {"BEFORE": "before", "AFTER": "after", "AROUND": "around"}.get(
+            qualifiers[0].name, "other")
+    return "other"

@@ -992,7 +992,7 @@ _SPECIAL_FORMS = {
     "IN-PACKAGE": "form_in_package", "DEFPACKAGE": "form_defpackage",
     "DEFSTRUCT": "form_defstruct", "DEFTYPE": "form_deftype",
     "DEFCLASS": "form_defclass", "DEFGENERIC": "form_defgeneric",
-    "DEFMETHOD": "form_defmethod", "DEFINE-METHOD-COMBINATION": "form_unsupported",
+    "DEFMETHOD": "form_defmethod",
 }
 
 _IMPL_FORMS: dict[str, str] = {"%MACRO-LAMBDA": "form_macro_lambda"}

@@ -4,7 +4,7 @@ modules it names."""
 
 from __future__ import annotations
 
-from cram_sfi.machine import language, setf, structures  # noqa: F401  (their primitives)
+from cram_sfi.machine import clos_protocol, language, setf, structures  # noqa: F401
 from cram_sfi.machine.primitives import primitive
 
 

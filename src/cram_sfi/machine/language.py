@@ -210,3 +210,11 @@ def _install_setf_primitives() -> None:
 
 
 _install_setf_primitives()
+
+
+@primitive("SFI-IMPL:%IDENTITY", 1, 1)
+def identity(m, args, node) -> None:
+    """A number that tells the object apart, printed where SBCL prints an address
+    (PRINT-UNREADABLE-OBJECT's :identity): a heap object's location, else 0."""
+    location = getattr(args[0], "location", 0)
+    _deliver(m, int(location) if isinstance(location, int) else 0)

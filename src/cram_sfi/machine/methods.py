@@ -11,11 +11,14 @@ arguments, or NIL); `call-next-method` and `next-method-p` are local functions o
 
 from __future__ import annotations
 
-from cram_sfi.lisp.data import NIL, Cons, Symbol, T, cl_symbol, impl_symbol, lisp_list
+from cram_sfi.lisp.data import NIL, Cons, Symbol, T, cl_symbol, impl_symbol, keyword, lisp_list
 
 LAMBDA, FLET, APPLY, BLOCK, IF, OR, QUOTE, LIST, PROGN, DECLARE, IGNORABLE, FUNCTION = (
     cl_symbol(name) for name in ("LAMBDA", "FLET", "APPLY", "BLOCK", "IF", "OR", "QUOTE",
                                  "LIST", "PROGN", "DECLARE", "IGNORABLE", "FUNCTION"))
+LET = cl_symbol("LET")
+KEY, ALLOW_OTHER_KEYS, AUX = (cl_symbol(k) for k in ("&KEY", "&ALLOW-OTHER-KEYS", "&AUX"))
+METHOD_COMBINATION, STANDARD = keyword("METHOD-COMBINATION"), cl_symbol("STANDARD")
 CALL_NEXT_METHOD, NEXT_METHOD_P, EQL, REST = (
     cl_symbol(name) for name in ("CALL-NEXT-METHOD", "NEXT-METHOD-P", "EQL", "&REST"))
 LAMBDA_KEYWORDS = {cl_symbol(k) for k in ("&OPTIONAL", "&REST", "&KEY", "&AUX", "&BODY",
@@ -23,7 +26,8 @@ LAMBDA_KEYWORDS = {cl_symbol(k) for k in ("&OPTIONAL", "&REST", "&KEY", "&AUX", 
 
 
 def expand_defgeneric(form: Cons) -> object:
-    """(defgeneric name lambda-list option...) -> (progn (%defgeneric 'name) methods... 'name)"""
+    """(defgeneric name lambda-list option...) ->
+    (let ((generic (%defgeneric 'name ['(combination option...)]))) methods... generic)"""
     from cram_sfi.machine.compiler import CompileError, _proper
 
     parts = _proper(form.cdr, form)
@@ -34,8 +38,12 @@ def expand_defgeneric(form: Cons) -> object:
                for option in parts[2:]
                if isinstance(option, Cons) and isinstance(option.car, Symbol)
                and option.car.is_keyword and option.car.name == "METHOD"]
-    quoted = lisp_list([QUOTE, name])
-    return lisp_list([PROGN, lisp_list([impl_symbol("%DEFGENERIC"), quoted]), *methods, quoted])
+    combination = [lisp_list([QUOTE, option.cdr]) for option in parts[2:]
+                   if isinstance(option, Cons) and option.car is METHOD_COMBINATION
+                   and isinstance(option.cdr, Cons) and option.cdr.car is not STANDARD]
+    define = lisp_list([impl_symbol("%DEFGENERIC"), lisp_list([QUOTE, name]), *combination[:1]])
+    generic = impl_symbol("GENERIC")
+    return lisp_list([LET, lisp_list([lisp_list([generic, define])]), *methods, generic])
 
 
 def expand_defmethod(form: Cons, gensym) -> object:
@@ -58,7 +66,8 @@ def expand_defmethod(form: Cons, gensym) -> object:
     function = _method_lambda(plain, body, block_name, gensym)
     return lisp_list([impl_symbol("%DEFMETHOD"), lisp_list([QUOTE, name]),
                       lisp_list([QUOTE, lisp_list(qualifiers)]),
-                      lisp_list([LIST, *specializers]), function])
+                      lisp_list([LIST, *specializers]), function,
+                      lisp_list([QUOTE, lisp_list(plain)])])
 
 
 def _split_specializers(items: list, form: Cons) -> tuple[list, list]:
@@ -95,7 +104,7 @@ def _method_lambda(plain: list, body: list, block_name: Symbol, gensym) -> Cons:
     declarations = body[:len(body) - len(rest_body)]
     declarations = [d for d in declarations if not isinstance(d, str)]
     required = [v for v in plain if isinstance(v, Symbol) and v not in LAMBDA_KEYWORDS]
-    inner = lisp_list([LAMBDA, lisp_list(plain),
+    inner = lisp_list([LAMBDA, lisp_list(_accepting_other_keys(plain)),
                        lisp_list([DECLARE, lisp_list([IGNORABLE, *required[:1]])]),
                        *declarations, lisp_list([BLOCK, block_name, *rest_body])])
     new_arguments = gensym("NEW")
@@ -112,6 +121,15 @@ def _method_lambda(plain: list, body: list, block_name: Symbol, gensym) -> Cons:
                                                   lisp_list([FUNCTION, CALL_NEXT_METHOD]),
                                                   lisp_list([FUNCTION, NEXT_METHOD_P])])]),
                    lisp_list([APPLY, inner, arguments])])])])
+
+
+def _accepting_other_keys(plain: list) -> list:
+    """A method accepts the keywords of every applicable method (CLHS 7.6.5), so its own
+    lambda list allows other keys (the generic function does not check them either)."""
+    if KEY not in plain or ALLOW_OTHER_KEYS in plain:
+        return plain
+    position = plain.index(AUX) if AUX in plain else len(plain)
+    return [*plain[:position], ALLOW_OTHER_KEYS, *plain[position:]]
 
 
 def _name(name: object) -> str:

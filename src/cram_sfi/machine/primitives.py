@@ -621,24 +621,26 @@ def define_class(m, args, node) -> None:
     _return(m, define(m.image, args[0], tuple(args[1:])))
 
 
-@primitive("SFI-IMPL:%DEFGENERIC", 1, 1)
+@primitive("SFI-IMPL:%DEFGENERIC", 1, 2)
 def define_generic(m, args, node) -> None:
+    """(%defgeneric 'name ['(combination-name option...)])"""
     from cram_sfi.machine.clos import generic_function
     from cram_sfi.machine.compiler import function_key
 
-    generic_function(m.image, function_key(args[0]))
-    _return(m, args[0])
+    generic = generic_function(m.image, function_key(args[0]))
+    generic.combination = (args[1].car, args[1].cdr) if len(args) > 1 else None
+    _return(m, m.image.functions[function_key(args[0])])
 
 
-@primitive("SFI-IMPL:%DEFMETHOD", 4, 4)
+@primitive("SFI-IMPL:%DEFMETHOD", 4, 5)
 def define_method(m, args, node) -> None:
+    """(%defmethod 'name 'qualifiers specializers function ['lambda-list])"""
     from cram_sfi.machine.clos import add_method
     from cram_sfi.machine.compiler import function_key
 
-    name, qualifiers, specializers, function = args
-    add_method(m.image, function_key(name), list(iter_list(qualifiers)),
-               list(iter_list(specializers)), function)
-    _return(m, name)
+    name, qualifiers, specializers, function = args[:4]
+    _return(m, add_method(m.image, function_key(name), list(iter_list(qualifiers)),
+                          list(iter_list(specializers)), function, *args[4:]))
 
 
 @primitive("MAKE-INSTANCE", 1)
@@ -654,12 +656,12 @@ def make_instance(m, args, node) -> None:
         m.call_unknown(("CLASS", name), args)
         return
     cls = find_class(m.image, name)
-    make(m, cls, list(args[1:]), _initialize)
+    make(m, cls, list(args[1:]), partial(_initialize, tuple(args[1:])))
 
 
-def _initialize(m, instance) -> None:
+def _initialize(initargs: tuple, m, instance) -> None:
     initialize = m.image.functions[cl_symbol("INITIALIZE-INSTANCE")]
-    m.call_function(initialize, (instance,), partial(_deliver_instance, instance))
+    m.call_function(initialize, (instance, *initargs), partial(_deliver_instance, instance))
 
 
 def _deliver_instance(instance, m, value) -> None:
