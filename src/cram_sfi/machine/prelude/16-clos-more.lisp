@@ -164,7 +164,7 @@
 (defun sfi-impl::qualifiers-match-p (qualifiers pattern)
   "CLHS 7.6.6.4: * matches anything, a list matches equal qualifiers, * in it the rest."
   (cond ((eq pattern '*) t)
-        ((symbolp pattern) (funcall pattern qualifiers))
+        ((not (listp pattern)) (funcall pattern qualifiers))
         (t (loop
              (cond ((eq pattern '*) (return t))
                    ((null pattern) (return (null qualifiers)))
