@@ -239,3 +239,30 @@ def class_slot_names(m, args, node) -> None:
     """The names of the slots of a class (or of an instance's class), in order."""
     cls = getattr(args[0], "cls", args[0])
     _deliver(m, lisp_list([spec.name for spec in getattr(cls, "all_slots", tuple)()]))
+
+
+def _set_find_class(m, args, node) -> None:
+    """(setf (find-class name) class): NIL removes the name."""
+    cls, name = args[0], args[1]
+    if cls is NIL:
+        m.image.classes.pop(name, None)
+    else:
+        m.image.classes[name] = cls
+    _deliver(m, cls)
+
+
+def _set_class_name(m, args, node) -> None:
+    new, cls = args[0], args[1]
+    cls.name = new
+    _deliver(m, new)
+
+
+def _install_setf_primitives() -> None:
+    from cram_sfi.machine.machine import Primitive
+    from cram_sfi.machine.primitives import SETF_PRIMITIVES
+
+    SETF_PRIMITIVES["FIND-CLASS"] = Primitive("(SETF FIND-CLASS)", _set_find_class, 2, 4)
+    SETF_PRIMITIVES["CLASS-NAME"] = Primitive("(SETF CLASS-NAME)", _set_class_name, 2, 2)
+
+
+_install_setf_primitives()

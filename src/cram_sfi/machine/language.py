@@ -200,6 +200,16 @@ def describe(m, args, node) -> None:
     m.value, m.mv = NIL, ()
 
 
+def _set_macro_function(m, args, node) -> None:
+    """(setf (macro-function symbol) function)"""
+    function, name = args[0], args[1]
+    if function is NIL:
+        m.image.macros.pop(name, None)
+    else:
+        m.image.macros[name] = function
+    _deliver(m, function)
+
+
 def _install_setf_primitives() -> None:
     from cram_sfi.machine.machine import Primitive
 
@@ -207,6 +217,8 @@ def _install_setf_primitives() -> None:
         "(SETF COMPILER-MACRO-FUNCTION)", _set_compiler_macro_function, 2, 3)
     SETF_PRIMITIVES["DOCUMENTATION"] = Primitive("(SETF DOCUMENTATION)", _set_documentation,
                                                  3, 3)
+    SETF_PRIMITIVES["MACRO-FUNCTION"] = Primitive("(SETF MACRO-FUNCTION)", _set_macro_function,
+                                                  2, 3)
 
 
 _install_setf_primitives()

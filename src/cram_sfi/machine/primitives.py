@@ -245,14 +245,11 @@ def _other_type_name(value: object) -> object:
 
 @primitive("SUBTYPEP", 2, 3)
 def subtypep(m, args, node) -> None:
-    classes = m.image.condition_classes
-    sub, sup = classes.get(args[0]), classes.get(args[1])
-    if sub is not None and sup is not None:
-        m.value = T if sub.is_subclass_of(sup) else NIL
-        m.mv = (m.value, T)
-    else:
-        m.value = T if args[0] is args[1] else NIL
-        m.mv = (m.value, m.value)
+    from cram_sfi.machine.types import subtypep as answer
+
+    result, certain = answer(m.image, m, args[0], args[1])
+    m.value = T if result else NIL
+    m.mv = (m.value, T if certain else NIL)
 
 
 # -- symbols and global definitions ------------------------------------------------------------

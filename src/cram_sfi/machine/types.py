@@ -7,7 +7,17 @@ types do not change while the program runs (defining a type forgets them all).""
 
 from __future__ import annotations
 
-from cram_sfi.lisp.data import NIL, Cons, Symbol, T, cl_symbol, impl_symbol, iter_list, lisp_list
+from cram_sfi.lisp.data import (
+    COMMON_LISP,
+    NIL,
+    Cons,
+    Symbol,
+    T,
+    cl_symbol,
+    impl_symbol,
+    iter_list,
+    lisp_list,
+)
 from cram_sfi.machine.builtins.registry import LispError
 from cram_sfi.machine.values import Closure, ConditionObject, IncompletePath, NativeFunction
 from cram_sfi.solver.terms import Sym
@@ -156,3 +166,91 @@ def _star_defaults(lambda_list: list) -> list:
             item = lisp_list([item, lisp_list([cl_symbol("QUOTE"), cl_symbol("*")])])
         result.append(item)
     return result
+
+
+# -- subtypep ---------------------------------------------------------------------------------
+
+# The built-in type names subtypep knows, each with its direct supertypes.
+_SUPERTYPES = {name: tuple(parents.split()) for name, parents in {
+    "BIT": "FIXNUM", "FIXNUM": "INTEGER", "BIGNUM": "INTEGER", "INTEGER": "RATIONAL",
+    "RATIO": "RATIONAL", "RATIONAL": "REAL", "SINGLE-FLOAT": "FLOAT", "DOUBLE-FLOAT": "FLOAT",
+    "SHORT-FLOAT": "FLOAT", "LONG-FLOAT": "FLOAT", "FLOAT": "REAL", "REAL": "NUMBER",
+    "COMPLEX": "NUMBER", "NUMBER": "ATOM", "STANDARD-CHAR": "BASE-CHAR",
+    "BASE-CHAR": "CHARACTER", "EXTENDED-CHAR": "CHARACTER", "CHARACTER": "ATOM",
+    "KEYWORD": "SYMBOL", "BOOLEAN": "SYMBOL", "NULL": "SYMBOL LIST BOOLEAN", "SYMBOL": "ATOM",
+    "CONS": "LIST", "LIST": "SEQUENCE", "SIMPLE-STRING": "STRING SIMPLE-ARRAY",
+    "BASE-STRING": "STRING", "SIMPLE-BASE-STRING": "BASE-STRING SIMPLE-STRING",
+    "STRING": "VECTOR", "SIMPLE-VECTOR": "VECTOR SIMPLE-ARRAY", "BIT-VECTOR": "VECTOR",
+    "SIMPLE-BIT-VECTOR": "BIT-VECTOR SIMPLE-ARRAY", "VECTOR": "ARRAY SEQUENCE",
+    "SIMPLE-ARRAY": "ARRAY", "ARRAY": "ATOM", "SEQUENCE": "", "HASH-TABLE": "ATOM",
+    "COMPILED-FUNCTION": "FUNCTION", "FUNCTION": "ATOM", "PACKAGE": "ATOM",
+    "PATHNAME": "ATOM", "LOGICAL-PATHNAME": "PATHNAME", "STREAM": "ATOM",
+    "RANDOM-STATE": "ATOM", "READTABLE": "ATOM", "ATOM": "",
+}.items()}
+
+
+def subtypep(image, m, sub: object, sup: object) -> tuple[bool, bool]:
+    """(subtypep sub sup): whether it is, and whether that is certain (CLHS: NIL NIL when it
+    cannot tell)."""
+    sub, sup = _expanded(image, m, sub), _expanded(image, m, sup)
+    if sub is sup or sup is T or sub is NIL:
+        return True, True
+    if isinstance(sup, Cons) and sup.car is OR and any(
+            subtypep(image, m, sub, part)[0] for part in iter_list(sup.cdr)):
+        return True, True
+    if isinstance(sub, Cons) and sub.car in (OR, AND):
+        answers = [subtypep(image, m, part, sup) for part in iter_list(sub.cdr)]
+        if sub.car is OR and all(yes for yes, _ in answers):
+            return True, True
+        if sub.car is AND and any(yes for yes, _ in answers):
+            return True, True
+    if isinstance(sup, Cons) and sup.car is AND:
+        answers = [subtypep(image, m, sub, part) for part in iter_list(sup.cdr)]
+        if all(yes for yes, _ in answers):
+            return True, True
+    if isinstance(sub, Cons) and sub.car in (MEMBER, EQL):
+        return all(typep(image, m, item, sup) for item in iter_list(sub.cdr)), True
+    if isinstance(sub, Cons) and isinstance(sub.car, Symbol) and sub.car.name in _RANGE_HEADS \
+            and isinstance(sup, Symbol):
+        sub = cl_symbol(_RANGE_HEADS[sub.car.name])  # (integer 0 9) is an INTEGER
+    return _named_subtypep(image, sub, sup)
+
+
+_RANGE_HEADS = {"INTEGER": "INTEGER", "MOD": "INTEGER", "SIGNED-BYTE": "INTEGER",
+                "UNSIGNED-BYTE": "INTEGER", "RATIONAL": "RATIONAL", "REAL": "REAL",
+                "FLOAT": "FLOAT", "SINGLE-FLOAT": "SINGLE-FLOAT", "DOUBLE-FLOAT": "DOUBLE-FLOAT"}
+
+
+def _expanded(image, m, spec: object) -> object:
+    while spec in image.type_expanders or (isinstance(spec, Cons)
+                                           and spec.car in image.type_expanders):
+        spec = expand_type(image, m, spec)
+    return spec
+
+
+def _named_subtypep(image, sub: object, sup: object) -> tuple[bool, bool]:
+    sub_names, sup_known = _supertype_names(image, sub), _supertype_names(image, sup)
+    if sub_names is None or sup_known is None:
+        return False, False
+    if sup is cl_symbol("ATOM"):
+        return not ({cl_symbol("CONS"), cl_symbol("LIST"), cl_symbol("SEQUENCE")} & sub_names), True
+    return sup in sub_names, True
+
+
+def _supertype_names(image, spec: object) -> set | None:
+    """The type names `spec` is a subtype of (itself included), or None for a type this
+    cannot tell about."""
+    if not isinstance(spec, Symbol):
+        return None
+    cls = image.condition_classes.get(spec) or image.classes.get(spec)
+    if cls is not None and hasattr(cls, "precedence") and cls.precedence:
+        return {c.name for c in cls.precedence} | {T}
+    if spec.package is not COMMON_LISP or spec.name not in _SUPERTYPES:
+        return None
+    names, pending = set(), [spec.name]
+    while pending:
+        name = pending.pop()
+        if name not in names:
+            names.add(name)
+            pending.extend(_SUPERTYPES.get(name, ()))
+    return {cl_symbol(name) for name in names} | {T}

@@ -57,3 +57,24 @@
 (defmethod describe-it ((x list)) 'list)
 (defmethod describe-it ((x t)) 'anything)
 (list (describe-it 1) (describe-it 1.5) (describe-it nil) (describe-it '(1)) (describe-it "s"))
+
+;;; case: subtypep-of-built-in-types
+(mapcar (lambda (pair) (multiple-value-list (subtypep (first pair) (second pair))))
+        '((fixnum integer) (integer fixnum) (bit number) (null list) (cons sequence)
+          (string vector) (simple-string string) (keyword symbol) (integer atom) (list atom)
+          (cons atom) (nil integer) (integer t) (integer (or string integer))
+          ((or fixnum bit) integer) (character integer) (integer symbol) ((integer 0 9) real)
+          ((member 1 2) integer) ((eql a) number)))
+
+;;; case: subtypep-of-classes-conditions-structures-and-deftypes
+(defclass animal-class () ())
+(defclass dog-class (animal-class) ())
+(define-condition my-subtype-error (error) ())
+(defstruct base-structure)
+(defstruct (derived-structure (:include base-structure)))
+(deftype digit-type () '(integer 0 9))
+(mapcar (lambda (pair) (multiple-value-list (subtypep (first pair) (second pair))))
+        '((dog-class animal-class) (animal-class dog-class) (dog-class standard-object)
+          (my-subtype-error error) (my-subtype-error condition) (error my-subtype-error)
+          (derived-structure base-structure) (derived-structure structure-object)
+          (digit-type integer) (dog-class integer)))

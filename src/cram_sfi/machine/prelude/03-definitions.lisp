@@ -122,3 +122,8 @@ prints them (the identity is a number of the machine's, not an address)."
       (format stream "{~X}" (sfi-impl::%identity object)))
     (write-string ">" stream)
     nil))
+
+(defmacro with-compilation-unit ((&rest options) &body body)
+  "Compiling defers no warnings here: the body runs as it is."
+  (declare (ignore options))
+  `(progn ,@body))
