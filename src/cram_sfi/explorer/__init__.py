@@ -178,7 +178,7 @@ def to_outcome(result: RunResult, registry: PackageRegistry) -> Outcome:
     from cram_sfi.machine.structures import printable
 
     if result.kind == "value":
-        value = printable(result.state.heap, result.value, registry.cl_user)
+        value = printable(result.state.heap.__getitem__, result.value, registry.cl_user)
         return Outcome("value", prin1_to_string(value, registry.cl_user, pretty=False), result)
     if result.kind == "escaped":
         return Outcome("condition", condition_name(result.condition), result)

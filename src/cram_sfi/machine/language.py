@@ -195,7 +195,7 @@ def describe(m, args, node) -> None:
     from cram_sfi.machine.structures import printable
 
     package = m.current_package()
-    m.write_output("\n" + prin1_to_string(printable(m.heap, args[0], package), package,
+    m.write_output("\n" + prin1_to_string(printable(m.heap_get, args[0], package), package,
                                           pretty=False) + "\n")
     m.value, m.mv = NIL, ()
 

@@ -434,48 +434,50 @@ class _PrintedStructure:
                                       pretty=False)
 
 
-def printable(heap, value: object, package) -> object:
+def printable(heap_get, value: object, package) -> object:
     """`value` with each structure instance in it replaced by what prints as its #S(...)
     form (as SBCL prints a structure without a print function), for printing with *package*
-    `package`. A value without structures is returned as it is."""
+    `package`; `heap_get` reads a heap location. A value without structures is returned as
+    it is."""
     def replace(instance: StructureInstance, slots: list) -> object:
         items = [instance.cls.name]
         for spec, value in zip(instance.cls.slots, slots, strict=False):
             items += [keyword(spec.name.name), value]
         return _PrintedStructure(lisp_list(items), package)
 
-    return _with_structures_replaced(heap, value, replace, frozenset())
+    return _with_structures_replaced(heap_get, value, replace, frozenset())
 
 
-def comparable(heap, value: object) -> object:
+def comparable(heap_get, value: object) -> object:
     """`value` with each structure instance in it replaced by a vector of its class and slot
     values: EQUALP of two such values is EQUALP of the originals."""
     def replace(instance: StructureInstance, slots: list) -> object:
         return LispVector([instance.cls, *slots])
 
-    return _with_structures_replaced(heap, value, replace, frozenset())
+    return _with_structures_replaced(heap_get, value, replace, frozenset())
 
 
-def _with_structures_replaced(heap, value: object, replace, seen: frozenset) -> object:
+def _with_structures_replaced(heap_get, value: object, replace, seen: frozenset) -> object:
     kind = type(value)
     if kind is StructureInstance:
-        if value.location in seen or value.location not in heap:
+        if value.location in seen:
             return replace(value, [])
         inner = seen | {value.location}
-        slots = heap[value.location]
-        return replace(value, [_with_structures_replaced(heap, slots.get(spec.name, NIL),
+        slots = heap_get(value.location)
+        return replace(value, [_with_structures_replaced(heap_get, slots.get(spec.name, NIL),
                                                          replace, inner)
                                for spec in value.cls.slots])
     if kind is Cons:
         items, tail, changed = [], value, False
         while type(tail) is Cons:
-            item = _with_structures_replaced(heap, tail.car, replace, seen)
+            item = _with_structures_replaced(heap_get, tail.car, replace, seen)
             changed = changed or item is not tail.car
             items.append(item)
             tail = tail.cdr
         return lisp_list(items, tail) if changed else value
     if kind is LispVector:
-        items = [_with_structures_replaced(heap, item, replace, seen) for item in value.items]
+        items = [_with_structures_replaced(heap_get, item, replace, seen)
+                 for item in value.items]
         if all(new is old for new, old in zip(items, value.items, strict=True)):
             return value
         return LispVector(items)

@@ -126,7 +126,7 @@ def lisp_equalp(ctx, a: object, b: object) -> object:
     see structures.comparable)."""
     from cram_sfi.machine.structures import comparable
 
-    return T if is_equalp(comparable(ctx.heap, a), comparable(ctx.heap, b)) else NIL
+    return T if is_equalp(comparable(ctx.heap_get, a), comparable(ctx.heap_get, b)) else NIL
 
 
 @builtin("NOT")
