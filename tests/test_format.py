@@ -126,9 +126,6 @@ class RecordingContext:
     def current_package(self):
         return REGISTRY.cl_user
 
-    def heap_get(self, location: int) -> object:
-        raise KeyError(location)  # these tests make no heap objects
-
 
 def test_format_builtin_is_registered_with_a_context():
     assert BUILTINS["FORMAT"].context and BUILTINS["FORMAT"].function is lisp_format

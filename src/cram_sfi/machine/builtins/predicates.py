@@ -126,7 +126,10 @@ def lisp_equalp(ctx, a: object, b: object) -> object:
     see structures.comparable)."""
     from cram_sfi.machine.structures import comparable
 
-    return T if is_equalp(comparable(ctx.heap_get, a), comparable(ctx.heap_get, b)) else NIL
+    def heap_get(location: int) -> object:
+        return ctx.heap_get(location)
+
+    return T if is_equalp(comparable(heap_get, a), comparable(heap_get, b)) else NIL
 
 
 @builtin("NOT")

@@ -29,7 +29,7 @@ def _printable(ctx: BuiltinContext, obj: object) -> object:
     """Structures print their slots, which live in the heap (see structures.printable)."""
     from cram_sfi.machine.structures import printable
 
-    return printable(ctx.heap_get, obj, ctx.current_package())
+    return printable(lambda location: ctx.heap_get(location), obj, ctx.current_package())
 
 
 def _print(ctx: BuiltinContext, obj: object, escape: bool) -> None:
