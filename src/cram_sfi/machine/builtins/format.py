@@ -57,7 +57,9 @@ def lisp_format(ctx: BuiltinContext, destination: object, control: object, *args
         raise type_error(control, "STRING")
     from cram_sfi.machine.structures import printable
 
-    args = tuple(printable(lambda location: ctx.heap_get(location), arg, ctx.current_package()) for arg in args)
+    package = ctx.current_package()
+    args = tuple(printable(lambda location: ctx.heap_get(location), arg, package)
+                 for arg in args)
     if destination is NIL:
         return format_to_string(control, list(args), ctx.current_package(),
                                 pretty=print_pretty(ctx))
