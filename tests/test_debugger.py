@@ -1,5 +1,6 @@
 """The debugger is where an unhandled condition escapes: *DEBUGGER-HOOK* is called first
-(INVOKE-DEBUGGER and unhandled errors), BREAK enters it (so its condition escapes)."""
+(INVOKE-DEBUGGER and unhandled errors), BREAK enters it (so its condition escapes), and so
+does signalling a condition of the type *BREAK-ON-SIGNALS* names."""
 
 from cram_sfi.explorer import evaluate_source
 
@@ -40,3 +41,16 @@ def test_break_enters_the_debugger():
 def test_break_is_not_seen_by_handlers():
     assert outcomes("(handler-case (break) (condition () 'caught))") == [
         ("condition", "COMMON-LISP:SIMPLE-CONDITION")]
+
+
+def test_break_on_signals_enters_the_debugger_before_handlers_run():
+    assert outcomes("""
+        (let ((*break-on-signals* 'simple-error))
+          (handler-case (error "x") (error () 'handled)))""") == [
+        ("condition", "COMMON-LISP:SIMPLE-ERROR")]
+
+
+def test_break_on_signals_of_another_type_changes_nothing():
+    assert outcomes("""
+        (let ((*break-on-signals* 'type-error))
+          (handler-case (error "x") (error () 'handled)))""") == [("value", "HANDLED")]

@@ -95,32 +95,32 @@ def signal(m, args, node) -> None:
     from cram_sfi.machine.conditions import coerce_to_condition
 
     coerce_to_condition(m, args[0], list(args[1:]), "SIMPLE-CONDITION",
-                        lambda m, c: m.signal(c, False))
+                        partial(_signal_condition, False))
 
 
 @primitive("ERROR", 1)
 def error(m, args, node) -> None:
     from cram_sfi.machine.conditions import coerce_to_condition
 
-    coerce_to_condition(m, args[0], list(args[1:]), "SIMPLE-ERROR", _signal_error)
+    coerce_to_condition(m, args[0], list(args[1:]), "SIMPLE-ERROR",
+                        partial(_signal_condition, True))
 
 
-def _signal_error(m, condition) -> None:
-    m.signal(condition, True)
+def _signal_condition(is_error: bool, m, condition) -> None:
+    """Signal, unless *break-on-signals* names a type of the condition: then the debugger."""
+    if m.special_is_bound(_BREAK_ON_SIGNALS):
+        break_type = m.special_value(_BREAK_ON_SIGNALS)
+        if break_type is not NIL and m.image.typep(m, condition, break_type):
+            m.apply(m.image.functions[cl_symbol("INVOKE-DEBUGGER")], (condition,))
+            return
+    m.signal(condition, is_error)
 
 
-@primitive("CERROR", 2)
-def cerror(m, args, node) -> None:
-    error(m, args[1:], node)
+_BREAK_ON_SIGNALS = cl_symbol("*BREAK-ON-SIGNALS*")
 
 
-@primitive("WARN", 1)
-def warn(m, args, node) -> None:
-    from cram_sfi.machine.conditions import coerce_to_condition
-
-    coerce_to_condition(m, args[0], list(args[1:]), "SIMPLE-WARNING",
-                        lambda m, c: m.signal(c, False))
-
+# WARN, CERROR, INVOKE-DEBUGGER and BREAK are in the prelude (02-restarts.lisp): they offer
+# restarts.
 
 @primitive("SFI-IMPL:%ENTER-DEBUGGER", 1, 1)
 def enter_debugger(m, args, node) -> None:
