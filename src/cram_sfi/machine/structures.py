@@ -6,7 +6,8 @@ setf functions, predicate, copier) over three primitives: %MAKE-STRUCTURE, %STRU
 a later `(:include name)` in the same file knows its slots. An instance is a CLOS `Instance`
 whose slots live in the heap, so an accessor's setf is seen through every reference, and each
 forked state sees its own. Structures of `:type list` or `:type vector` are plain lists and
-vectors, with accessors over NTH and ELT.
+vectors, with accessors over NTH and ELT that SETF sees through (place aliases, setf.py).
+Printing a structure needs its slots from the heap: printers pass values through `printable`.
 """
 
 from __future__ import annotations
@@ -418,20 +419,27 @@ def make_structure(image, m, name: Symbol, initargs: list) -> object:
 # -- printing -------------------------------------------------------------------------------
 
 class _PrintedStructure:
-    """What `printable` puts in place of a structure: the list (name :slot value...) it
-    prints as #S(...)."""
+    """What `printable` puts in place of a structure: its name and (slot keyword, value)
+    pairs, printed as #S(NAME :SLOT value ...) (the slot keywords keep their colon even
+    without escapes, as SBCL prints them)."""
 
-    __slots__ = ("items", "package")
+    __slots__ = ("name", "pairs", "package")
 
-    def __init__(self, items: object, package):
-        self.items = items
+    def __init__(self, name: Symbol, pairs: list, package):
+        self.name = name
+        self.pairs = pairs
         self.package = package
 
     def lisp_print(self, escape: bool) -> str:
         from cram_sfi.lisp.printer import write_to_string
 
-        return "#S" + write_to_string(self.items, escape=escape, package=self.package,
-                                      pretty=False)
+        def text(value: object, escaped: bool) -> str:
+            return write_to_string(value, escape=escaped, package=self.package, pretty=False)
+
+        parts = [text(self.name, escape)]
+        for key, value in self.pairs:
+            parts += [text(key, True), text(value, escape)]
+        return "#S(" + " ".join(parts) + ")"
 
 
 def printable(heap_get, value: object, package) -> object:
@@ -440,10 +448,9 @@ def printable(heap_get, value: object, package) -> object:
     `package`; `heap_get` reads a heap location. A value without structures is returned as
     it is."""
     def replace(instance: StructureInstance, slots: list) -> object:
-        items = [instance.cls.name]
-        for spec, value in zip(instance.cls.slots, slots, strict=False):
-            items += [keyword(spec.name.name), value]
-        return _PrintedStructure(lisp_list(items), package)
+        pairs = [(keyword(spec.name.name), value)
+                 for spec, value in zip(instance.cls.slots, slots, strict=False)]
+        return _PrintedStructure(instance.cls.name, pairs, package)
 
     return _with_structures_replaced(heap_get, value, replace, frozenset())
 
