@@ -233,7 +233,9 @@ CORE_OPERATORS = set(
     "RETURN-FROM TAGBODY GO CATCH THROW UNWIND-PROTECT MULTIPLE-VALUE-CALL MULTIPLE-VALUE-PROG1 "
     "THE LOCALLY EVAL-WHEN PROGV LOAD-TIME-VALUE LAMBDA HANDLER-BIND DESTRUCTURING-BIND DEFUN "
     "DEFMACRO DEFVAR DEFPARAMETER DEFCONSTANT DEFINE-CONDITION DEFCLASS DEFGENERIC DEFMETHOD "
-    "DEFSTRUCT DEFTYPE DECLAIM IN-PACKAGE DEFPACKAGE DECLARE".split())
+    "DEFSTRUCT DEFTYPE DECLAIM IN-PACKAGE DEFPACKAGE DECLARE".split()
+    # macros of the machine's Lisp prelude, which SBCL has as standard macros
+    + ["RESTART-CASE"])
 
 ExtraMacro = Callable[[Cons, "ExpansionEnvironment"], object]
 
@@ -250,6 +252,9 @@ class ExpansionEnvironment:
     def gensym(self, prefix: str = "G") -> Symbol:
         self.counter += 1
         return Symbol(f"{prefix}{self.counter}")
+
+    def setf_expansion(self, place: object) -> object:
+        return None
 
     def macroexpand_1(self, form: object) -> tuple[object, bool]:
         if isinstance(form, Symbol):

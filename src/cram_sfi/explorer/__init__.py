@@ -321,10 +321,10 @@ def condition_name(condition: object) -> str:
 
 def to_outcome(result: RunResult, registry: PackageRegistry) -> Outcome:
     from cram_sfi.lisp.printer import prin1_to_string
-    from cram_sfi.machine.builtins.arrays import resolved
+    from cram_sfi.machine.structures import printable
 
     if result.kind == "value":
-        value = resolved(result.state.heap.__getitem__, result.value)
+        value = printable(result.state.heap.__getitem__, result.value, registry.cl_user)
         return Outcome("value", prin1_to_string(value, registry.cl_user, pretty=False), result)
     if result.kind == "escaped":
         return Outcome("condition", condition_name(result.condition), result)

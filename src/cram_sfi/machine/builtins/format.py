@@ -27,7 +27,7 @@ from cram_sfi.lisp.printer import (
     integer_digits,
     write_to_string,
 )
-from cram_sfi.machine.builtins.arrays import extend_string, resolved
+from cram_sfi.machine.builtins.arrays import extend_string
 from cram_sfi.machine.builtins.heap_arrays import HeapArray
 from cram_sfi.machine.builtins.registry import (
     BuiltinContext,
@@ -57,7 +57,11 @@ def lisp_format(ctx: BuiltinContext, destination: object, control: object, *args
     """(format destination control &rest args): destination NIL returns the string, T writes."""
     if not isinstance(control, str):
         raise type_error(control, "STRING")
-    args = tuple(resolved(ctx.heap_get, arg) for arg in args)
+    from cram_sfi.machine.structures import printable
+
+    package = ctx.current_package()
+    args = tuple(printable(lambda location: ctx.heap_get(location), arg, package)
+                 for arg in args)
     if destination is NIL:
         return format_to_string(control, list(args), ctx.current_package(),
                                 pretty=print_pretty(ctx))
