@@ -69,19 +69,52 @@ def princ_to_string(obj: object, package: Package | None = None, pretty: bool = 
     return write_to_string(obj, escape=False, package=package, pretty=pretty)
 
 
+class PrintVariables:
+    """The printer control variables that change printed text, SBCL's defaults unless given:
+    *print-base* `base`, *print-radix* `radix`, *print-case* `case` ("UPCASE", "DOWNCASE" or
+    "CAPITALIZE"), *print-gensym* `gensym`, *print-length* `length` and *print-level* `level`
+    (None for NIL), *print-readably* `readably`."""
+
+    __slots__ = ("base", "radix", "case", "gensym", "length", "level", "readably")
+
+    def __init__(self, base: int = 10, radix: bool = False, case: str = "UPCASE",
+                 gensym: bool = True, length: int | None = None, level: int | None = None,
+                 readably: bool = False):
+        self.base = base
+        self.radix = radix
+        self.case = case
+        self.gensym = gensym
+        self.length = length
+        self.level = level
+        self.readably = readably
+
+
+DEFAULT_VARIABLES = PrintVariables()
+
+
+class NotReadable(Exception):
+    """*print-readably* is true and `obj` has no readable printed form."""
+
+    def __init__(self, obj: object):
+        super().__init__(repr(obj))
+        self.obj = obj
+
+
 def write_to_string(obj: object, *, escape: bool, package: Package | None = None,
-                    column: int = 0, base: int = 10, pretty: bool = True) -> str:
+                    column: int = 0, base: int | None = None, pretty: bool = True,
+                    variables: PrintVariables = DEFAULT_VARIABLES) -> str:
     """`obj` printed as if written to a stream whose cursor is at `column`.
 
-    The column decides where the pretty printer breaks lines; `base` is *print-base* (used for
-    integers and ratios; FORMAT's ~X and friends print through it). `pretty` is
-    *print-pretty*: without it, lists print on one line and (quote x) is not abbreviated.
+    The column decides where the pretty printer breaks lines; `base`, when given, is
+    *print-base* with *print-radix* NIL (FORMAT's ~D, ~X and friends print through it).
+    `pretty` is *print-pretty*: without it, lists print on one line and (quote x) is not
+    abbreviated. *print-length* and *print-level* are honoured without *print-pretty*.
     """
-    options = _Options(escape, package or DEFAULT_PACKAGE, base)
+    options = _Options(escape, package or DEFAULT_PACKAGE, variables, base)
     text = _atom_text(obj, options)
     if text is not None:
         return text
-    if not pretty:
+    if not pretty or variables.length is not None or variables.level is not None:
         return _plain_text(obj, options)
     return _pretty_text(obj, options, column)
 
@@ -89,9 +122,10 @@ def write_to_string(obj: object, *, escape: bool, package: Package | None = None
 def _plain_text(obj: object, options: _Options) -> str:
     """The printer with *print-pretty* NIL: one line, no reader abbreviations."""
     parts: list[str] = []
-    pending: list[object] = [obj]
+    pending: list[tuple[object, int]] = [(obj, 0)]
+    length, level = options.length, options.level
     while pending:
-        item = pending.pop()
+        item, depth = pending.pop()
         if type(item) is _Text:
             parts.append(item.text)
             continue
@@ -99,16 +133,22 @@ def _plain_text(obj: object, options: _Options) -> str:
         if text is not None:
             parts.append(text)
             continue
+        if level is not None and depth >= level:
+            parts.append("#")
+            continue
         elements, tail, opening = _plain_elements(item)
         closing: list[object] = [_Text(")")]
-        if tail is not None:
+        if length is not None and len(elements) > length:
+            elements, tail = elements[:length], None
+            closing = [_Text(" ..." if length else "...")] + closing
+        elif tail is not None:
             closing = [_Text(" . "), tail, *closing]
         sequence: list[object] = [_Text(opening)]
         for index, element in enumerate(elements):
             if index:
                 sequence.append(_Text(" "))
             sequence.append(element)
-        pending.extend(reversed(sequence + closing))
+        pending.extend((part, depth + 1) for part in reversed(sequence + closing))
     return "".join(parts)
 
 
@@ -133,12 +173,20 @@ def _plain_elements(obj: object) -> tuple[list, object, str]:
 
 
 class _Options:
-    __slots__ = ("escape", "package", "base")
+    __slots__ = ("escape", "package", "base", "radix", "case", "gensym", "length", "level",
+                 "readably")
 
-    def __init__(self, escape: bool, package: Package, base: int):
+    def __init__(self, escape: bool, package: Package, variables: PrintVariables,
+                 base: int | None):
         self.escape = escape
         self.package = package
-        self.base = base
+        self.base = variables.base if base is None else base
+        self.radix = variables.radix and base is None
+        self.case = variables.case
+        self.gensym = variables.gensym
+        self.length = variables.length
+        self.level = variables.level
+        self.readably = variables.readably
 
 
 # --- atoms --------------------------------------------------------------------------------
@@ -157,7 +205,10 @@ def _atom_text(obj: object, options: _Options) -> str | None:
 def _other_atom_text(obj: object, options: _Options) -> str:
     lisp_print = getattr(obj, "lisp_print", None)
     if lisp_print is not None:
-        return lisp_print(options.escape)
+        text = lisp_print(options.escape)
+        if options.readably and text.startswith("#<"):
+            raise NotReadable(obj)
+        return text
     if isinstance(obj, int):
         return _integer_text(int(obj), options)
     if isinstance(obj, float):
@@ -168,7 +219,22 @@ def _other_atom_text(obj: object, options: _Options) -> str:
 
 
 def _integer_text(n: int, options: _Options) -> str:
+    if options.radix:
+        return _radix_text(n, options.base)
     return integer_digits(n, options.base)
+
+
+def _radix_text(number: int | Fraction, base: int) -> str:
+    """A rational as *print-radix* T writes it: 12. in base 10, #x1F, #3r12, #10r1/2."""
+    if type(number) is int:
+        if base == 10:
+            return integer_digits(number) + "."
+        digits = integer_digits(number, base)
+    else:
+        digits = (integer_digits(number.numerator, base) + "/"
+                  + integer_digits(number.denominator, base))
+    prefix = {2: "#b", 8: "#o", 16: "#x"}.get(base, f"#{base}r")
+    return prefix + digits
 
 
 def integer_digits(n: int, base: int = 10) -> str:
@@ -203,6 +269,8 @@ def _long_decimal(n: int) -> str:
 
 
 def _ratio_text(q: Fraction, options: _Options) -> str:
+    if options.radix:
+        return _radix_text(q, options.base)
     return (integer_digits(q.numerator, options.base) + "/"
             + integer_digits(q.denominator, options.base))
 
@@ -399,24 +467,42 @@ def _symbol_text(symbol: Symbol, options: _Options) -> str:
 def _symbol_pieces(symbol: Symbol, options: _Options) -> list[tuple[str, bool]]:
     """A symbol's printed text in the pieces SBCL writes (see `_atom_pieces`)."""
     name = symbol.name
+    case = options.case
     if not options.escape:
-        return [(name, False)]
+        return [(name if case == "UPCASE" else _cased(name, case), False)]
     package = symbol.package
     if package is KEYWORD:
-        return [(":", True), _token_piece(name)]
+        return [(":", True), _token_piece(name, case)]
     if package is None:
-        return [("#:", False), _token_piece(name)]
+        if not options.gensym:
+            return [_token_piece(name, case)]
+        return [("#:", False), _token_piece(name, case)]
     current = options.package
     if (package is current or current.find_symbol(name) is symbol
             or current is DEFAULT_PACKAGE and package.name == "COMMON-LISP-USER"):
-        return [_token_piece(name)]
+        return [_token_piece(name, case)]
     marker = ":" if package.external.get(name) is symbol else "::"
-    return [_token_piece(package.name), (marker, False), _token_piece(name)]
+    return [_token_piece(package.name, case), (marker, False), _token_piece(name, case)]
 
 
-def _token_piece(name: str) -> tuple[str, bool]:
+def _token_piece(name: str, case: str = "UPCASE") -> tuple[str, bool]:
     token = _token(name)
-    return token, len(token) != len(name)  # SBCL writes an escaped name char by char
+    if len(token) != len(name):
+        return token, True  # SBCL writes an escaped name char by char
+    return (token if case == "UPCASE" else _cased(token, case)), False
+
+
+def _cased(name: str, case: str) -> str:
+    """A symbol name as *print-case* writes it (the readtable's case being :upcase): DOWNCASE
+    lowers every letter; CAPITALIZE lowers the upper-case letters inside words."""
+    if case == "DOWNCASE":
+        return "".join(map(char_downcase, name))
+    letters = []
+    in_word = False
+    for ch in name:
+        letters.append(char_downcase(ch) if in_word and _is_upper(ch) else ch)
+        in_word = ch.isalnum()
+    return "".join(letters)
 
 
 @lru_cache(maxsize=1 << 16)
@@ -586,6 +672,8 @@ def _atom_pieces(obj: object, text: str, options: _Options) -> list[tuple[str, b
     kind = type(obj)
     if kind is Symbol:
         return _symbol_pieces(obj, options)
+    if options.radix and (kind is int or kind is Fraction):
+        return [(text, False)]
     if kind is int:
         return _integer_pieces(obj, options.base)
     if kind is Fraction:

@@ -26,6 +26,8 @@ from cram_sfi.machine.values import (
     SlotSpec,
 )
 
+_PACKAGE = cl_symbol("*PACKAGE*")
+
 
 class Image:
     def __init__(self, registry: PackageRegistry | None = None):
@@ -85,7 +87,8 @@ class Image:
         return self.gensym_counter
 
     def current_package(self, m):
-        package = m.globals.get(cl_symbol("*PACKAGE*"))
+        location = m.dyn.get(_PACKAGE)  # bound by LET or PROGV
+        package = m.heap.get(location) if location is not None else m.globals.get(_PACKAGE)
         return package if package is not None else self.registry.cl_user
 
     # -- functions ------------------------------------------------------------------------------

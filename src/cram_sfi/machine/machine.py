@@ -275,8 +275,9 @@ class Machine:
         return column
 
     def print_pretty(self) -> bool:
-        """*print-pretty*: NIL unless the program sets it (standard I/O syntax, one line)."""
-        return self.globals.get(_PRINT_PRETTY, NIL) is not NIL
+        """*print-pretty*: NIL unless the program sets or binds it (standard I/O syntax, one
+        line)."""
+        return self.special_is_bound(_PRINT_PRETTY) and self.special_value(_PRINT_PRETTY) is not NIL
 
     def output_text(self) -> str:
         from cram_sfi.machine.state import linked_items

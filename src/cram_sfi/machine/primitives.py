@@ -443,7 +443,7 @@ def in_package(m, args, node) -> None:
 
     package = apply_in_package(lisp_list([cl_symbol("IN-PACKAGE"), args[0]]),
                                m.image.registry, None)
-    m.globals = m.globals.set(cl_symbol("*PACKAGE*"), package)
+    m.set_special(cl_symbol("*PACKAGE*"), package)
     _return(m, package)
 
 

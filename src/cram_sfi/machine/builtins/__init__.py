@@ -7,8 +7,10 @@ from cram_sfi.machine.builtins import (
     hash_tables,
     lists,
     numbers,
+    output_streams,
     places,
     predicates,
+    pretty,
     sequences,
     strings,
     symbols,
@@ -21,5 +23,5 @@ for _module in OPTIONAL_MODULES:
     if importlib.util.find_spec(f"{__name__}.{_module}") is not None:
         importlib.import_module(f"{__name__}.{_module}")
 
-__all__ = ["hash_tables", "lists", "numbers", "places", "predicates", "sequences", "strings",
-           "symbols"]
+__all__ = ["hash_tables", "lists", "numbers", "output_streams", "places", "predicates",
+           "pretty", "sequences", "strings", "symbols"]

@@ -17,9 +17,22 @@ from collections.abc import Callable
 from dataclasses import dataclass, field
 from fractions import Fraction
 
-from cram_sfi.lisp.data import NIL, Char, Cons, Package, SingleFloat, T, list_items
+from cram_sfi.lisp.data import (
+    NIL,
+    Char,
+    Cons,
+    Package,
+    SingleFloat,
+    Symbol,
+    T,
+    cl_symbol,
+    lisp_list,
+    list_items,
+)
 from cram_sfi.lisp.printer import (
+    DEFAULT_VARIABLES,
     LOG10_2,
+    PrintVariables,
     char_downcase,
     char_name,
     char_upcase,
@@ -27,6 +40,7 @@ from cram_sfi.lisp.printer import (
     integer_digits,
     write_to_string,
 )
+from cram_sfi.machine.builtins.output_streams import output_stream
 from cram_sfi.machine.builtins.registry import (
     BuiltinContext,
     LispError,
@@ -36,11 +50,13 @@ from cram_sfi.machine.builtins.registry import (
 
 
 def format_to_string(control: str, args: list, package: Package | None = None, *,
-                     column: int = 0, pretty: bool = True) -> str:
+                     column: int = 0, pretty: bool = True,
+                     variables: PrintVariables = DEFAULT_VARIABLES) -> str:
     """`(format nil control . args)`; `column` is where the output starts on its line,
-    `pretty` is *print-pretty*."""
+    `pretty` is *print-pretty*, `variables` the other printer variables."""
     output = _Output(column)
-    _Interpreter(package, output, pretty).run_control(control, _Args(list(args)))
+    _Interpreter(package, output, pretty, variables=variables).run_control(control,
+                                                                           _Args(list(args)))
     return output.text()
 
 
@@ -52,17 +68,33 @@ def check_format(control: str, args: list, package: Package | None = None) -> No
 
 @builtin("FORMAT", context=True)
 def lisp_format(ctx: BuiltinContext, destination: object, control: object, *args: object):
-    """(format destination control &rest args): destination NIL returns the string, T writes."""
+    """(format destination control &rest args): destination NIL returns the string; T is
+    *standard-output*; else it is the stream to write to."""
     if not isinstance(control, str):
         raise type_error(control, "STRING")
     if destination is NIL:
         return format_to_string(control, list(args), ctx.current_package(),
-                                pretty=print_pretty(ctx))
-    if destination is not T:
-        raise type_error(destination, "STREAM")
-    ctx.write_output(format_to_string(control, list(args), ctx.current_package(),
-                                      column=output_column(ctx), pretty=print_pretty(ctx)))
+                                pretty=print_pretty(ctx), variables=print_variables(ctx))
+    format_to_stream(ctx, output_stream(ctx, NIL if destination is T else destination),
+                     control, list(args))
     return NIL
+
+
+def format_to_stream(ctx: BuiltinContext, stream, control: str, args: list) -> list:
+    """Interpret `control` over `args`, writing to `stream`; the arguments left unused."""
+    output = _Output(stream.column(ctx))
+    remaining = _Args(args)
+    _Interpreter(ctx.current_package(), output, print_pretty(ctx),
+                 variables=print_variables(ctx)).run_control(control, remaining)
+    stream.write(ctx, output.text())
+    return args[remaining.position:]
+
+
+@builtin("SFI-IMPL:%FORMATTER-CALL", context=True)
+def formatter_call(ctx: BuiltinContext, control: object, stream: object, *args: object):
+    """What a function made by (formatter control) does: FORMAT to the stream, returning
+    the arguments it did not use."""
+    return lisp_list(format_to_stream(ctx, output_stream(ctx, stream), control, list(args)))
 
 
 @builtin("SFI-IMPL:LOG-MESSAGE", context=True)
@@ -77,16 +109,47 @@ def log_message(ctx: BuiltinContext, level: object, logger: object, control: obj
     return NIL
 
 
-def output_column(ctx: BuiltinContext) -> int:
-    """The column of the machine's output stream, when the machine can tell (else 0)."""
-    column = getattr(ctx, "output_column", None)
-    return column() if callable(column) else 0
-
-
 def print_pretty(ctx: BuiltinContext) -> bool:
     """*print-pretty* as the machine has it (SBCL's default, T, if it cannot tell)."""
     pretty = getattr(ctx, "print_pretty", None)
     return pretty() if callable(pretty) else True
+
+
+_VARIABLE_SYMBOLS = {name: cl_symbol(f"*PRINT-{name}*") for name in
+                     ("BASE", "RADIX", "CASE", "GENSYM", "LENGTH", "LEVEL", "READABLY")}
+
+
+def print_variables(ctx: BuiltinContext, given: dict[str, object] | None = None
+                    ) -> PrintVariables:
+    """The printer variables' current values (SBCL's defaults if the machine cannot tell),
+    overridden by `given` (WRITE's keyword arguments, by name without the stars)."""
+    read = getattr(ctx, "special_value", None)
+    if read is None and not given:
+        return DEFAULT_VARIABLES
+    values = {name: (given[name] if given and name in given else
+                     read(symbol) if read is not None else _DEFAULTS[name])
+              for name, symbol in _VARIABLE_SYMBOLS.items()}
+    base = values["BASE"]
+    if isinstance(base, bool) or not isinstance(base, int) or not 2 <= base <= 36:
+        raise type_error(base, "INTEGER")
+    case = values["CASE"]
+    return PrintVariables(base=base, radix=values["RADIX"] is not NIL,
+                          case=case.name if isinstance(case, Symbol) else "UPCASE",
+                          gensym=values["GENSYM"] is not NIL,
+                          length=_limit(values["LENGTH"]), level=_limit(values["LEVEL"]),
+                          readably=values["READABLY"] is not NIL)
+
+
+_DEFAULTS = {"BASE": 10, "RADIX": NIL, "CASE": NIL, "GENSYM": T, "LENGTH": NIL, "LEVEL": NIL,
+             "READABLY": NIL}
+
+
+def _limit(value: object) -> int | None:
+    if value is NIL:
+        return None
+    if isinstance(value, bool) or not isinstance(value, int) or value < 0:
+        raise type_error(value, "UNSIGNED-BYTE")
+    return value
 
 
 # --- parsing ----------------------------------------------------------------------------------
@@ -383,8 +446,9 @@ def _parsed(control: str) -> list[object]:
 
 class _Interpreter:
     def __init__(self, package: Package | None, output: _Output, pretty: bool = True,
-                 printing: bool = True):
+                 printing: bool = True, variables: PrintVariables = DEFAULT_VARIABLES):
         self.package = package
+        self.variables = variables
         self.output = output
         self.pretty = pretty
         self.printing = printing  # False: ~A and ~S print nothing (see `check_format`)
@@ -450,12 +514,13 @@ class _Interpreter:
         if not self.printing:
             return
         self.write(write_to_string(obj, escape=escape, package=self.package,
-                                   column=self.output.column, pretty=self.pretty))
+                                   column=self.output.column, pretty=self.pretty,
+                                   variables=self.variables))
 
-    def object_text(self, obj: object, escape: bool, base: int = 10) -> str:
+    def object_text(self, obj: object, escape: bool, base: int | None = None) -> str:
         """PRINC-TO-STRING or PRIN1-TO-STRING (a fresh stream: column 0)."""
         return write_to_string(obj, escape=escape, package=self.package, base=base,
-                               pretty=self.pretty)
+                               pretty=self.pretty, variables=self.variables)
 
     def check_modifier(self, directive: _Directive, colon: bool = False,
                        atsign: bool = False) -> None:
@@ -556,7 +621,8 @@ def _format_integer(interp: _Interpreter, directive: _Directive, args: _Args) ->
     if not (directive.colon or directive.atsign or directive.params):
         interp.write(write_to_string(interp.next_arg(directive, args), escape=False,
                                      package=interp.package, column=interp.output.column,
-                                     base=base, pretty=interp.pretty))
+                                     base=base, pretty=interp.pretty,
+                                     variables=interp.variables))
         return
     mincol, padchar, commachar, interval = interp.params(directive, args, 0, " ", ",", 3)
     _print_integer(interp, interp.next_arg(directive, args), directive, base, mincol,
@@ -572,7 +638,7 @@ def _print_integer(interp: _Interpreter, number: object, directive: _Directive, 
     if isinstance(number, bool) or not isinstance(number, int):
         interp.write(write_to_string(number, escape=False, package=interp.package,
                                      column=interp.output.column, base=base,
-                                     pretty=interp.pretty))
+                                     pretty=interp.pretty, variables=interp.variables))
         return
     text = integer_digits(abs(number), base)
     if directive.colon:
