@@ -102,6 +102,9 @@ class Package:
         self.internal.pop(symbol.name, None)
         self.external[symbol.name] = symbol
 
+    def lisp_print(self, escape: bool) -> str:
+        return "#<PACKAGE (deleted)>" if self.name is None else f'#<PACKAGE "{self.name}">'
+
     def __repr__(self) -> str:
         return f"<Package {self.name}>"
 
@@ -156,6 +159,17 @@ class PackageRegistry:
     def all(self) -> list[Package]:
         """Every package once, in definition order."""
         return list(dict.fromkeys(self._by_name.values()))
+
+    def forget(self, package: Package) -> None:
+        """Take `package`'s name and nicknames out of the registry (DELETE-PACKAGE, and
+        RENAME-PACKAGE before it registers the new names with `register`)."""
+        for name in (package.name, *package.nicknames):
+            if self._by_name.get(name) is package:
+                del self._by_name[name]
+
+    def register(self, package: Package) -> None:
+        for name in (package.name, *package.nicknames):
+            self._by_name[name] = package
 
 
 def cl_symbol(name: str) -> Symbol:

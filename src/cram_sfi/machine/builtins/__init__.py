@@ -8,6 +8,7 @@ from cram_sfi.machine.builtins import (
     lists,
     numbers,
     output_streams,
+    packages,
     places,
     predicates,
     pretty,
@@ -23,5 +24,5 @@ for _module in OPTIONAL_MODULES:
     if importlib.util.find_spec(f"{__name__}.{_module}") is not None:
         importlib.import_module(f"{__name__}.{_module}")
 
-__all__ = ["hash_tables", "lists", "numbers", "output_streams", "places", "predicates",
+__all__ = ["hash_tables", "lists", "numbers", "output_streams", "packages", "places", "predicates",
            "pretty", "sequences", "strings", "symbols"]

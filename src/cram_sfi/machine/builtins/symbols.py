@@ -114,8 +114,10 @@ def find_package(ctx: BuiltinContext, designator: object) -> object:
 
 
 @builtin("PACKAGE-NAME", context=True)
-def package_name(ctx: BuiltinContext, designator: object) -> str:
-    return require_package(ctx, designator).name
+def package_name(ctx: BuiltinContext, designator: object) -> object:
+    """The name; NIL for a deleted package."""
+    name = require_package(ctx, designator).name
+    return NIL if name is None else name
 
 
 @builtin("PACKAGEP")
