@@ -11,6 +11,8 @@ from functools import partial
 from cram_sfi.lisp.data import (
     NIL,
     Cons,
+    Package,
+    Pathname,
     Symbol,
     T,
     cl_symbol,
@@ -19,6 +21,7 @@ from cram_sfi.lisp.data import (
     lisp_list,
 )
 from cram_sfi.machine.builtins.registry import LispError
+from cram_sfi.machine.streams import LispStream
 from cram_sfi.machine.values import Closure, ConditionObject, NativeFunction
 from cram_sfi.solver.terms import Sym
 
@@ -237,6 +240,12 @@ def _integer_type(value: int) -> object:
 def _other_type_name(value: object) -> object:
     if isinstance(value, Closure | NativeFunction):
         return cl_symbol("COMPILED-FUNCTION")
+    if isinstance(value, LispStream):
+        return cl_symbol(value.class_names[0])
+    if isinstance(value, Pathname):
+        return cl_symbol("LOGICAL-PATHNAME" if isinstance(value.host, str) else "PATHNAME")
+    if isinstance(value, Package):
+        return cl_symbol("PACKAGE")
     name = type(value).__name__
     return cl_symbol("HASH-TABLE") if name == "HashTable" else cl_symbol("T")
 

@@ -117,23 +117,37 @@ class StringOutputStream(LispStream):
 
 
 @dataclass(frozen=True, slots=True)
-class DiscardingFileStream(LispStream):
-    """A file opened for output (no file exists to a plan): output is counted, then dropped.
-    The heap value is the number of characters written."""
+class FileStream(LispStream):
+    """A stream OPEN made (no file exists to a plan): an output file stream counts what is
+    written to it, then drops it (the heap value is the count); an input one reads an empty
+    file. `direction` is :INPUT, :OUTPUT, :IO or :PROBE."""
 
     pathname: object
     location: object
+    direction: object
     element_type: object
-    is_output = True
     class_names = ("FILE-STREAM", "STREAM")
 
+    @property
+    def is_input(self) -> bool:
+        return self.direction.name in ("INPUT", "IO")
+
+    @property
+    def is_output(self) -> bool:
+        return self.direction.name in ("OUTPUT", "IO")
+
     def write(self, ctx, text: str) -> None:
+        if not self.is_output:
+            LispStream.write(self, ctx, text)
         self.check_open(ctx)
         ctx.heap_set(self.location, ctx.heap_get(self.location) + len(text))
 
     def position(self, ctx) -> int:
         written = ctx.heap_get(self.location)
         return 0 if written is CLOSED else written
+
+    def lisp_print(self, escape: bool) -> str:
+        return "#<FILE-STREAM>"
 
 
 @dataclass(frozen=True, slots=True)

@@ -4,11 +4,14 @@ import importlib
 import importlib.util
 
 from cram_sfi.machine.builtins import (
+    environment,
+    files,
     hash_tables,
     lists,
     numbers,
     output_streams,
     packages,
+    pathnames,
     places,
     predicates,
     pretty,
@@ -24,5 +27,6 @@ for _module in OPTIONAL_MODULES:
     if importlib.util.find_spec(f"{__name__}.{_module}") is not None:
         importlib.import_module(f"{__name__}.{_module}")
 
-__all__ = ["hash_tables", "lists", "numbers", "output_streams", "packages", "places", "predicates",
-           "pretty", "sequences", "strings", "symbols"]
+__all__ = ["environment", "files", "hash_tables", "lists", "numbers", "output_streams",
+           "packages", "pathnames", "places", "predicates", "pretty", "sequences", "strings",
+           "symbols"]

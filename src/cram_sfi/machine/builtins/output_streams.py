@@ -32,7 +32,7 @@ from cram_sfi.machine.streams import (
     STDOUT,
     BroadcastStream,
     ConcatenatedStream,
-    DiscardingFileStream,
+    FileStream,
     LispStream,
     StringOutputStream,
     SynonymStream,
@@ -252,7 +252,7 @@ def file_length(ctx: BuiltinContext, stream: object) -> object:
     """(file-length stream): the characters written to a file stream; 0 for a broadcast."""
     if type(stream) is BroadcastStream:
         return 0
-    if type(stream) is not DiscardingFileStream:
+    if type(stream) is not FileStream:
         raise type_error(stream, "FILE-STREAM")
     return stream.position(ctx)
 
@@ -309,7 +309,7 @@ def _character(item: object) -> str:
 def write_byte(ctx: BuiltinContext, byte: object, stream: object) -> object:
     """No stream of a plan is a binary output stream but a file opened for bytes."""
     target = require_stream(stream)
-    if type(target) is not DiscardingFileStream or target.element_type is cl_symbol("CHARACTER"):
+    if type(target) is not FileStream or target.element_type is cl_symbol("CHARACTER"):
         raise LispError("SIMPLE-TYPE-ERROR",
                         f"{target.lisp_print(True)} is not a binary output stream.",
                         DATUM=target, EXPECTED_TYPE=cl_symbol("STREAM"))

@@ -18,6 +18,7 @@ from cram_sfi.lisp.data import (
     Cons,
     LispVector,
     Package,
+    Pathname,
     SingleFloat,
     Symbol,
     T,
@@ -62,7 +63,13 @@ def is_equal(a: object, b: object) -> bool:
             continue
         if type(a) is str:
             return type(b) is str and a == b
+        if type(a) is Pathname:
+            return type(b) is Pathname and all(
+                is_equal(getattr(a, part), getattr(b, part)) for part in _PATHNAME_PARTS)
         return is_eql(a, b)
+
+
+_PATHNAME_PARTS = ("host", "device", "directory", "name", "type", "version")
 
 
 def is_equalp(a: object, b: object) -> bool:
