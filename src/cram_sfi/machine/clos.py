@@ -18,6 +18,8 @@ from cram_sfi.lisp.data import (
     Char,
     Cons,
     LispVector,
+    Package,
+    Pathname,
     SingleFloat,
     Symbol,
     T,
@@ -27,6 +29,7 @@ from cram_sfi.lisp.data import (
     lisp_list,
 )
 from cram_sfi.machine.builtins.registry import LispError
+from cram_sfi.machine.streams import LispStream
 from cram_sfi.machine.values import (
     Closure,
     ConditionObject,
@@ -320,6 +323,12 @@ def _builtin_precedence(value: object) -> list[str]:
         return ["FUNCTION"]
     if type(value).__name__ == "HashTable":
         return ["HASH-TABLE"]
+    if isinstance(value, LispStream):
+        return list(value.class_names)
+    if isinstance(value, Pathname):
+        return ["LOGICAL-PATHNAME", "PATHNAME"] if isinstance(value.host, str) else ["PATHNAME"]
+    if isinstance(value, Package):
+        return ["PACKAGE"]
     return []
 
 

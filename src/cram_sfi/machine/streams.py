@@ -225,13 +225,17 @@ class TwoWayStream(LispStream):
 
 @dataclass(frozen=True, slots=True)
 class ConcatenatedStream(LispStream):
-    """MAKE-CONCATENATED-STREAM: input from each of `streams` in turn (an input stream only;
-    reading is the input streams' business)."""
+    """MAKE-CONCATENATED-STREAM: input from each of its streams in turn (an input stream
+    only; reading is the input streams' business). The streams not yet exhausted are the
+    heap value at `location`, a tuple (SBCL drops each one as it runs out)."""
 
-    streams: tuple
     location: object
     is_input = True
     class_names = ("CONCATENATED-STREAM", "STREAM")
+
+    def streams(self, ctx) -> tuple:
+        streams = ctx.heap_get(self.location)
+        return () if streams is CLOSED else streams
 
 
 STDIN = TerminalStream("standard input", True, False)

@@ -152,3 +152,23 @@
 ;;; case: pprint-returns-no-values
 (let ((s (make-string-output-stream)))
   (list (multiple-value-list (pprint '(a b) s)) (get-output-stream-string s)))
+
+;;; case: setf-concatenated-stream-streams-replaces-the-streams
+(let ((s (make-concatenated-stream (make-concatenated-stream))))
+  (setf (concatenated-stream-streams s) '())
+  (concatenated-stream-streams s))
+
+;;; case: methods-dispatch-on-stream-classes
+(defgeneric stream-kind (x))
+(defmethod stream-kind ((x string-stream)) :string)
+(defmethod stream-kind ((x stream)) :stream)
+(defmethod stream-kind ((x t)) :other)
+(list (stream-kind (make-string-output-stream)) (stream-kind (make-broadcast-stream))
+      (stream-kind 1))
+
+;;; case: methods-dispatch-on-pathnames-and-packages
+(defgeneric thing-kind (x))
+(defmethod thing-kind ((x pathname)) :pathname)
+(defmethod thing-kind ((x package)) :package)
+(defmethod thing-kind ((x t)) :other)
+(list (thing-kind (pathname "/a")) (thing-kind (find-package "CL")) (thing-kind "x"))

@@ -115,7 +115,7 @@ def make_broadcast_stream(ctx: BuiltinContext, *streams: object) -> BroadcastStr
 
 @builtin("MAKE-CONCATENATED-STREAM", context=True)
 def make_concatenated_stream(ctx: BuiltinContext, *streams: object) -> ConcatenatedStream:
-    return ConcatenatedStream(tuple(_require_input_stream(s) for s in streams), ctx.allocate(T))
+    return ConcatenatedStream(ctx.allocate(tuple(_require_input_stream(s) for s in streams)))
 
 
 @builtin("MAKE-SYNONYM-STREAM", context=True)
@@ -152,9 +152,19 @@ def broadcast_stream_streams(stream: object) -> object:
     return lisp_list(_component(stream, BroadcastStream, "BROADCAST-STREAM").streams)
 
 
-@builtin("CONCATENATED-STREAM-STREAMS")
-def concatenated_stream_streams(stream: object) -> object:
-    return lisp_list(_component(stream, ConcatenatedStream, "CONCATENATED-STREAM").streams)
+@builtin("CONCATENATED-STREAM-STREAMS", context=True)
+def concatenated_stream_streams(ctx: BuiltinContext, stream: object) -> object:
+    return lisp_list(_component(stream, ConcatenatedStream, "CONCATENATED-STREAM").streams(ctx))
+
+
+@builtin("SFI-IMPL:SET-CONCATENATED-STREAM-STREAMS", context=True)
+def set_concatenated_stream_streams(ctx: BuiltinContext, streams: object,
+                                    stream: object) -> object:
+    """(setf (concatenated-stream-streams stream) streams)"""
+    concatenated = _component(stream, ConcatenatedStream, "CONCATENATED-STREAM")
+    ctx.heap_set(concatenated.location, tuple(_require_input_stream(s)
+                                              for s in iter_list(streams)))
+    return streams
 
 
 @builtin("SYNONYM-STREAM-SYMBOL")

@@ -32,6 +32,9 @@
 (defvar *print-readably* nil)
 (defvar *print-right-margin* nil)
 
+(defun (setf concatenated-stream-streams) (streams stream)
+  (sfi-impl::set-concatenated-stream-streams streams stream))
+
 (defmacro with-output-to-string ((var &optional string &rest keys) &body body)
   "The text BODY writes to VAR, a string output stream."
   (declare (ignore keys))
