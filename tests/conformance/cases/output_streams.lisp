@@ -172,3 +172,17 @@
 (defmethod thing-kind ((x package)) :package)
 (defmethod thing-kind ((x t)) :other)
 (list (thing-kind (pathname "/a")) (thing-kind (find-package "CL")) (thing-kind "x"))
+
+;;; case: print-unreadable-object-writes-type-and-body
+;; (the texts without their #<, which the recording refuses)
+(mapcar (lambda (text) (if (stringp text) (subseq text 2) text))
+ (list (with-output-to-string (s) (print-unreadable-object ('(1) s :type t) (princ "hi" s)))
+      (with-output-to-string (s) (print-unreadable-object ('(1) s :type t)))
+      (with-output-to-string (s) (print-unreadable-object ('(1) s) (princ "hi" s)))
+      (with-output-to-string (s)
+        (print-unreadable-object ('(1) s :type nil :identity nil) (princ "hi" s)))
+      (print-unreadable-object ('(1) (make-broadcast-stream)) 5)))
+
+;;; case: print-unreadable-object-with-print-readably-is-an-error
+(let ((*print-readably* t))
+  (with-output-to-string (s) (print-unreadable-object ('(1) s) (princ "hi" s))))

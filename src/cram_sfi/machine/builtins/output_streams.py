@@ -351,3 +351,9 @@ def clear_output(ctx: BuiltinContext, stream: object = NIL) -> object:
 def standard_stream(kind: object) -> LispStream:
     """The fd-stream *stdin* (:input), *stdout* (:output) or *stderr* (:error)."""
     return {"INPUT": STDIN, "OUTPUT": STDOUT, "ERROR": STDERR}[kind.name]
+
+
+@builtin("SFI-IMPL:%OUTPUT-STREAM", context=True)
+def output_stream_builtin(ctx: BuiltinContext, designator: object) -> LispStream:
+    """The stream an output stream designator names (for macros of the prelude)."""
+    return output_stream(ctx, designator)
