@@ -471,25 +471,38 @@ def _symbol_pieces(symbol: Symbol, options: _Options) -> list[tuple[str, bool]]:
     if not options.escape:
         return [(name if case == "UPCASE" else _cased(name, case), False)]
     package = symbol.package
+    base = options.base
     if package is KEYWORD:
-        return [(":", True), _token_piece(name, case)]
+        return [(":", True), _token_piece(name, case, base)]
     if package is None:
         if not options.gensym:
-            return [_token_piece(name, case)]
-        return [("#:", False), _token_piece(name, case)]
+            return [_token_piece(name, case, base)]
+        return [("#:", False), _token_piece(name, case, base)]
     current = options.package
     if (package is current or current.find_symbol(name) is symbol
             or current is DEFAULT_PACKAGE and package.name == "COMMON-LISP-USER"):
-        return [_token_piece(name, case)]
+        return [_token_piece(name, case, base)]
     marker = ":" if package.external.get(name) is symbol else "::"
-    return [_token_piece(package.name, case), (marker, False), _token_piece(name, case)]
+    return [_token_piece(package.name, case, base), (marker, False),
+            _token_piece(name, case, base)]
 
 
-def _token_piece(name: str, case: str = "UPCASE") -> tuple[str, bool]:
+def _token_piece(name: str, case: str = "UPCASE", base: int = 10) -> tuple[str, bool]:
     token = _token(name)
+    if base > 10 and len(token) == len(name) and _reads_as_number(name, base):
+        token = "|" + name + "|"
     if len(token) != len(name):
         return token, True  # SBCL writes an escaped name char by char
     return (token if case == "UPCASE" else _cased(token, case)), False
+
+
+def _reads_as_number(name: str, base: int) -> bool:
+    """Whether `name` reads as an integer or a ratio in `base` (above 10, where letters are
+    digits; the base-10 forms are escaped by `_token`)."""
+    body = name[1:] if name[:1] in "+-" else name
+    parts = body.split("/")
+    return len(parts) <= 2 and all(part and all(ch in _DIGIT_CHARS[:base] for ch in part)
+                                   for part in parts)
 
 
 def _cased(name: str, case: str) -> str:

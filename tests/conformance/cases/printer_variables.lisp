@@ -123,3 +123,8 @@
   (list (multiple-value-list (pprint-dispatch 1 table))
         (nth-value 1 (pprint-dispatch "a" table))
         (nth-value 1 (pprint-dispatch '(1)))))
+
+;;; case: print-base-escapes-symbols-that-read-as-numbers
+(let ((*print-base* 16))
+  (list (prin1-to-string 'f00) (prin1-to-string '|10|) (prin1-to-string 'a)
+        (prin1-to-string 'fg) (prin1-to-string :beef) (prin1-to-string 'ab/cd)))
