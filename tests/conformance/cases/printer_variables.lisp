@@ -128,3 +128,7 @@
 (let ((*print-base* 16))
   (list (prin1-to-string 'f00) (prin1-to-string '|10|) (prin1-to-string 'a)
         (prin1-to-string 'fg) (prin1-to-string :beef) (prin1-to-string 'ab/cd)))
+
+;;; case: format-with-print-readably-refuses-a-function
+(let ((*print-readably* t))
+  (handler-case (format nil "~s" #'car) (print-not-readable () :not-readable)))

@@ -32,6 +32,7 @@ from cram_sfi.lisp.data import (
 from cram_sfi.lisp.printer import (
     DEFAULT_VARIABLES,
     LOG10_2,
+    NotReadable,
     PrintVariables,
     char_downcase,
     char_name,
@@ -73,8 +74,9 @@ def lisp_format(ctx: BuiltinContext, destination: object, control: object, *args
     if not isinstance(control, str):
         raise type_error(control, "STRING")
     if destination is NIL:
-        return format_to_string(control, list(args), ctx.current_package(),
-                                pretty=print_pretty(ctx), variables=print_variables(ctx))
+        output = _Output(0)
+        _interpret(ctx, output, control, _Args(list(args)))
+        return output.text()
     format_to_stream(ctx, output_stream(ctx, NIL if destination is T else destination),
                      control, list(args))
     return NIL
@@ -84,10 +86,24 @@ def format_to_stream(ctx: BuiltinContext, stream, control: str, args: list) -> l
     """Interpret `control` over `args`, writing to `stream`; the arguments left unused."""
     output = _Output(stream.column(ctx))
     remaining = _Args(args)
-    _Interpreter(ctx.current_package(), output, print_pretty(ctx),
-                 variables=print_variables(ctx)).run_control(control, remaining)
+    _interpret(ctx, output, control, remaining)
     stream.write(ctx, output.text())
     return args[remaining.position:]
+
+
+def _interpret(ctx: BuiltinContext, output: _Output, control: str, args: _Args) -> None:
+    interpreter = _Interpreter(ctx.current_package(), output, print_pretty(ctx),
+                               variables=print_variables(ctx))
+    try:
+        interpreter.run_control(control, args)
+    except NotReadable as error:
+        raise print_not_readable(error.obj) from None
+
+
+def print_not_readable(obj: object) -> LispError:
+    """The PRINT-NOT-READABLE error for `obj` (*print-readably* is true)."""
+    return LispError("PRINT-NOT-READABLE", f"{write_to_string(obj, escape=True)} cannot be "
+                     "printed readably.", OBJECT=obj)
 
 
 @builtin("SFI-IMPL:%FORMATTER-CALL", context=True)

@@ -11,7 +11,11 @@ from __future__ import annotations
 
 from cram_sfi.lisp.data import NIL, T, cl_symbol
 from cram_sfi.lisp.printer import NotReadable, PrintVariables, write_to_string
-from cram_sfi.machine.builtins.format import print_pretty, print_variables
+from cram_sfi.machine.builtins.format import (
+    print_not_readable,
+    print_pretty,
+    print_variables,
+)
 from cram_sfi.machine.builtins.output_streams import output_stream
 from cram_sfi.machine.builtins.registry import (
     BuiltinContext,
@@ -39,8 +43,7 @@ def object_text(ctx: BuiltinContext, obj: object, escape: bool, *, pretty: bool,
         return write_to_string(obj, escape=escape, package=ctx.current_package(),
                                column=column, pretty=pretty, variables=variables)
     except NotReadable as error:
-        raise LispError("PRINT-NOT-READABLE", f"{write_to_string(error.obj, escape=True)} "
-                        "cannot be printed readably.", OBJECT=error.obj) from None
+        raise print_not_readable(error.obj) from None
 
 
 def _print(ctx: BuiltinContext, obj: object, stream: LispStream, escape: bool,
