@@ -186,3 +186,6 @@
 ;;; case: print-unreadable-object-with-print-readably-is-an-error
 (let ((*print-readably* t))
   (with-output-to-string (s) (print-unreadable-object ('(1) s) (princ "hi" s))))
+
+;;; case: write-sequence-with-bad-bounds-is-an-error
+(handler-case (write-sequence "abc" (make-string-output-stream) :start 5) (error () :error))

@@ -111,3 +111,9 @@
 
 ;;; case: load-logical-pathname-translations-of-an-unknown-host-is-a-file-error
 (handler-case (load-logical-pathname-translations "NOPE") (file-error () :file-error))
+
+;;; case: make-pathname-of-a-non-string-name-is-a-type-error
+(make-pathname :name 5)
+
+;;; case: make-pathname-of-a-bad-directory-is-an-error
+(handler-case (make-pathname :directory '(:absolute 5)) (error () :error))

@@ -303,7 +303,14 @@ def write_sequence(ctx: BuiltinContext, sequence: object, stream: object,
     else:
         raise type_error(sequence, "SEQUENCE")
     start, end = bounds.get("START", 0), bounds.get("END", NIL)
-    chosen = items[start:None if end is NIL else end]
+    end = len(items) if end is NIL else end
+    for index in (start, end):
+        if isinstance(index, bool) or not isinstance(index, int):
+            raise type_error(index, "UNSIGNED-BYTE")
+    if not 0 <= start <= end <= len(items):
+        raise LispError("TYPE-ERROR", f"The bounding indices {start} and {end} are bad for a "
+                                      f"sequence of length {len(items)}")
+    chosen = items[start:end]
     text = [item if type(item) is str else _character(item) for item in chosen]
     output_stream(ctx, stream).write(ctx, "".join(text))
     return sequence

@@ -20,9 +20,12 @@ from cram_sfi.lisp.data import (
 )
 from cram_sfi.lisp.pathnames import (
     ABSOLUTE,
+    BACK,
     EMPTY,
+    HOME,
     NEWEST,
     RELATIVE,
+    UP,
     WILD,
     WILD_INFERIORS,
     NamestringError,
@@ -171,8 +174,16 @@ def make_pathname(ctx: BuiltinContext, *keywords: object) -> Pathname:
         defaults = Pathname(default_pathname(ctx).host, NIL, NIL, NIL, NIL, NIL)
     if "DIRECTORY" in given:
         given["DIRECTORY"] = _directory_argument(given["DIRECTORY"])
+    for name in ("NAME", "TYPE"):
+        if name in given and not _is_word(given[name]):
+            raise type_error(given[name], "STRING")
     values = [given.get(name, getattr(defaults, name.lower())) for name in _COMPONENTS]
     return Pathname(*values)
+
+
+def _is_word(component: object) -> bool:
+    """A name or type: a string, NIL or :WILD."""
+    return type(component) is str or component is NIL or component is WILD
 
 
 def _directory_argument(directory: object) -> object:
@@ -182,10 +193,21 @@ def _directory_argument(directory: object) -> object:
         return lisp_list([ABSOLUTE, directory])
     if directory is WILD:
         return lisp_list([ABSOLUTE, WILD_INFERIORS])
-    if directory is NIL or isinstance(directory, Cons) and directory.car in (ABSOLUTE,
-                                                                              RELATIVE):
+    if directory is NIL:
         return directory
-    raise type_error(directory, "LIST")
+    parts = list(iter_list(directory)) if isinstance(directory, Cons) else None
+    if not parts or parts[0] not in (ABSOLUTE, RELATIVE) \
+            or not all(_is_directory_part(part) for part in parts[1:]):
+        raise LispError("SIMPLE-ERROR", f"{directory!r} is not a valid directory component")
+    return directory
+
+
+def _is_directory_part(part: object) -> bool:
+    return (type(part) is str or part in _DIRECTORY_KEYWORDS
+            or isinstance(part, Cons) and part.car is HOME)
+
+
+_DIRECTORY_KEYWORDS = (WILD, WILD_INFERIORS, UP, BACK, HOME)
 
 
 def _component_reader(component: str):
