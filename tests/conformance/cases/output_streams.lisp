@@ -189,3 +189,8 @@
 
 ;;; case: write-sequence-with-bad-bounds-is-an-error
 (handler-case (write-sequence "abc" (make-string-output-stream) :start 5) (error () :error))
+
+;;; case: synonym-stream-element-type-is-its-target-s
+(defvar *string-sink* (make-string-output-stream))
+(list (stream-element-type (make-synonym-stream '*string-sink*))
+      (stream-external-format (make-synonym-stream '*string-sink*)))

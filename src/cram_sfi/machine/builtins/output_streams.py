@@ -229,14 +229,14 @@ def open_stream_p(ctx: BuiltinContext, stream: object) -> object:
     return as_bool(require_stream(stream).is_open(ctx))
 
 
-@builtin("STREAM-ELEMENT-TYPE")
-def stream_element_type(stream: object) -> object:
-    return require_stream(stream).element_type
+@builtin("STREAM-ELEMENT-TYPE", context=True)
+def stream_element_type(ctx: BuiltinContext, stream: object) -> object:
+    return _resolved(ctx, stream).element_type
 
 
-@builtin("STREAM-EXTERNAL-FORMAT")
-def stream_external_format(stream: object) -> object:
-    return require_stream(stream).external_format
+@builtin("STREAM-EXTERNAL-FORMAT", context=True)
+def stream_external_format(ctx: BuiltinContext, stream: object) -> object:
+    return _resolved(ctx, stream).external_format
 
 
 @builtin("CLOSE", context=True)
