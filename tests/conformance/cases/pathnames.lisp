@@ -117,3 +117,9 @@
 
 ;;; case: make-pathname-of-a-bad-directory-is-an-error
 (handler-case (make-pathname :directory '(:absolute 5)) (error () :error))
+
+;;; case: pathname-component-types
+(mapcar (lambda (x)
+          (list (typep x 'pathname-name) (typep x 'pathname-type) (typep x 'pathname-version)
+                (typep x 'pathname-directory) (typep x 'pathname-device)))
+        (list nil "a" :wild :newest 3 -1 '(:absolute "a") :unspecific :foo))

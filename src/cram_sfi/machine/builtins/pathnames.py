@@ -16,6 +16,7 @@ from cram_sfi.lisp.data import (
     cl_symbol,
     impl_symbol,
     iter_list,
+    keyword,
     lisp_list,
 )
 from cram_sfi.lisp.pathnames import (
@@ -50,9 +51,19 @@ from cram_sfi.machine.streams import FileStream, SynonymStream
 DEFAULT_PATHNAME_DEFAULTS = cl_symbol("*DEFAULT-PATHNAME-DEFAULTS*")
 LOGICAL_HOSTS = impl_symbol("*LOGICAL-HOSTS*")  # an alist: host name -> translations
 
+_UNSPECIFIC = keyword("UNSPECIFIC")
+
 ATOMIC_TYPES.update({
     "PATHNAME": lambda value: type(value) is Pathname,
     "LOGICAL-PATHNAME": lambda value: type(value) is Pathname and isinstance(value.host, str),
+    # the types of the components, as SBCL defines them
+    "PATHNAME-HOST": lambda value: value is NIL or type(value) is str,  # logical hosts
+    "PATHNAME-DEVICE": lambda value: value in (NIL, _UNSPECIFIC) or type(value) is str,
+    "PATHNAME-DIRECTORY": lambda value: value is NIL or type(value) is Cons,
+    "PATHNAME-NAME": lambda value: value in (NIL, WILD, _UNSPECIFIC) or type(value) is str,
+    "PATHNAME-TYPE": lambda value: value in (NIL, WILD, _UNSPECIFIC) or type(value) is str,
+    "PATHNAME-VERSION": lambda value: (value in (NIL, WILD, NEWEST, _UNSPECIFIC)
+                                       or type(value) is int),
 })
 
 
