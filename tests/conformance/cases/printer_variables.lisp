@@ -132,3 +132,11 @@
 ;;; case: format-with-print-readably-refuses-a-function
 (let ((*print-readably* t))
   (handler-case (format nil "~s" #'car) (print-not-readable () :not-readable)))
+
+;;; case: format-takes-a-formatter-function-as-its-control
+(list (format nil (formatter "x~ay") 5)
+      (with-output-to-string (s) (format s (formatter "~a-~a") 1 2))
+      (functionp (formatter "~a")))
+
+;;; case: format-of-a-non-string-control-is-a-type-error
+(format nil 5)

@@ -16,6 +16,7 @@ import unicodedata
 from collections.abc import Callable
 from dataclasses import dataclass, field
 from fractions import Fraction
+from functools import partial
 
 from cram_sfi.lisp.data import (
     NIL,
@@ -26,6 +27,7 @@ from cram_sfi.lisp.data import (
     Symbol,
     T,
     cl_symbol,
+    impl_symbol,
     lisp_list,
     list_items,
 )
@@ -43,11 +45,13 @@ from cram_sfi.lisp.printer import (
 )
 from cram_sfi.machine.builtins.output_streams import output_stream
 from cram_sfi.machine.builtins.registry import (
+    Builtin,
     BuiltinContext,
     LispError,
     builtin,
     type_error,
 )
+from cram_sfi.machine.values import NativeFunction
 
 
 def format_to_string(control: str, args: list, package: Package | None = None, *,
@@ -70,9 +74,10 @@ def check_format(control: str, args: list, package: Package | None = None) -> No
 @builtin("FORMAT", context=True)
 def lisp_format(ctx: BuiltinContext, destination: object, control: object, *args: object):
     """(format destination control &rest args): destination NIL returns the string; T is
-    *standard-output*; else it is the stream to write to."""
+    *standard-output*; else it is the stream to write to. The control is a string, or a
+    function FORMATTER made."""
     if not isinstance(control, str):
-        raise type_error(control, "STRING")
+        control = formatter_control(control)
     if destination is NIL:
         output = _Output(0)
         _interpret(ctx, output, control, _Args(list(args)))
@@ -106,11 +111,33 @@ def print_not_readable(obj: object) -> LispError:
                      "printed readably.", OBJECT=obj)
 
 
-@builtin("SFI-IMPL:%FORMATTER-CALL", context=True)
-def formatter_call(ctx: BuiltinContext, control: object, stream: object, *args: object):
-    """What a function made by (formatter control) does: FORMAT to the stream, returning
-    the arguments it did not use."""
+@builtin("SFI-IMPL:%MAKE-FORMATTER")
+def make_formatter(control: object) -> NativeFunction:
+    """(formatter control): a function of (stream &rest arguments) that FORMATs the control
+    string to the stream and returns the arguments it did not use. FORMAT knows it by its
+    name and reads the control string back."""
+    if not isinstance(control, str):
+        raise type_error(control, "STRING")
+    _parsed(control)  # a bad control string is an error here, as when SBCL compiles it
+    return NativeFunction(FORMATTER, Builtin(FORMATTER_NAME, partial(_formatter_call, control),
+                                             1, None, True, False))
+
+
+FORMATTER_NAME = "SFI-IMPL:FORMATTER"
+FORMATTER = impl_symbol("FORMATTER")
+
+
+def _formatter_call(control: str, ctx: BuiltinContext, stream: object, *args: object):
     return lisp_list(format_to_stream(ctx, output_stream(ctx, stream), control, list(args)))
+
+
+def formatter_control(control: object) -> str:
+    """The control string of a function FORMATTER made; anything else is a TYPE-ERROR."""
+    implementation = getattr(control, "implementation", None)
+    if type(control) is NativeFunction and type(implementation) is Builtin \
+            and implementation.symbol_name == FORMATTER_NAME:
+        return implementation.function.args[0]
+    raise type_error(control, "STRING")
 
 
 @builtin("SFI-IMPL:LOG-MESSAGE", context=True)
