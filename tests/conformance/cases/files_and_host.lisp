@@ -77,3 +77,15 @@
 
 ;;; case: development-tools-do-nothing-visible
 (list (trace) (untrace) (step (+ 1 2)))
+
+;;; case: file-string-length-counts-utf-8-octets-of-a-file-stream
+(with-open-file (s "/dev/null" :direction :output :if-exists :overwrite
+                               :if-does-not-exist :create)
+  (list (file-string-length s "abc") (file-string-length s #\a)
+        (file-string-length s (string (code-char 233))) (stream-element-type s)
+        (file-string-length (make-string-output-stream) "a")))
+
+;;; case: a-file-opened-for-bytes-takes-write-byte
+(with-open-file (s "/dev/null" :direction :output :if-exists :overwrite
+                               :if-does-not-exist :create :element-type '(unsigned-byte 8))
+  (list (write-byte 65 s) (stream-element-type s)))

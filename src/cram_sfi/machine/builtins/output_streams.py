@@ -36,6 +36,7 @@ from cram_sfi.machine.streams import (
     LispStream,
     StringOutputStream,
     SynonymStream,
+    TerminalStream,
     TwoWayStream,
 )
 
@@ -269,9 +270,10 @@ def file_length(ctx: BuiltinContext, stream: object) -> object:
 
 @builtin("FILE-STRING-LENGTH")
 def file_string_length(stream: object, thing: object) -> object:
-    """The characters `thing` (a string or character) takes in a file: its length in UTF-8
-    octets, as SBCL counts for its default external format."""
-    require_stream(stream)
+    """The octets `thing` (a string or character) takes in a file stream's UTF-8, as SBCL
+    counts for its default external format; NIL for the other streams, as in SBCL."""
+    if not isinstance(require_stream(stream), FileStream | TerminalStream):
+        return NIL
     if type(thing) is Char:
         return len(thing.char.encode("utf-8", "surrogatepass"))
     if type(thing) is str:
