@@ -89,3 +89,13 @@
 (with-open-file (s "/dev/null" :direction :output :if-exists :overwrite
                                :if-does-not-exist :create :element-type '(unsigned-byte 8))
   (list (write-byte 65 s) (stream-element-type s)))
+
+;;; case: apropos-describes-each-symbol-on-a-line
+(defpackage :apropos-describe (:use :cl))
+(defun apropos-describe::some-xyzzy-fn () 1)
+(defvar apropos-describe::*some-xyzzy-var* 2)
+(defmacro apropos-describe::some-xyzzy-mac () 4)
+(intern "SOME-XYZZY-PLAIN" :apropos-describe)
+(let ((*package* (find-package :apropos-describe)))
+  (list (with-output-to-string (*standard-output*) (apropos "xyzzy" :apropos-describe))
+        (mapcar #'symbol-name (apropos-list "XYZZY" :apropos-describe))))

@@ -1,5 +1,5 @@
 """The environment: what Lisp this is and where it runs, and the development tools (room, ed,
-inspect, dribble, apropos, disassemble), which do nothing a plan could see.
+inspect, dribble, disassemble), which do nothing a plan could see.
 
 cram-sfi answers as the SBCL whose semantics it follows (2.2.9, on x86-64 Linux); what only
 the host knows (the machine's model and name, the site) is NIL, which the standard allows.
@@ -8,7 +8,6 @@ the host knows (the machine's model and name, the site) is NIL, which the standa
 from __future__ import annotations
 
 from cram_sfi.lisp.data import NIL, Symbol, keyword, lisp_list
-from cram_sfi.machine.builtins.output_streams import output_stream
 from cram_sfi.machine.builtins.registry import BuiltinContext, Values, builtin
 from cram_sfi.machine.builtins.strings import string_designator
 from cram_sfi.machine.builtins.symbols import require_package
@@ -86,18 +85,10 @@ def disassemble(function: object, *keywords: object) -> object:
 def apropos_list(ctx: BuiltinContext, text: object, package: object = NIL,
                  external_only: object = NIL) -> object:
     """(apropos-list string &optional package external-only): the symbols whose names
-    contain the string (in any case), each once."""
-    return lisp_list(_matching(ctx, string_designator(text), package, external_only))
-
-
-@builtin("APROPOS", context=True)
-def apropos(ctx: BuiltinContext, text: object, package: object = NIL,
-            external_only: object = NIL) -> Values:
-    """Writes each matching symbol on a line of *standard-output*; no values."""
-    stream = output_stream(ctx, NIL)
-    for symbol in _matching(ctx, string_designator(text), package, external_only):
-        stream.write(ctx, symbol.qualified_name() + "\n")
-    return Values(())
+    contain the string (in any case), each once, in the order of their names (APROPOS, in
+    the prelude, describes them)."""
+    symbols = _matching(ctx, string_designator(text), package, external_only)
+    return lisp_list(sorted(symbols, key=lambda symbol: symbol.name))
 
 
 def _matching(ctx: BuiltinContext, text: str, package: object,

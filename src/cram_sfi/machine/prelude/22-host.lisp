@@ -95,3 +95,15 @@
 
 (defmacro step (form)
   form)
+
+(defun apropos (string &optional package external-only)
+  "Each symbol APROPOS-LIST finds on a line of its own, with its value when it is bound and
+(fbound) when it names a function; no values."
+  (dolist (symbol (apropos-list string package external-only) (values))
+    (fresh-line)
+    (prin1 symbol)
+    (when (boundp symbol)
+      (write-string " = ")
+      (prin1 (symbol-value symbol)))
+    (when (fboundp symbol)
+      (write-string " (fbound)"))))
