@@ -73,13 +73,15 @@ class PrintVariables:
     """The printer control variables that change printed text, SBCL's defaults unless given:
     *print-base* `base`, *print-radix* `radix`, *print-case* `case` ("UPCASE", "DOWNCASE" or
     "CAPITALIZE"), *print-gensym* `gensym`, *print-length* `length` and *print-level* `level`
-    (None for NIL), *print-readably* `readably`."""
+    (None for NIL), *print-readably* `readably`, *print-right-margin* `right_margin` (None:
+    the stream's line length, 80)."""
 
-    __slots__ = ("base", "radix", "case", "gensym", "length", "level", "readably")
+    __slots__ = ("base", "radix", "case", "gensym", "length", "level", "readably",
+                 "right_margin")
 
     def __init__(self, base: int = 10, radix: bool = False, case: str = "UPCASE",
                  gensym: bool = True, length: int | None = None, level: int | None = None,
-                 readably: bool = False):
+                 readably: bool = False, right_margin: int | None = None):
         self.base = base
         self.radix = radix
         self.case = case
@@ -87,6 +89,7 @@ class PrintVariables:
         self.length = length
         self.level = level
         self.readably = readably
+        self.right_margin = right_margin
 
 
 DEFAULT_VARIABLES = PrintVariables()
@@ -174,7 +177,7 @@ def _plain_elements(obj: object) -> tuple[list, object, str]:
 
 class _Options:
     __slots__ = ("escape", "package", "base", "radix", "case", "gensym", "length", "level",
-                 "readably")
+                 "readably", "margin")
 
     def __init__(self, escape: bool, package: Package, variables: PrintVariables,
                  base: int | None):
@@ -187,6 +190,8 @@ class _Options:
         self.length = variables.length
         self.level = variables.level
         self.readably = variables.readably
+        margin = variables.right_margin
+        self.margin = LINE_LENGTH if margin is None else margin
 
 
 # --- atoms --------------------------------------------------------------------------------
@@ -1596,13 +1601,13 @@ def _pretty_text(obj: object, options: _Options, column: int) -> str:
         parts: list[str] = []
         if _plain_parts(obj, options, parts, 0):
             text = "".join(parts)
-            if len(text) <= LINE_LENGTH - column and "\n" not in text:
+            if len(text) <= options.margin - column and "\n" not in text:
                 return text
-    line = _LineSink(LINE_LENGTH - column)
+    line = _LineSink(options.margin - column)
     _Driver(options, line).run(obj)
     if not line.gave_up:
         return "".join(line.parts)
-    layout = _LayoutSink(column)
+    layout = _LayoutSink(column, options.margin)
     _Driver(options, layout).run(obj)
     return layout.finish()
 
@@ -1754,8 +1759,9 @@ class _LayoutSink(_Sink):
     soon as they can be (when a newline is queued), exactly when SBCL makes them.
     """
 
-    def __init__(self, column: int):
+    def __init__(self, column: int, margin: int = LINE_LENGTH):
         super().__init__()
+        self.margin = margin
         self.lines: list[str] = []
         self.buffer = ""  # text not yet output, starting at column `buffer_column`
         self.capacity = 128  # the size SBCL's buffer would have: it is flushed when full
@@ -1803,7 +1809,7 @@ class _LayoutSink(_Sink):
     def make_room(self, wanted: int) -> int:
         """SBCL's ENSURE-SPACE-IN-BUFFER: a full buffer longer than a line is flushed."""
         while len(self.buffer) >= self.capacity:
-            if len(self.buffer) <= LINE_LENGTH:
+            if len(self.buffer) <= self.margin:
                 self.capacity = max(self.capacity * 2, self.capacity + wanted * 5 // 4)
                 break
             if not self.maybe_output(force=False):
@@ -1893,8 +1899,8 @@ class _LayoutSink(_Sink):
     def fits(self, section_end: _Op | None, force: bool) -> bool | None:
         """Whether a section ends within the line; None while that is not known yet."""
         if section_end is not None:
-            return self.column(section_end.posn) <= LINE_LENGTH
-        if force or self.column(self.posn()) > LINE_LENGTH:
+            return self.column(section_end.posn) <= self.margin
+        if force or self.column(self.posn()) > self.margin:
             return False
         return None
 

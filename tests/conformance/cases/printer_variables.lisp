@@ -140,3 +140,9 @@
 
 ;;; case: format-of-a-non-string-control-is-a-type-error
 (format nil 5)
+
+;;; case: print-right-margin-decides-where-pretty-lines-break
+(let ((*print-pretty* t) (*print-right-margin* 20))
+  (list (prin1-to-string '(aaaa bbbb cccc dddd eeee ffff))
+        (prin1-to-string '(defun f (x) (let ((y x)) (list x y))))
+        (write-to-string '(aaaa bbbb cccc dddd eeee ffff) :right-margin 200)))

@@ -159,7 +159,8 @@ def print_pretty(ctx: BuiltinContext) -> bool:
 
 
 _VARIABLE_SYMBOLS = {name: cl_symbol(f"*PRINT-{name}*") for name in
-                     ("BASE", "RADIX", "CASE", "GENSYM", "LENGTH", "LEVEL", "READABLY")}
+                     ("BASE", "RADIX", "CASE", "GENSYM", "LENGTH", "LEVEL", "READABLY",
+                      "RIGHT-MARGIN")}
 
 
 def print_variables(ctx: BuiltinContext, given: dict[str, object] | None = None
@@ -180,11 +181,12 @@ def print_variables(ctx: BuiltinContext, given: dict[str, object] | None = None
                           case=case.name if isinstance(case, Symbol) else "UPCASE",
                           gensym=values["GENSYM"] is not NIL,
                           length=_limit(values["LENGTH"]), level=_limit(values["LEVEL"]),
-                          readably=values["READABLY"] is not NIL)
+                          readably=values["READABLY"] is not NIL,
+                          right_margin=_limit(values["RIGHT-MARGIN"]))
 
 
 _DEFAULTS = {"BASE": 10, "RADIX": NIL, "CASE": NIL, "GENSYM": T, "LENGTH": NIL, "LEVEL": NIL,
-             "READABLY": NIL}
+             "READABLY": NIL, "RIGHT-MARGIN": NIL}
 
 
 def _limit(value: object) -> int | None:

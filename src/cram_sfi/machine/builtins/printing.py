@@ -28,12 +28,13 @@ from cram_sfi.machine.builtins.registry import (
 from cram_sfi.machine.streams import LispStream
 
 # WRITE's keywords: those that change what cram-sfi prints, and the rest (accepted, ignored:
-# *print-circle*, *print-lines*, the margins and the dispatch table shape only the layout
+# *print-circle*, *print-lines*, the miser width and the dispatch table shape only the layout
 # of what SBCL's pretty printer prints, or circular structure that the machine cannot build)
 _PRINT_ESCAPE = cl_symbol("*PRINT-ESCAPE*")
-_VARIABLE_KEYWORDS = ("BASE", "RADIX", "CASE", "GENSYM", "LENGTH", "LEVEL", "READABLY")
+_VARIABLE_KEYWORDS = ("BASE", "RADIX", "CASE", "GENSYM", "LENGTH", "LEVEL", "READABLY",
+                      "RIGHT-MARGIN")
 _WRITE_KEYWORDS = (*_VARIABLE_KEYWORDS, "ESCAPE", "PRETTY", "ARRAY", "CIRCLE", "LINES",
-                   "MISER-WIDTH", "PPRINT-DISPATCH", "RIGHT-MARGIN")
+                   "MISER-WIDTH", "PPRINT-DISPATCH")
 
 
 def object_text(ctx: BuiltinContext, obj: object, escape: bool, *, pretty: bool,
@@ -59,7 +60,8 @@ def _print(ctx: BuiltinContext, obj: object, stream: LispStream, escape: bool,
 
 def _not_readably(variables: PrintVariables) -> PrintVariables:
     return PrintVariables(variables.base, variables.radix, variables.case, variables.gensym,
-                          variables.length, variables.level, readably=False)
+                          variables.length, variables.level, readably=False,
+                          right_margin=variables.right_margin)
 
 
 @builtin("PRIN1-TO-STRING", context=True)
