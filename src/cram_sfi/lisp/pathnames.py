@@ -1,158 +1,198 @@
-"""Unix namestrings <-> Pathname components, as SBCL parses and prints them.
+"""Pathnames as SBCL has them on Unix: parsing namestrings, writing them, merging.
 
-`/a/../b/c.d` has directory (:ABSOLUTE "a" :UP "b"), name "c", type "d" and version :NEWEST
-(NIL when there is no name); `*` is :WILD, `**` as a directory :WILD-INFERIORS, a leading `~`
-:HOME; the last dot not at the start of the name starts the type; `\\` escapes a character.
+Shared by the reader (`#P"..."`), the printer and the machine's pathname functions. A
+pathname's components are Lisp values (see `Pathname` in data.py): the directory a list such
+as (:ABSOLUTE "a" "b"), with :UP for "..", :WILD for "*", :WILD-INFERIORS for "**", :HOME for
+a leading "~/" and (:HOME "user") for "~user/"; a name or type "*" is :WILD; the version is
+:NEWEST when there is a name, else NIL. The host is NIL (SBCL's Unix host object is not
+readable anyway). Wildcards inside a name ("a*b") stay part of the name: SBCL's patterns are
+not modelled.
 """
 
 from __future__ import annotations
 
-from cram_sfi.lisp.data import NIL, Pathname, keyword, lisp_list
+from cram_sfi.lisp.data import NIL, Cons, Pathname, iter_list, keyword, lisp_list
+
+ABSOLUTE, RELATIVE = keyword("ABSOLUTE"), keyword("RELATIVE")
+WILD, WILD_INFERIORS = keyword("WILD"), keyword("WILD-INFERIORS")
+UP, BACK, HOME, NEWEST = keyword("UP"), keyword("BACK"), keyword("HOME"), keyword("NEWEST")
+EMPTY = Pathname(NIL, NIL, NIL, NIL, NIL, NIL)
+_SPECIAL = "*?[\\"  # characters a namestring escapes in names
 
 
-class UnixHost:
-    """The host of every Unix pathname (SBCL's SB-IMPL::UNIX-HOST)."""
-
-    __slots__ = ()
-
-    def lisp_print(self, escape: bool) -> str:
-        return "#<SB-IMPL::UNIX-HOST>"
-
-
-UNIX_HOST = UnixHost()
-_ABSOLUTE, _RELATIVE = keyword("ABSOLUTE"), keyword("RELATIVE")
-_UP, _HOME = keyword("UP"), keyword("HOME")
-_WILD, _WILD_INFERIORS, _NEWEST = keyword("WILD"), keyword("WILD-INFERIORS"), keyword("NEWEST")
+class NamestringError(Exception):
+    """A pathname that no namestring can stand for."""
 
 
 def parse_namestring(text: str) -> Pathname:
-    """The pathname a Unix namestring denotes."""
-    pieces = _split_unescaped(text, "/")
-    *directories, file = pieces
-    directory = _directory(directories) if directories else NIL
-    name, type_ = _name_and_type(file)
-    return Pathname(UNIX_HOST, NIL, directory, name, type_, NIL if name is NIL else _NEWEST)
+    """The pathname a Unix namestring stands for."""
+    *directory_pieces, file_piece = _split(text)
+    name, kind = _file_part(file_piece)
+    version = NEWEST if name is not NIL else NIL
+    return Pathname(NIL, NIL, _directory(directory_pieces), name, kind, version)
 
 
-def _split_unescaped(text: str, separator: str) -> list[tuple[str, bool]]:
-    """`text` cut at unescaped `separator`s: (piece without escapes, whether anything was
-    escaped) each; escaped separators stay in their piece."""
-    pieces: list[tuple[str, bool]] = []
-    chars: list[str] = []
+def _directory(pieces: list[list[tuple[str, bool]]]) -> object:
+    if not pieces:
+        return NIL
+    first, rest = pieces[0], pieces[1:]
+    if not first:  # the namestring starts with a slash
+        parts: list[object] = [ABSOLUTE]
+    elif first[0] == ("~", False):
+        user = _plain(first[1:])
+        parts = [ABSOLUTE, lisp_list([HOME, user]) if user else HOME]
+    else:
+        parts, rest = [RELATIVE], pieces
+    parts.extend(_directory_piece(piece) for piece in rest if piece)
+    return lisp_list(parts)
+
+
+def _split(text: str) -> list[list[tuple[str, bool]]]:
+    """The text cut at unescaped slashes, each character with whether it was escaped."""
+    pieces: list[list[tuple[str, bool]]] = [[]]
     escaped = False
-    index = 0
-    while index < len(text):
-        char = text[index]
-        if char == "\\" and index + 1 < len(text):
-            chars.append("\\" + text[index + 1])
+    for ch in text:
+        if escaped:
+            pieces[-1].append((ch, True))
+            escaped = False
+        elif ch == "\\":
             escaped = True
-            index += 2
-            continue
-        if char == separator:
-            pieces.append(("".join(chars), escaped))
-            chars, escaped = [], False
+        elif ch == "/":
+            pieces.append([])
         else:
-            chars.append(char)
-        index += 1
-    pieces.append(("".join(chars), escaped))
+            pieces[-1].append((ch, False))
     return pieces
 
 
-def _directory(pieces: list[tuple[str, bool]]) -> object:
-    first = pieces[0][0]
-    if first == "":
-        components, rest = [_ABSOLUTE], pieces[1:]
-    elif first == "~":
-        components, rest = [_ABSOLUTE, _HOME], pieces[1:]
-    else:
-        components, rest = [_RELATIVE], pieces
-    for piece, escaped in rest:
-        if piece == "":
-            continue
-        components.append(_directory_component(piece, escaped))
-    return lisp_list(components)
+def _plain(piece: list[tuple[str, bool]]) -> str:
+    return "".join(ch for ch, _ in piece)
 
 
-def _directory_component(piece: str, escaped: bool) -> object:
-    if not escaped:
-        if piece == "..":
-            return _UP
-        if piece == "*":
-            return _WILD
-        if piece == "**":
-            return _WILD_INFERIORS
-    return _unescape(piece)
+def _is(piece: list[tuple[str, bool]], text: str) -> bool:
+    return len(piece) == len(text) and all(ch == want and not escaped
+                                           for (ch, escaped), want in zip(piece, text,
+                                                                          strict=True))
 
 
-def _name_and_type(file: tuple[str, bool]) -> tuple[object, object]:
-    text, _escaped = file
-    if text == "":
+def _directory_piece(piece: list[tuple[str, bool]]) -> object:
+    if _is(piece, ".."):
+        return UP
+    if _is(piece, "**"):
+        return WILD_INFERIORS
+    if _is(piece, "*"):
+        return WILD
+    return _plain(piece)
+
+
+def _file_part(piece: list[tuple[str, bool]]) -> tuple[object, object]:
+    """Name and type: the type follows the last unescaped dot that is not the first
+    character."""
+    if not piece:
         return NIL, NIL
-    dot = _last_unescaped_dot(text)
-    if dot <= 0:
-        return _file_component(text), NIL
-    return _file_component(text[:dot]), _file_component(text[dot + 1:])
+    dots = [index for index, (ch, escaped) in enumerate(piece)
+            if ch == "." and not escaped and index > 0]
+    if not dots:
+        return _wild_or(piece), NIL
+    return _wild_or(piece[:dots[-1]]), _wild_or(piece[dots[-1] + 1:])
 
 
-def _last_unescaped_dot(text: str) -> int:
-    index, found = 0, -1
-    while index < len(text):
-        if text[index] == "\\":
-            index += 2
-            continue
-        if text[index] == ".":
-            found = index
-        index += 1
-    return found
+def _wild_or(piece: list[tuple[str, bool]]) -> object:
+    return WILD if _is(piece, "*") else _plain(piece)
 
 
-def _file_component(text: str) -> object:
-    return _WILD if text == "*" else _unescape(text)
-
-
-def _unescape(text: str) -> str:
-    return text.replace("\\\\", "\0").replace("\\", "").replace("\0", "\\")
-
+# --- namestrings --------------------------------------------------------------------------------
 
 def namestring(pathname: Pathname) -> str:
-    """The Unix namestring of `pathname` (SBCL's NAMESTRING)."""
-    parts = [_directory_text(pathname.directory)]
-    name, type_ = pathname.name, pathname.type
-    if name is not NIL:
-        parts.append(_component_text(name, escape_dots=type_ is NIL))
-    if type_ is not NIL:
-        parts.append("." + _component_text(type_, escape_dots=False))
-    return "".join(parts)
+    return directory_namestring(pathname) + file_namestring(pathname)
 
 
-def _directory_text(directory: object) -> str:
+def directory_namestring(pathname: Pathname) -> str:
+    directory = pathname.directory
     if directory is NIL:
         return ""
-    components = list(_iter(directory))
-    head, rest = components[0], components[1:]
-    text = "/" if head is _ABSOLUTE else ""
-    if rest and rest[0] is _HOME:
-        text, rest = "~/", rest[1:]
-    for component in rest:
-        text += _directory_component_text(component) + "/"
+    parts = list(iter_list(directory))
+    home_first = len(parts) > 1 and _is_home(parts[1])
+    text = "/" if parts[0] is ABSOLUTE and not home_first else ""
+    for part in parts[1:]:
+        text += _directory_text(part) + "/"
     return text
 
 
-def _directory_component_text(component: object) -> str:
-    special = {_UP: "..", _WILD: "*", _WILD_INFERIORS: "**"}.get(component)
-    return special if special is not None else _component_text(component, escape_dots=False)
+def _is_home(part: object) -> bool:
+    return part is HOME or isinstance(part, Cons) and part.car is HOME
 
 
-def _component_text(component: object, escape_dots: bool) -> str:
-    if component is _WILD:
+def _directory_text(part: object) -> str:
+    if _is_home(part):
+        return "~" if part is HOME else "~" + part.cdr.car
+    if part is UP:
+        return ".."
+    if part is WILD:
         return "*"
-    text = str(component).replace("\\", "\\\\").replace("/", "\\/")
-    if escape_dots and "." in text[1:]:
+    if part is WILD_INFERIORS:
+        return "**"
+    if part is BACK:
+        raise NamestringError(":BACK cannot be represented in namestrings.")
+    return _escaped(part)
+
+
+def file_namestring(pathname: Pathname) -> str:
+    text = "" if pathname.name is NIL else _component_text(pathname.name)
+    if pathname.type is NIL and "." in text[1:]:  # it would read back as a type
         text = text[0] + text[1:].replace(".", "\\.")
+    if pathname.type is not NIL:
+        text += "." + _component_text(pathname.type)
     return text
 
 
-def _iter(value: object):
-    while value is not NIL:
-        yield value.car
-        value = value.cdr
+def _component_text(component: object) -> str:
+    return "*" if component is WILD else _escaped(component)
+
+
+def _escaped(text: str) -> str:
+    return "".join("\\" + ch if ch in _SPECIAL else ch for ch in text)
+
+
+# --- merging ------------------------------------------------------------------------------------
+
+def merge_pathnames(pathname: Pathname, defaults: Pathname,
+                    default_version: object = NEWEST) -> Pathname:
+    """MERGE-PATHNAMES: missing components come from `defaults`; a relative directory is
+    appended to the defaults' directory."""
+    version = pathname.version
+    if version is NIL and pathname.name is NIL:
+        version = defaults.version
+    if version is NIL:
+        version = default_version
+    return Pathname(_either(pathname.host, defaults.host), _either(pathname.device,
+                                                                     defaults.device),
+                    _merge_directories(pathname.directory, defaults.directory),
+                    _either(pathname.name, defaults.name), _either(pathname.type,
+                                                                   defaults.type),
+                    version)
+
+
+def _either(component: object, default: object) -> object:
+    return default if component is NIL else component
+
+
+def _merge_directories(directory: object, defaults: object) -> object:
+    if directory is NIL:
+        return defaults
+    if not (isinstance(directory, Cons) and directory.car is RELATIVE
+            and isinstance(defaults, Cons)):
+        return directory
+    merged: list[object] = list(iter_list(defaults))
+    for part in iter_list(directory.cdr):
+        if part is BACK and len(merged) > 1 and isinstance(merged[-1], str):
+            merged.pop()
+        else:
+            merged.append(part)
+    return lisp_list(merged)
+
+
+def is_wild(component: object) -> bool:
+    if component is WILD or component is WILD_INFERIORS:
+        return True
+    return isinstance(component, Cons) and any(part is WILD or part is WILD_INFERIORS
+                                               for part in iter_list(component))

@@ -19,6 +19,8 @@ from cram_sfi.lisp.data import (
     Complex,
     Cons,
     LispVector,
+    Package,
+    Pathname,
     SingleFloat,
     Symbol,
     T,
@@ -30,6 +32,7 @@ from cram_sfi.lisp.data import (
 from cram_sfi.machine.builtins.numbers import FIXNUM_LIMIT
 from cram_sfi.machine.builtins.random_states import RandomState
 from cram_sfi.machine.builtins.registry import LispError
+from cram_sfi.machine.streams import LispStream
 from cram_sfi.machine.values import (
     Closure,
     ConditionObject,
@@ -441,6 +444,12 @@ def _builtin_precedence(value: object) -> list[str]:
 
     if is_other_array(value):
         return array_class_names(value)
+    if isinstance(value, LispStream):
+        return list(value.class_names)
+    if isinstance(value, Pathname):
+        return ["LOGICAL-PATHNAME", "PATHNAME"] if isinstance(value.host, str) else ["PATHNAME"]
+    if isinstance(value, Package):
+        return ["PACKAGE"]
     return []
 
 

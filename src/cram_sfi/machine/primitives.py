@@ -11,6 +11,8 @@ from functools import partial
 from cram_sfi.lisp.data import (
     NIL,
     Cons,
+    Package,
+    Pathname,
     Symbol,
     T,
     cl_symbol,
@@ -21,6 +23,7 @@ from cram_sfi.lisp.data import (
 from cram_sfi.machine.builtins.numbers import number_type_of
 from cram_sfi.machine.builtins.registry import LispError
 from cram_sfi.machine.constant_forms import is_constant_form
+from cram_sfi.machine.streams import LispStream
 from cram_sfi.machine.symbolic import numeric_type_condition
 from cram_sfi.machine.values import Closure, ConditionObject, NativeFunction
 from cram_sfi.solver.terms import Sym
@@ -253,6 +256,12 @@ def _other_type_name(value: object) -> object:
     number_type = number_type_of(value)
     if number_type is not None:
         return number_type
+    if isinstance(value, LispStream):
+        return cl_symbol(value.class_names[0])
+    if isinstance(value, Pathname):
+        return cl_symbol("LOGICAL-PATHNAME" if isinstance(value.host, str) else "PATHNAME")
+    if isinstance(value, Package):
+        return cl_symbol("PACKAGE")
     name = type(value).__name__
     return cl_symbol("HASH-TABLE") if name == "HashTable" else cl_symbol("T")
 
@@ -464,7 +473,7 @@ def in_package(m, args, node) -> None:
 
     package = apply_in_package(lisp_list([cl_symbol("IN-PACKAGE"), args[0]]),
                                m.image.registry, None)
-    m.globals = m.globals.set(cl_symbol("*PACKAGE*"), package)
+    m.set_special(cl_symbol("*PACKAGE*"), package)
     _return(m, package)
 
 

@@ -6,12 +6,18 @@ import importlib.util
 from cram_sfi.machine.builtins import (
     arrays,
     bits,
+    environment,
+    files,
     floats,
     hash_tables,
     lists,
     numbers,
+    output_streams,
+    packages,
+    pathnames,
     places,
     predicates,
+    pretty,
     random_states,
     sequences,
     strings,
@@ -26,5 +32,6 @@ for _module in OPTIONAL_MODULES:
     if importlib.util.find_spec(f"{__name__}.{_module}") is not None:
         importlib.import_module(f"{__name__}.{_module}")
 
-__all__ = ["arrays", "bits", "floats", "hash_tables", "lists", "numbers", "places",
-           "predicates", "random_states", "sequences", "strings", "symbols", "times"]
+__all__ = ["arrays", "bits", "environment", "files", "floats", "hash_tables", "lists",
+           "numbers", "output_streams", "packages", "pathnames", "places", "predicates",
+           "pretty", "random_states", "sequences", "strings", "symbols", "times"]

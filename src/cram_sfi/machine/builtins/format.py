@@ -16,10 +16,26 @@ import unicodedata
 from collections.abc import Callable
 from dataclasses import dataclass, field
 from fractions import Fraction
+from functools import partial
 
-from cram_sfi.lisp.data import NIL, Char, Cons, Package, SingleFloat, T, list_items
+from cram_sfi.lisp.data import (
+    NIL,
+    Char,
+    Cons,
+    Package,
+    SingleFloat,
+    Symbol,
+    T,
+    cl_symbol,
+    impl_symbol,
+    lisp_list,
+    list_items,
+)
 from cram_sfi.lisp.printer import (
+    DEFAULT_VARIABLES,
     LOG10_2,
+    NotReadable,
+    PrintVariables,
     char_downcase,
     char_name,
     char_upcase,
@@ -29,20 +45,25 @@ from cram_sfi.lisp.printer import (
 )
 from cram_sfi.machine.builtins.arrays import extend_string
 from cram_sfi.machine.builtins.heap_arrays import HeapArray
+from cram_sfi.machine.builtins.output_streams import output_stream
 from cram_sfi.machine.builtins.registry import (
+    Builtin,
     BuiltinContext,
     LispError,
     builtin,
     type_error,
 )
+from cram_sfi.machine.values import NativeFunction
 
 
 def format_to_string(control: str, args: list, package: Package | None = None, *,
-                     column: int = 0, pretty: bool = True) -> str:
+                     column: int = 0, pretty: bool = True,
+                     variables: PrintVariables = DEFAULT_VARIABLES) -> str:
     """`(format nil control . args)`; `column` is where the output starts on its line,
-    `pretty` is *print-pretty*."""
+    `pretty` is *print-pretty*, `variables` the other printer variables."""
     output = _Output(column)
-    _Interpreter(package, output, pretty).run_control(control, _Args(list(args)))
+    _Interpreter(package, output, pretty, variables=variables).run_control(control,
+                                                                           _Args(list(args)))
     return output.text()
 
 
@@ -54,27 +75,78 @@ def check_format(control: str, args: list, package: Package | None = None) -> No
 
 @builtin("FORMAT", context=True)
 def lisp_format(ctx: BuiltinContext, destination: object, control: object, *args: object):
-    """(format destination control &rest args): destination NIL returns the string, T writes."""
-    if not isinstance(control, str):
-        raise type_error(control, "STRING")
+    """(format destination control &rest args): destination NIL returns the string; T is
+    *standard-output*; a string with a fill pointer is appended to; else it is the stream to
+    write to. The control is a string, or a
+    function FORMATTER made."""
     from cram_sfi.machine.structures import printable
 
-    package = ctx.current_package()
-    args = tuple(printable(lambda location: ctx.heap_get(location), arg, package)
-                 for arg in args)
-    if destination is NIL:
-        return format_to_string(control, list(args), ctx.current_package(),
-                                pretty=print_pretty(ctx))
-    if type(destination) is HeapArray:  # a string with a fill pointer: appended to
-        extend_string(ctx, destination, format_to_string(control, list(args),
-                                                         ctx.current_package(),
-                                                         pretty=print_pretty(ctx)))
+    if not isinstance(control, str):
+        control = formatter_control(control)
+    args = tuple(printable(ctx.heap_get, arg, ctx.current_package()) for arg in args)
+    if destination is NIL or type(destination) is HeapArray:
+        output = _Output(0)
+        _interpret(ctx, output, control, _Args(list(args)))
+        if destination is NIL:
+            return output.text()
+        extend_string(ctx, destination, output.text())  # a string with a fill pointer
         return NIL
-    if destination is not T:
-        raise type_error(destination, "STREAM")
-    ctx.write_output(format_to_string(control, list(args), ctx.current_package(),
-                                      column=output_column(ctx), pretty=print_pretty(ctx)))
+    format_to_stream(ctx, output_stream(ctx, NIL if destination is T else destination),
+                     control, list(args))
     return NIL
+
+
+def format_to_stream(ctx: BuiltinContext, stream, control: str, args: list) -> list:
+    """Interpret `control` over `args`, writing to `stream`; the arguments left unused."""
+    output = _Output(stream.column(ctx))
+    remaining = _Args(args)
+    _interpret(ctx, output, control, remaining)
+    stream.write(ctx, output.text())
+    return args[remaining.position:]
+
+
+def _interpret(ctx: BuiltinContext, output: _Output, control: str, args: _Args) -> None:
+    interpreter = _Interpreter(ctx.current_package(), output, print_pretty(ctx),
+                               variables=print_variables(ctx))
+    try:
+        interpreter.run_control(control, args)
+    except NotReadable as error:
+        raise print_not_readable(error.obj) from None
+
+
+def print_not_readable(obj: object) -> LispError:
+    """The PRINT-NOT-READABLE error for `obj` (*print-readably* is true)."""
+    return LispError("PRINT-NOT-READABLE", f"{write_to_string(obj, escape=True)} cannot be "
+                     "printed readably.", OBJECT=obj)
+
+
+@builtin("SFI-IMPL:%MAKE-FORMATTER")
+def make_formatter(control: object) -> NativeFunction:
+    """(formatter control): a function of (stream &rest arguments) that FORMATs the control
+    string to the stream and returns the arguments it did not use. FORMAT knows it by its
+    name and reads the control string back."""
+    if not isinstance(control, str):
+        raise type_error(control, "STRING")
+    _parsed(control)  # a bad control string is an error here, as when SBCL compiles it
+    return NativeFunction(FORMATTER, Builtin(FORMATTER_NAME, partial(_formatter_call, control),
+                                             1, None, True, False))
+
+
+FORMATTER_NAME = "SFI-IMPL:FORMATTER"
+FORMATTER = impl_symbol("FORMATTER")
+
+
+def _formatter_call(control: str, ctx: BuiltinContext, stream: object, *args: object):
+    return lisp_list(format_to_stream(ctx, output_stream(ctx, stream), control, list(args)))
+
+
+def formatter_control(control: object) -> str:
+    """The control string of a function FORMATTER made; anything else is a TYPE-ERROR."""
+    implementation = getattr(control, "implementation", None)
+    if type(control) is NativeFunction and type(implementation) is Builtin \
+            and implementation.symbol_name == FORMATTER_NAME:
+        return implementation.function.args[0]
+    raise type_error(control, "STRING")
 
 
 @builtin("SFI-IMPL:LOG-MESSAGE", context=True)
@@ -89,16 +161,49 @@ def log_message(ctx: BuiltinContext, level: object, logger: object, control: obj
     return NIL
 
 
-def output_column(ctx: BuiltinContext) -> int:
-    """The column of the machine's output stream, when the machine can tell (else 0)."""
-    column = getattr(ctx, "output_column", None)
-    return column() if callable(column) else 0
-
-
 def print_pretty(ctx: BuiltinContext) -> bool:
     """*print-pretty* as the machine has it (SBCL's default, T, if it cannot tell)."""
     pretty = getattr(ctx, "print_pretty", None)
     return pretty() if callable(pretty) else True
+
+
+_VARIABLE_SYMBOLS = {name: cl_symbol(f"*PRINT-{name}*") for name in
+                     ("BASE", "RADIX", "CASE", "GENSYM", "LENGTH", "LEVEL", "READABLY",
+                      "RIGHT-MARGIN")}
+
+
+def print_variables(ctx: BuiltinContext, given: dict[str, object] | None = None
+                    ) -> PrintVariables:
+    """The printer variables' current values (SBCL's defaults if the machine cannot tell),
+    overridden by `given` (WRITE's keyword arguments, by name without the stars)."""
+    read = getattr(ctx, "special_value", None)
+    if read is None and not given:
+        return DEFAULT_VARIABLES
+    values = {name: (given[name] if given and name in given else
+                     read(symbol) if read is not None else _DEFAULTS[name])
+              for name, symbol in _VARIABLE_SYMBOLS.items()}
+    base = values["BASE"]
+    if isinstance(base, bool) or not isinstance(base, int) or not 2 <= base <= 36:
+        raise type_error(base, "INTEGER")
+    case = values["CASE"]
+    return PrintVariables(base=base, radix=values["RADIX"] is not NIL,
+                          case=case.name if isinstance(case, Symbol) else "UPCASE",
+                          gensym=values["GENSYM"] is not NIL,
+                          length=_limit(values["LENGTH"]), level=_limit(values["LEVEL"]),
+                          readably=values["READABLY"] is not NIL,
+                          right_margin=_limit(values["RIGHT-MARGIN"]))
+
+
+_DEFAULTS = {"BASE": 10, "RADIX": NIL, "CASE": NIL, "GENSYM": T, "LENGTH": NIL, "LEVEL": NIL,
+             "READABLY": NIL, "RIGHT-MARGIN": NIL}
+
+
+def _limit(value: object) -> int | None:
+    if value is NIL:
+        return None
+    if isinstance(value, bool) or not isinstance(value, int) or value < 0:
+        raise type_error(value, "UNSIGNED-BYTE")
+    return value
 
 
 # --- parsing ----------------------------------------------------------------------------------
@@ -395,8 +500,9 @@ def _parsed(control: str) -> list[object]:
 
 class _Interpreter:
     def __init__(self, package: Package | None, output: _Output, pretty: bool = True,
-                 printing: bool = True):
+                 printing: bool = True, variables: PrintVariables = DEFAULT_VARIABLES):
         self.package = package
+        self.variables = variables
         self.output = output
         self.pretty = pretty
         self.printing = printing  # False: ~A and ~S print nothing (see `check_format`)
@@ -462,12 +568,13 @@ class _Interpreter:
         if not self.printing:
             return
         self.write(write_to_string(obj, escape=escape, package=self.package,
-                                   column=self.output.column, pretty=self.pretty))
+                                   column=self.output.column, pretty=self.pretty,
+                                   variables=self.variables))
 
-    def object_text(self, obj: object, escape: bool, base: int = 10) -> str:
+    def object_text(self, obj: object, escape: bool, base: int | None = None) -> str:
         """PRINC-TO-STRING or PRIN1-TO-STRING (a fresh stream: column 0)."""
         return write_to_string(obj, escape=escape, package=self.package, base=base,
-                               pretty=self.pretty)
+                               pretty=self.pretty, variables=self.variables)
 
     def check_modifier(self, directive: _Directive, colon: bool = False,
                        atsign: bool = False) -> None:
@@ -568,7 +675,8 @@ def _format_integer(interp: _Interpreter, directive: _Directive, args: _Args) ->
     if not (directive.colon or directive.atsign or directive.params):
         interp.write(write_to_string(interp.next_arg(directive, args), escape=False,
                                      package=interp.package, column=interp.output.column,
-                                     base=base, pretty=interp.pretty))
+                                     base=base, pretty=interp.pretty,
+                                     variables=interp.variables))
         return
     mincol, padchar, commachar, interval = interp.params(directive, args, 0, " ", ",", 3)
     _print_integer(interp, interp.next_arg(directive, args), directive, base, mincol,
@@ -584,7 +692,7 @@ def _print_integer(interp: _Interpreter, number: object, directive: _Directive, 
     if isinstance(number, bool) or not isinstance(number, int):
         interp.write(write_to_string(number, escape=False, package=interp.package,
                                      column=interp.output.column, base=base,
-                                     pretty=interp.pretty))
+                                     pretty=interp.pretty, variables=interp.variables))
         return
     text = integer_digits(abs(number), base)
     if directive.colon:

@@ -22,22 +22,8 @@ from dataclasses import dataclass
 from typing import Protocol
 
 from cram_sfi.lisp.data import COMMON_LISP, NIL, Symbol
+from cram_sfi.lisp.errors import LispError
 from cram_sfi.machine.builtins.heap_arrays import HeapArray
-
-
-class LispError(Exception):
-    """A Lisp condition to signal at the builtin's call site.
-
-    `condition_type` names a condition class (a standard one such as "TYPE-ERROR" is looked up in
-    COMMON-LISP; "PKG:NAME" elsewhere); `message` is the report text; `slots` maps initarg names
-    (without the colon, upper case, e.g. "DATUM", "EXPECTED-TYPE") to Lisp values.
-    """
-
-    def __init__(self, condition_type: str, message: str, **slots: object):
-        super().__init__(message)
-        self.condition_type = condition_type
-        self.message = message
-        self.slots = slots
 
 
 class HeapArgument(LispError):
