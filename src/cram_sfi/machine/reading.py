@@ -178,6 +178,16 @@ class _Input:
 
 def machine_reader(m, text: str, start: int, end: int) -> Reader:
     """A Reader over `text[start:end]` with the program's reader variables and hooks."""
+    reader = Reader(text, "string", m.registry(), m.current_package(), start=start, end=end)
+    configure_reader(reader, m)
+    reader.hooks = machine_hooks(m)
+    return reader
+
+
+def configure_reader(reader: Reader, m) -> None:
+    """Give `reader` the values machine `m` has for *readtable*, *read-base*,
+    *read-default-float-format*, *read-eval*, *read-suppress* and *features* (a loader does
+    this before each top-level form: the forms before may have changed them)."""
     readtable = m.special_value(_VARIABLES["*READTABLE*"])
     if not isinstance(readtable, Readtable):
         raise type_error(readtable, "READTABLE")
@@ -186,13 +196,12 @@ def machine_reader(m, text: str, start: int, end: int) -> Reader:
         raise LispError("TYPE-ERROR", f"*READ-BASE* is {base!r}: expected an integer from 2 "
                         f"to 36", DATUM=base, EXPECTED_TYPE=NIL)
     float_format = m.special_value(_VARIABLES["*READ-DEFAULT-FLOAT-FORMAT*"])
-    return Reader(text, "string", m.registry(), m.current_package(), _features(m),
-                  readtable=readtable, hooks=machine_hooks(m), read_base=base,
-                  double_floats=float_format in (cl_symbol("DOUBLE-FLOAT"),
-                                                 cl_symbol("LONG-FLOAT")),
-                  read_eval=m.special_value(_VARIABLES["*READ-EVAL*"]) is not NIL,
-                  suppress=m.special_value(_VARIABLES["*READ-SUPPRESS*"]) is not NIL,
-                  start=start, end=end)
+    reader.readtable = readtable
+    reader.read_base = base
+    reader.double_floats = float_format in (cl_symbol("DOUBLE-FLOAT"), cl_symbol("LONG-FLOAT"))
+    reader.read_eval = m.special_value(_VARIABLES["*READ-EVAL*"]) is not NIL
+    reader.suppress = m.special_value(_VARIABLES["*READ-SUPPRESS*"]) is not NIL
+    reader.features = _features(m)
 
 
 def _features(m) -> frozenset[str]:

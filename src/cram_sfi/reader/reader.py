@@ -150,6 +150,15 @@ class Reader(SharpSignSyntax):
         """Where in the text the next character to read is."""
         return self._pos
 
+    @property
+    def suppress(self) -> bool:
+        """*read-suppress*: objects are read without being made (NIL instead)."""
+        return self._suppress > 0
+
+    @suppress.setter
+    def suppress(self, flag: bool) -> None:
+        self._suppress = 1 if flag else 0
+
     def read(self) -> object:
         """The next top-level form, or `EOF`. Raises ReaderError on unreadable text."""
         self._sync_readtable()
