@@ -20,6 +20,7 @@ from cram_sfi.lisp.data import (
 )
 from cram_sfi.machine.builtins.registry import LispError
 from cram_sfi.machine.values import Closure, ConditionObject, NativeFunction
+from cram_sfi.reader.readtable import Readtable
 from cram_sfi.solver.terms import Sym
 
 PRIMITIVES: dict[str, object] = {}
@@ -237,6 +238,8 @@ def _integer_type(value: int) -> object:
 def _other_type_name(value: object) -> object:
     if isinstance(value, Closure | NativeFunction):
         return cl_symbol("COMPILED-FUNCTION")
+    if isinstance(value, Readtable):
+        return cl_symbol("READTABLE")
     name = type(value).__name__
     return cl_symbol("HASH-TABLE") if name == "HashTable" else cl_symbol("T")
 

@@ -33,6 +33,7 @@ from cram_sfi.machine.builtins.strings import (
     require_char,
     string_designator,
 )
+from cram_sfi.reader.readtable import Readtable
 
 # --- equality -----------------------------------------------------------------------------------
 
@@ -239,6 +240,7 @@ ATOMIC_TYPES: dict[str, Callable[[object], bool]] = {
     "SEQUENCE": lambda value: _is_list(value) or _is_vector(value),
     "HASH-TABLE": lambda value: type(value) is HashTable,
     "PACKAGE": lambda value: type(value) is Package,
+    "READTABLE": lambda value: type(value) is Readtable,
 }
 
 NUMERIC_RANGE_TYPES = ("INTEGER", "RATIONAL", "REAL", "FLOAT", "SINGLE-FLOAT", "DOUBLE-FLOAT",
