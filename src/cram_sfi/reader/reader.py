@@ -61,6 +61,7 @@ _STRING_ESCAPE = re.compile(r"\\(.)", re.DOTALL)
 _BLOCK_COMMENT_MARK = re.compile(r"#\||\|#")
 _INVALID_NAMES = {"\b": "Backspace", "\x7f": "Rubout"}
 _LOCKED_PACKAGES = (COMMON_LISP, KEYWORD, SFI_IMPL)
+_DIGIT_LETTERS = "abcdefghijklmnopqrstuvwxyz"
 
 _new_object = object.__new__
 _SET_FILE, _SET_LINE, _SET_COLUMN, _SET_END_LINE, _SET_END_COLUMN = (
@@ -126,7 +127,7 @@ class Reader(SharpSignSyntax):
         self.features = features
         self.readtable = readtable if readtable is not None else STANDARD_READTABLE
         self.hooks = hooks
-        self.read_base = read_base
+        self.read_base = read_base  # (sets _number_start too)
         self.double_floats = double_floats  # *read-default-float-format* is double-float
         self.read_eval = read_eval
         self.last_span: Span | None = None
@@ -149,6 +150,17 @@ class Reader(SharpSignSyntax):
     def position(self) -> int:
         """Where in the text the next character to read is."""
         return self._pos
+
+    @property
+    def read_base(self) -> int:
+        """*read-base*: the radix of integers and ratios."""
+        return self._read_base
+
+    @read_base.setter
+    def read_base(self, base: int) -> None:
+        self._read_base = base
+        letters = _DIGIT_LETTERS[:max(base - 10, 0)]
+        self._number_start = NUMBER_START | frozenset(letters + letters.upper())
 
     @property
     def suppress(self) -> bool:
@@ -191,7 +203,12 @@ class Reader(SharpSignSyntax):
                 self._synced[1] == readtable.version):
             return
         self._synced = (readtable, readtable.version)
-        self._classes = _syntax_classes(readtable)
+        self._classes = classes = _syntax_classes(readtable)
+        # The hot paths' patterns, one attribute away.
+        self._match_blank = classes.blank.match
+        self._match_plain_token = classes.plain_token.match
+        self._token_end = classes.token_end
+        self._block_comments = classes.block_comments
         self._fold = case_folder(readtable.case)
         self._macros: dict[str, Callable[[], object]] = {
             char: self._macro_reader(char, function)
@@ -312,13 +329,13 @@ class Reader(SharpSignSyntax):
 
     def _skip_blank(self) -> None:
         """Skip whitespace, `;` comments and (nested) `#| |#` comments."""
-        text = self.text
-        blank = self._classes.blank
-        pos = blank.match(text, self._pos).end()
-        if self._classes.block_comments:
-            while text.startswith("#|", pos):
-                pos = blank.match(text, self._skip_block_comment(pos)).end()
-        self._pos = min(pos, self._end)
+        text, end = self.text, self._end
+        match_blank = self._match_blank
+        pos = match_blank(text, self._pos, end).end()
+        if self._block_comments:
+            while text.startswith("#|", pos, end):
+                pos = match_blank(text, self._skip_block_comment(pos), end).end()
+        self._pos = pos
 
     def _skip_block_comment(self, start: int) -> int:
         depth = 0
@@ -472,8 +489,8 @@ class Reader(SharpSignSyntax):
 
     def _read_token(self) -> object:
         start = self._pos
-        end = self._classes.plain_token.match(self.text, start, self._end).end()
-        if end < self._end and self.text[end] not in self._classes.token_end:
+        end = self._match_plain_token(self.text, start, self._end).end()
+        if end < self._end and self.text[end] not in self._token_end:
             folded, markers, end = self._scan_escaped_token(start)
             self._pos = end
             self._object_start = start
@@ -485,7 +502,7 @@ class Reader(SharpSignSyntax):
         return self._plain_token(self.text[start:end], start)
 
     def _plain_token(self, token: str, start: int) -> object:
-        if token[0] in NUMBER_START or self.read_base > 10:
+        if token[0] in self._number_start:
             number = self._number(token, start)
             if number is not None:
                 return number
@@ -505,8 +522,8 @@ class Reader(SharpSignSyntax):
 
     def _scan_token(self, start: int) -> tuple[str, list[int], str | None, int]:
         """(case-folded text, unescaped colon positions, raw text if nothing is escaped, end)."""
-        end = self._classes.plain_token.match(self.text, start, self._end).end()
-        if end < self._end and self.text[end] not in self._classes.token_end:
+        end = self._match_plain_token(self.text, start, self._end).end()
+        if end < self._end and self.text[end] not in self._token_end:
             folded, markers, end = self._scan_escaped_token(start)
             return folded, markers, None, end
         raw = self.text[start:end]
