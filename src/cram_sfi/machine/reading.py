@@ -33,10 +33,10 @@ from cram_sfi.reader.readtable import (
     STANDARD_READTABLE,
     Readtable,
     ReadtableCase,
+    Syntax,
 )
 from cram_sfi.reader.stream import ReaderStream
 
-_STANDARD_WHITESPACE = frozenset("\t\n\f\r ")
 _COLLECT_VALUES = impl_symbol("CALL-COLLECTING-VALUES")
 _EVAL = cl_symbol("EVAL")
 _VARIABLES = {name: cl_symbol(name) for name in (
@@ -142,6 +142,15 @@ class _Input:
         if self.reader is not None:
             return self.reader.peek_char()
         return self.text[self.position] if self.position < self.end else None
+
+    @property
+    def whitespace(self) -> frozenset[str]:
+        """The whitespace of the readtable in use (what PEEK-CHAR T skips)."""
+        if self.reader is not None:
+            return self.reader.whitespace
+        readtable = _readtable(self.m, self.m.special_value(_VARIABLES["*READTABLE*"]))
+        return frozenset(char for char, kind in readtable.syntax.items()
+                         if kind is Syntax.WHITESPACE)
 
     def unread_char(self) -> None:
         if self.reader is not None:
@@ -278,7 +287,7 @@ def peek_char(m, args, node) -> None:
     stream = _input_stream(m, _optional(args, 1, NIL))
     source = _Input(m, stream)
     char = source.peek_char()
-    while char is not None and _skipped_by_peek(peek_type, char):
+    while char is not None and _skipped_by_peek(peek_type, char, source.whitespace):
         source.read_char()
         char = source.peek_char()
     if char is None:
@@ -288,12 +297,12 @@ def peek_char(m, args, node) -> None:
     _return(m, Char(ord(char)))
 
 
-def _skipped_by_peek(peek_type: object, char: str) -> bool:
+def _skipped_by_peek(peek_type: object, char: str, whitespace: frozenset[str]) -> bool:
     if peek_type is NIL:
         return False
     if isinstance(peek_type, Char):
         return char != peek_type.char
-    return char in _STANDARD_WHITESPACE
+    return char in whitespace
 
 
 # (unread-char character &optional stream)

@@ -273,11 +273,10 @@ class Reader(SharpSignSyntax):
         if self._pos > 0:
             self._pos -= 1
 
-    def skip_whitespace(self) -> None:
-        """Skip whitespace (not comments): PEEK-CHAR T."""
-        whitespace = self._classes.whitespace
-        while self._pos < self._end and self.text[self._pos] in whitespace:
-            self._pos += 1
+    @property
+    def whitespace(self) -> frozenset[str]:
+        """The characters of syntax type whitespace (what PEEK-CHAR T skips)."""
+        return self._classes.whitespace
 
     def read_next(self, recursive: bool, preserve_whitespace: bool) -> object:
         """The next object for READ on a stream over this text, or EOF; a recursive read keeps

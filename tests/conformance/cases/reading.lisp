@@ -222,3 +222,32 @@
   (set-macro-character #\! (lambda (s c) (declare (ignore s c)) :bang) nil copy)
   (list (let ((*readtable* copy)) (read-from-string "!"))
         (read-from-string "!")))
+
+;;; case: peek-char-t-skips-the-readtables-whitespace
+(let ((*readtable* (copy-readtable nil)))
+  (set-syntax-from-char #\_ #\Space)
+  (with-input-from-string (s "__ x") (peek-char t s)))
+
+;;; case: readtable-type
+(list (typep *readtable* 'readtable) (type-of (copy-readtable nil)) (typep 1 'readtable))
+
+;;; case: read-char-from-a-reader-macro-stream-then-unread
+(let ((*readtable* (copy-readtable nil)))
+  (set-macro-character #\$ (lambda (stream char)
+                             (declare (ignore char))
+                             (let ((c (read-char stream)))
+                               (unread-char c stream)
+                               (list 'dollar c (read stream t nil t)))))
+  (read-from-string "$abc"))
+
+;;; case: reader-macro-error-reaches-the-handler
+(let ((*readtable* (copy-readtable nil)))
+  (set-macro-character #\$ (lambda (stream char)
+                             (declare (ignore stream char))
+                             (error "no dollars")))
+  (handler-case (read-from-string "$x")
+    (simple-error (e) (format nil "caught: ~a" e))))
+
+;;; case: read-eval-error-reaches-the-handler
+(handler-case (read-from-string "#.(error \"at read time\")")
+  (simple-error (e) (format nil "caught: ~a" e)))
