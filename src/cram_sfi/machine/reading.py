@@ -38,6 +38,7 @@ from cram_sfi.reader.readtable import (
 from cram_sfi.reader.stream import ReaderStream
 
 _COLLECT_VALUES = impl_symbol("CALL-COLLECTING-VALUES")
+_CALL_SUPPRESSED = impl_symbol("CALL-WITH-READ-SUPPRESS")
 _EVAL = cl_symbol("EVAL")
 _VARIABLES = {name: cl_symbol(name) for name in (
     "*STANDARD-INPUT*", "*READTABLE*", "*READ-BASE*", "*READ-DEFAULT-FLOAT-FORMAT*",
@@ -69,6 +70,11 @@ class MachineReaderHooks:
 
     def call_reader_macro(self, function: object, stream: object, arguments: tuple,
                           span: Span) -> tuple:
+        """Called with *read-suppress* true when the reader is skipping a form."""
+        if isinstance(stream, ReaderStream) and stream.reader.suppress:
+            suppressed = self.image.functions[_CALL_SUPPRESSED]
+            return self._call(suppressed, (function, stream, *arguments), span,
+                              "the reader macro")
         return self._call(function, (stream, *arguments), span, "the reader macro")
 
     def make_structure(self, name: object, initargs: list, span: Span) -> object:

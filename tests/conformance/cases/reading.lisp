@@ -251,3 +251,12 @@
 ;;; case: read-eval-error-reaches-the-handler
 (handler-case (read-from-string "#.(error \"at read time\")")
   (simple-error (e) (format nil "caught: ~a" e)))
+
+;;; case: reader-macro-in-a-skipped-form-sees-read-suppress
+(let ((*readtable* (copy-readtable nil))
+      (seen '()))
+  (set-macro-character #\$ (lambda (stream char)
+                             (declare (ignore char))
+                             (push *read-suppress* seen)
+                             (read stream t nil t)))
+  (list (read-from-string "(#+nil $a $b)") seen))

@@ -15,6 +15,11 @@
   "The values of FUNCTION called on ARGUMENTS, as a list (for the reader's hooks)."
   (multiple-value-list (apply function arguments)))
 
+(defun sfi-impl::call-with-read-suppress (function &rest arguments)
+  "FUNCTION called on ARGUMENTS with *read-suppress* true (a reader macro in a skipped form)."
+  (let ((*read-suppress* t))
+    (apply function arguments)))
+
 (defun (setf readtable-case) (mode readtable)
   (sfi-impl::set-readtable-case readtable mode))
 
