@@ -333,12 +333,13 @@ class Reader(SharpSignSyntax):
         pos = match_blank(text, self._pos, end).end()
         if self._block_comments:
             while text.startswith("#|", pos, end):
-                pos = match_blank(text, self._skip_block_comment(pos), end).end()
+                pos = match_blank(text, self._skip_block_comment(pos, pos + 2), end).end()
         self._pos = pos
 
-    def _skip_block_comment(self, start: int) -> int:
-        depth = 0
-        for mark in _BLOCK_COMMENT_MARK.finditer(self.text, start):
+    def _skip_block_comment(self, start: int, body: int) -> int:
+        """The position after the comment whose `#|` is at `start` and its text at `body`."""
+        depth = 1
+        for mark in _BLOCK_COMMENT_MARK.finditer(self.text, body, self._end):
             depth += 1 if mark.group() == "#|" else -1
             if depth == 0:
                 return mark.end()

@@ -81,7 +81,7 @@ class SharpSignSyntax:
 
     # #| comment |#, where blanks are not being skipped (after a numeric argument, say)
     def _read_block_comment(self, start: int, sub_char: str, argument: int | None) -> object:
-        self._pos = self._skip_block_comment(self._pos - 2)
+        self._pos = self._skip_block_comment(start, self._pos)
         return _SKIP
 
     # #'f -> (FUNCTION f)
@@ -112,12 +112,13 @@ class SharpSignSyntax:
 
     # #*1011 -> a bit vector
     def _read_bit_vector(self, start: int, sub_char: str, argument: int | None) -> object:
-        _folded, _markers, raw, self._pos = self._scan_token(self._pos)
+        token_start = self._pos
+        _folded, _markers, raw, self._pos = self._scan_token(token_start)
         self._object_start = start
         if self._suppress:
             return NIL
         if raw is None or raw.strip("01"):
-            raise self._error(f"#* is followed by {self.text[start + 2:self._pos]!r}: "
+            raise self._error(f"#* is followed by {self.text[token_start:self._pos]!r}: "
                               f"expected only 0 and 1", start, self._pos)
         bits = self._filled([int(bit) for bit in raw], argument, start, "#*")
         return BitVector(bits)
