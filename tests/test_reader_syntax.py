@@ -438,3 +438,7 @@ def test_copied_readtable_is_independent():
     copy.set_macro_character("!", "bang", non_terminating=False)
     assert original.get_macro_character("!") is None
     assert read_one("!x", readtable=original).name == "!X"
+
+
+def test_block_comment_after_a_numeric_argument():
+    assert names(read_one("(a #3| x #| y |# |# b)")) == ["A", "B"]
