@@ -15,6 +15,7 @@ from dataclasses import dataclass
 from cram_sfi.lisp.data import (
     NIL,
     Char,
+    Package,
     Span,
     Symbol,
     T,
@@ -42,7 +43,7 @@ _CALL_SUPPRESSED = impl_symbol("CALL-WITH-READ-SUPPRESS")
 _EVAL = cl_symbol("EVAL")
 _VARIABLES = {name: cl_symbol(name) for name in (
     "*STANDARD-INPUT*", "*READTABLE*", "*READ-BASE*", "*READ-DEFAULT-FLOAT-FORMAT*",
-    "*READ-EVAL*", "*READ-SUPPRESS*", "*FEATURES*")}
+    "*READ-EVAL*", "*READ-SUPPRESS*", "*FEATURES*", "*PACKAGE*")}
 
 
 # -- the hooks ----------------------------------------------------------------------------------
@@ -193,14 +194,14 @@ class _Input:
 
 def machine_reader(m, text: str, start: int, end: int) -> Reader:
     """A Reader over `text[start:end]` with the program's reader variables and hooks."""
-    reader = Reader(text, "string", m.registry(), m.current_package(), start=start, end=end)
+    reader = Reader(text, "string", m.registry(), start=start, end=end)
     configure_reader(reader, m)
     reader.hooks = machine_hooks(m)
     return reader
 
 
 def configure_reader(reader: Reader, m) -> None:
-    """Give `reader` the values machine `m` has for *readtable*, *read-base*,
+    """Give `reader` the values machine `m` has for *package*, *readtable*, *read-base*,
     *read-default-float-format*, *read-eval*, *read-suppress* and *features* (a loader does
     this before each top-level form: the forms before may have changed them)."""
     readtable = m.special_value(_VARIABLES["*READTABLE*"])
@@ -211,6 +212,11 @@ def configure_reader(reader: Reader, m) -> None:
         raise LispError("TYPE-ERROR", f"*READ-BASE* is {base!r}: expected an integer from 2 "
                         f"to 36", DATUM=base, EXPECTED_TYPE=NIL)
     float_format = m.special_value(_VARIABLES["*READ-DEFAULT-FLOAT-FORMAT*"])
+    package = m.special_value(_VARIABLES["*PACKAGE*"]) if m.special_is_bound(
+        _VARIABLES["*PACKAGE*"]) else m.current_package()
+    if not isinstance(package, Package):
+        raise type_error(package, "PACKAGE")
+    reader.package = package
     reader.readtable = readtable
     reader.read_base = base
     reader.double_floats = float_format in (cl_symbol("DOUBLE-FLOAT"), cl_symbol("LONG-FLOAT"))

@@ -260,3 +260,24 @@
                              (push *read-suppress* seen)
                              (read stream t nil t)))
   (list (read-from-string "(#+nil $a $b)") seen))
+
+;;; case: read-char-no-hang-and-clear-input
+(with-input-from-string (s "ab")
+  (list (read-char-no-hang s) (clear-input s) (read-char-no-hang s) (read-char-no-hang s nil :eof)))
+
+;;; case: read-preserving-whitespace-on-a-stream
+(with-input-from-string (s "abc def")
+  (list (read-preserving-whitespace s) (read-char s) (read s)))
+
+;;; case: with-input-from-string-body-declarations
+(with-input-from-string (s "42")
+  (declare (ignorable s))
+  (+ 1 (read s)))
+
+;;; case: read-on-standard-input-eof-value
+(list (read *standard-input* nil :eof) (read-char nil nil :none) (listen))
+
+;;; case: read-from-string-uses-the-current-package
+(defpackage "READ-HERE" (:use "COMMON-LISP"))
+(let ((*package* (find-package "READ-HERE")))
+  (package-name (symbol-package (read-from-string "fresh-symbol"))))
