@@ -8,7 +8,7 @@ import pytest
 
 from cram_sfi.lisp.data import PackageRegistry
 from cram_sfi.lisp.printer import prin1_to_string
-from cram_sfi.reader import read_all
+from cram_sfi.reader import Reader, read_all
 
 SNIPPETS = [
     # symbols
@@ -67,3 +67,25 @@ def our_print(snippet):
 def test_snippets_read_as_sbcl_reads_them():
     expected = sbcl_prints(SNIPPETS)
     assert [our_print(snippet) for snippet in SNIPPETS] == expected
+
+
+BASE_TOKENS = ["10", "2", "a", "a.", "10.", "1e5", "1.5", "-ff", "+1/2", "ff/a", "z", ".5",
+               "1e", "-", "+.", "1.e3", "12/", "/1"]
+BASES = [2, 8, 16, 36]
+
+
+@pytest.mark.skipif(shutil.which("sbcl") is None, reason="needs sbcl")
+def test_tokens_read_in_other_bases_as_sbcl_reads_them():
+    program = "\n".join(
+        f'(write-line (let ((*package* (find-package "CL-USER")) (*read-base* {base})) '
+        f'(prin1-to-string (read-from-string {lisp_string(token)}))))'
+        for base in BASES for token in BASE_TOKENS)
+    completed = subprocess.run(["sbcl", "--script"], input=program, capture_output=True,
+                               text=True, check=True, timeout=60)
+    ours = []
+    for base in BASES:
+        for token in BASE_TOKENS:
+            registry = PackageRegistry()
+            form = Reader(token, "snippet.lisp", registry, read_base=base).read()
+            ours.append(prin1_to_string(form, registry.cl_user))
+    assert ours == completed.stdout.splitlines()

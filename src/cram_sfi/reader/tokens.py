@@ -45,8 +45,8 @@ def parse_number(token: str, base: int = 10,
         if rational is not None:
             return rational
     match = _NUMBER.fullmatch(token)
-    if match is None:
-        return None
+    if match is None or (base != 10 and match["float"] is None):
+        return None  # in another base, only floats are decimal (and integers with a point)
     if match["integer"] is not None:
         return integer(match["integer"], 10)
     if match["numerator"] is not None:
