@@ -127,6 +127,9 @@ def _plain_text(obj: object, options: _Options) -> str:
         if text is not None:
             parts.append(text)
             continue
+        if type(item) is LispArray:
+            parts.append(_array_text(item, options))
+            continue
         elements, tail, opening = _plain_elements(item)
         closing: list[object] = [_Text(")")]
         if tail is not None:
@@ -177,7 +180,7 @@ def _atom_text(obj: object, options: _Options) -> str | None:
     printer = _ATOM_PRINTERS.get(type(obj))
     if printer is not None:
         return printer(obj, options)
-    if isinstance(obj, (Cons, LispVector)):
+    if isinstance(obj, (Cons, LispVector, LispArray)):
         return None
     return _other_atom_text(obj, options)
 
@@ -638,7 +641,6 @@ _ATOM_PRINTERS: dict[type, Callable[[object, _Options], str]] = {
     Symbol: _symbol_text,
     Complex: _complex_text,
     BitVector: _bit_vector_text,
-    LispArray: _array_text,
     Pathname: _pathname_text,
 }
 
@@ -1370,12 +1372,43 @@ def _vector_body(out: _Sink, items: _Cursor) -> Iterator[object]:
         yield item
 
 
+def _array_request(array: LispArray) -> object:
+    """`#2A((1 2) (3 4))`: rows break all together (linear), elements of a row fill lines."""
+    rank = len(array.dimensions)
+    if rank == 0:
+        return _Prefixed("#0A", array.items[0])
+    return _Sub(_array_level_body, (array.dimensions, array.items), f"#{rank}A(", ")",
+                over_list=False)
+
+
+def _array_level_body(out: _Sink, contents: _Cursor) -> Iterator[object]:
+    """One level of an array's contents: (dimensions, row-major items) in `contents`."""
+    dimensions, items = contents.original
+    if len(dimensions) == 1:
+        for index, item in enumerate(items):
+            if index:
+                out.write(" ")
+                out.newline(FILL)
+            yield item
+        return
+    rest = dimensions[1:]
+    stride = math.prod(rest)
+    for index in range(dimensions[0]):
+        if index:
+            out.write(" ")
+            out.newline(LINEAR)
+        yield _Sub(_array_level_body, (rest, items[index * stride:(index + 1) * stride]),
+                   over_list=False)
+
+
 # --- dispatch: which block printer prints a cons (SBCL's initial pprint-dispatch table) ----
 
 
-def _request_for(obj: Cons | LispVector, quote_sugar: bool) -> object:
+def _request_for(obj: Cons | LispVector | LispArray, quote_sugar: bool) -> object:
     if type(obj) is LispVector:
         return _Sub(_vector_body, obj, "#(", ")", over_list=False)
+    if type(obj) is LispArray:
+        return _array_request(obj)
     head = obj.car
     if type(head) is Symbol:
         printer = _CONS_PRINTERS.get(head)
@@ -1528,7 +1561,7 @@ class _Driver:
             if printer is not None:  # the common case first
                 sink.write_atom(request, printer(request, self.options), self.options)
                 return
-            if kind is Cons or kind is LispVector:
+            if kind is Cons or kind is LispVector or kind is LispArray:
                 request = _request_for(request, self.quote_sugar)
                 continue
             if kind is _Sub:
