@@ -47,14 +47,17 @@ SNIPPETS = [
 ]
 
 
+SEPARATOR = "-- end of snippet --"  # what SBCL prints may take several lines
+
+
 def sbcl_prints(snippets):
     program = "\n".join(
-        f'(write-line (let ((*package* (find-package "CL-USER"))) '
+        f'(format t "~a~%{SEPARATOR}~%" (let ((*package* (find-package "CL-USER"))) '
         f'(prin1-to-string (read-from-string {lisp_string(snippet)}))))'
         for snippet in snippets)
     completed = subprocess.run(["sbcl", "--script"], input=program, capture_output=True,
                                text=True, check=True, timeout=60)
-    return completed.stdout.splitlines()
+    return completed.stdout.split(f"\n{SEPARATOR}\n")[:-1]
 
 
 def lisp_string(text):
