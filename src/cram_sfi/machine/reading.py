@@ -26,7 +26,7 @@ from cram_sfi.lisp.data import (
     lisp_list,
 )
 from cram_sfi.lisp.streams import LispStream
-from cram_sfi.machine.builtins.registry import LispError, type_error
+from cram_sfi.machine.builtins.registry import LispError, parse_keywords, type_error
 from cram_sfi.machine.image import ExpansionError
 from cram_sfi.machine.primitives import primitive
 from cram_sfi.reader import DEFAULT_FEATURES, EOF, Reader, ReaderError
@@ -415,7 +415,8 @@ def read_from_string(m, args, node) -> None:
     if not isinstance(text, str):
         raise type_error(text, "STRING")
     eof_error, eof_value = _optional(args, 1, T), _optional(args, 2, NIL)
-    options = _keywords(args[3:], ("START", "END", "PRESERVE-WHITESPACE"), "READ-FROM-STRING")
+    options = parse_keywords(args[3:], ("START", "END", "PRESERVE-WHITESPACE"),
+                             "READ-FROM-STRING")
     start, end = _bounds(text, options.get("START", 0), options.get("END", NIL))
     stream = StringInputStream(m.allocate((text, start, end)))
     source = _Input(m, stream)
@@ -429,12 +430,6 @@ def read_from_string(m, args, node) -> None:
         value = m.value
     m.value = value
     m.mv = (value, source.position)
-
-
-def _keywords(args: tuple, allowed: tuple[str, ...], name: str) -> dict[str, object]:
-    from cram_sfi.machine.builtins.registry import parse_keywords
-
-    return parse_keywords(args, allowed, name)
 
 
 def _bounds(text: str, start: object, end: object) -> tuple[int, int]:

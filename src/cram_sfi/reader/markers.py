@@ -12,6 +12,6 @@ class _Marker:
 
 
 EOF = _Marker("EOF")  # what `Reader.read` returns when only blanks and comments are left
-_SKIP = _Marker("SKIP")  # no object: a comment, a form skipped by #+/#-, a macro of no values
-_DOT = _Marker("DOT")  # a lone `.` token, meaningful only inside a list
-_MISSING = _Marker("MISSING")
+SKIP = _Marker("SKIP")  # no object: a comment, a form skipped by #+/#-, a macro of no values
+DOT = _Marker("DOT")  # a lone `.` token, meaningful only inside a list
+MISSING = _Marker("MISSING")

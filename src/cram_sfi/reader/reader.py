@@ -35,7 +35,7 @@ from cram_sfi.lisp.data import (
 from cram_sfi.reader.errors import ReaderError
 from cram_sfi.reader.features import DEFAULT_FEATURES
 from cram_sfi.reader.hooks import ReaderHooks
-from cram_sfi.reader.markers import _DOT, _MISSING, _SKIP, EOF
+from cram_sfi.reader.markers import DOT, EOF, MISSING, SKIP
 from cram_sfi.reader.packages import apply_in_package, find_or_create_package, operator_name
 from cram_sfi.reader.readtable import (
     STANDARD_READTABLE,
@@ -181,9 +181,9 @@ class Reader(SharpSignSyntax):
                 return EOF
             start = self._pos
             value = self._read_nested_form(start)
-            if value is _SKIP:
+            if value is SKIP:
                 continue
-            if value is _DOT:
+            if value is DOT:
                 raise self._dot_context_error()
             self.last_span = self._span(self._object_start, self._pos)
             return value
@@ -241,7 +241,7 @@ class Reader(SharpSignSyntax):
         return self._call_hook_macro(function, arguments, start)
 
     def _call_hook_macro(self, function: object, arguments: tuple, start: int) -> object:
-        """The object a Lisp macro function returns (_SKIP for no values); it reads on from
+        """The object a Lisp macro function returns (SKIP for no values); it reads on from
         this reader's position through a stream."""
         from cram_sfi.reader.stream import ReaderStream
 
@@ -254,7 +254,7 @@ class Reader(SharpSignSyntax):
         self._sync_readtable()
         self._object_start = start
         if not values:
-            return _SKIP
+            return SKIP
         return NIL if self._suppress else values[0]
 
     # -- reading for a stream (a Lisp function reading on from here) ----------------------------
@@ -289,9 +289,9 @@ class Reader(SharpSignSyntax):
             if self._pos >= self._end:
                 return EOF
             value = self._read_nested_form(self._pos)
-            if value is _DOT:
+            if value is DOT:
                 raise self._dot_context_error()
-            if value is _SKIP:
+            if value is SKIP:
                 continue
             if not recursive and not preserve_whitespace and self._pos < self._end and (
                     self.text[self._pos] in self._classes.whitespace):
@@ -349,12 +349,12 @@ class Reader(SharpSignSyntax):
     def _read_line_comment(self) -> object:
         newline = self.text.find("\n", self._pos)
         self._pos = self._end if newline < 0 else newline
-        return _SKIP
+        return SKIP
 
     # -- forms ---------------------------------------------------------------------------------
 
     def _read_form(self) -> object:
-        """At a non-blank character: the next object, or _SKIP, or _DOT."""
+        """At a non-blank character: the next object, or SKIP, or DOT."""
         macro = self._macros.get(self.text[self._pos])
         return macro() if macro is not None else self._read_token()
 
@@ -367,9 +367,9 @@ class Reader(SharpSignSyntax):
             if self.text[self._pos] == ")":
                 raise self._error(f"')' {after}: expected a form", self._pos, self._pos + 1)
             value = self._read_form()
-            if value is _DOT:
+            if value is DOT:
                 raise self._dot_context_error()
-            if value is not _SKIP:
+            if value is not SKIP:
                 return value
 
     def _read_close(self) -> object:
@@ -405,9 +405,9 @@ class Reader(SharpSignSyntax):
                 self._pos += 1
                 return items, spans, NIL
             value = self._read_form()
-            if value is _SKIP:
+            if value is SKIP:
                 continue
-            if value is _DOT:
+            if value is DOT:
                 if no_dot is not None:
                     raise self._error(f"a '.' cannot appear {no_dot}: expected elements only",
                                       self._object_start, self._pos)
@@ -420,22 +420,22 @@ class Reader(SharpSignSyntax):
 
     def _read_dotted_tail(self, start: int) -> object:
         """After `.` in a list: exactly one object, then ')'."""
-        tail = _MISSING
+        tail = MISSING
         while True:
             self._skip_blank()
             if self._pos >= self._end:
                 raise self._error("end of file inside a list that starts here: expected ')'",
                                   start, start + 1)
             if self.text[self._pos] == ")":
-                if tail is _MISSING:
+                if tail is MISSING:
                     raise self._error("nothing after '.' in a list: expected one element",
                                       self._pos, self._pos + 1)
                 self._pos += 1
                 return tail
             value = self._read_form()
-            if value is _SKIP:
+            if value is SKIP:
                 continue
-            if tail is not _MISSING or value is _DOT:
+            if tail is not MISSING or value is DOT:
                 raise self._error("more than one element after '.' in a list: expected ')'",
                                   self._object_start, self._pos)
             tail = value
@@ -508,7 +508,7 @@ class Reader(SharpSignSyntax):
                 return number
             if not token.strip("."):
                 if token == ".":
-                    return _DOT
+                    return DOT
                 raise self._error(f"the token {token} has only dots: "
                                   f"expected a symbol or number", start, self._pos)
         markers = [index for index, char in enumerate(token) if char == ":"] if ":" in token else []

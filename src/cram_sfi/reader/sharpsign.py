@@ -29,7 +29,7 @@ from cram_sfi.lisp.pathnames import parse_namestring
 from cram_sfi.reader.characters import name_char
 from cram_sfi.reader.errors import ReaderError
 from cram_sfi.reader.features import FeatureError, feature_matches
-from cram_sfi.reader.markers import _SKIP
+from cram_sfi.reader.markers import SKIP
 from cram_sfi.reader.tokens import NUMBER_START, TokenError, parse_radix_rational
 
 _DIGITS = re.compile(r"[0-9]*")
@@ -82,7 +82,7 @@ class SharpSignSyntax:
     # #| comment |#, where blanks are not being skipped (after a numeric argument, say)
     def _read_block_comment(self, start: int, sub_char: str, argument: int | None) -> object:
         self._pos = self._skip_block_comment(start, self._pos)
-        return _SKIP
+        return SKIP
 
     # #'f -> (FUNCTION f)
     def _read_function(self, start: int, sub_char: str, argument: int | None) -> object:
@@ -289,7 +289,7 @@ class SharpSignSyntax:
             self._read_object(after, start)
         finally:
             self._suppress -= 1
-        return _SKIP
+        return SKIP
 
     def _read_feature_expression(self, start: int, sub_char: str) -> tuple[object, Span]:
         """The expression after #+ / #-, read in the KEYWORD package (and never suppressed)."""
