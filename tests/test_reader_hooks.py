@@ -4,13 +4,10 @@ form by form, as a loader that interleaves reading and evaluating does."""
 import pytest
 
 from cram_sfi.explorer import Session
-from cram_sfi.lisp.data import impl_symbol, iter_list
 from cram_sfi.lisp.printer import prin1_to_string
 from cram_sfi.machine.machine import Machine
-from cram_sfi.machine.reading import MachineReaderHooks, configure_reader
+from cram_sfi.machine.reading import configure_reader, state_hooks
 from cram_sfi.reader import EOF, Reader, ReaderError
-
-_COLLECT = impl_symbol("CALL-COLLECTING-VALUES")
 
 
 @pytest.fixture(scope="module")
@@ -18,21 +15,10 @@ def session():
     return Session()
 
 
-def session_hooks(session):
-    """Hooks running code on the session's state, keeping what it changes."""
-    def run(function, args):
-        m = Machine(session.image, session.solver, session.state)
-        collect = session.image.functions[_COLLECT]
-        values = session.image.run_concretely(m, collect, (function, *args), "reading")
-        session.state = m.snapshot()
-        return tuple(iter_list(values))
-
-    return MachineReaderHooks(session.image, run)
-
-
 def load_and_print_last(session, text):
     """Read and load `text` form by form; the printed value of the last form."""
-    reader = Reader(text, "test.lisp", session.registry, hooks=session_hooks(session))
+    reader = Reader(text, "test.lisp", session.registry,
+                    hooks=state_hooks(session.image, session.solver, session))
     value = None
     while True:
         configure_reader(reader, Machine(session.image, session.solver, session.state))
@@ -94,4 +80,4 @@ def test_error_in_read_eval_is_a_reader_error_at_its_position(session):
     with pytest.raises(ReaderError) as raised:
         load_and_print_last(session, "\n  #.(error \"no\")")
     assert (raised.value.span.line, raised.value.span.column) == (2, 2)
-    assert "SIMPLE-ERROR" in raised.value.message
+    assert "SIMPLE-ERROR" in raised.value.message and "no" in raised.value.message

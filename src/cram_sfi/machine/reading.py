@@ -27,6 +27,7 @@ from cram_sfi.lisp.data import (
 )
 from cram_sfi.lisp.streams import LispStream
 from cram_sfi.machine.builtins.registry import LispError, parse_keywords, type_error
+from cram_sfi.machine.conditions import FORMAT_CONTROL
 from cram_sfi.machine.image import ExpansionError
 from cram_sfi.machine.primitives import primitive
 from cram_sfi.reader import DEFAULT_FEATURES, EOF, Reader, ReaderError
@@ -96,8 +97,25 @@ class MachineReaderHooks:
             return self.run(function, args)
         except ExpansionError as escaped:
             condition = escaped.condition
-            raise ReaderEscape(f"{what} signalled {condition.cls.name.name} while reading",
-                               span, condition) from None
+            control = condition.slots.get(FORMAT_CONTROL)
+            said = f": {control}" if isinstance(control, str) else ""
+            raise ReaderEscape(f"{what} signalled {condition.cls.name.name} while "
+                               f"reading{said}", span, condition) from None
+
+
+def state_hooks(image, solver, owner) -> MachineReaderHooks:
+    """Hooks that run code on `owner.state` (a Session's, say) and keep what it changes there:
+    what a loader reading and evaluating form by form hands to its Reader."""
+    from cram_sfi.machine.machine import Machine
+
+    def run(function: object, args: tuple) -> tuple:
+        m = Machine(image, solver, owner.state)
+        values = image.run_concretely(m, image.functions[_COLLECT_VALUES], (function, *args),
+                                      "reading")
+        owner.state = m.snapshot()
+        return tuple(iter_list(values))
+
+    return MachineReaderHooks(image, run)
 
 
 def machine_hooks(m) -> MachineReaderHooks:
