@@ -4,9 +4,12 @@ What SBCL reads the same way is compared with SBCL in test_reader_sbcl.py; these
 the objects themselves, the errors, and what needs hooks.
 """
 
+import math
 from fractions import Fraction
 
 import pytest
+from hypothesis import assume, given, settings
+from hypothesis import strategies as st
 
 from cram_sfi.lisp.data import (
     NIL,
@@ -24,7 +27,8 @@ from cram_sfi.lisp.data import (
     lisp_list,
     list_items,
 )
-from cram_sfi.lisp.pathnames import UNIX_HOST
+from cram_sfi.lisp.pathnames import UNIX_HOST, namestring, parse_namestring
+from cram_sfi.lisp.printer import prin1_to_string
 from cram_sfi.reader import EOF, Reader, ReaderError
 from cram_sfi.reader.characters import name_char
 from cram_sfi.reader.readtable import ReadtableCase, standard_readtable
@@ -442,3 +446,59 @@ def test_copied_readtable_is_independent():
 
 def test_block_comment_after_a_numeric_argument():
     assert names(read_one("(a #3| x #| y |# |# b)")) == ["A", "B"]
+
+
+# -- printing and reading back -------------------------------------------------------------------
+
+_integers = st.integers(min_value=-10**30, max_value=10**30)
+
+
+@st.composite
+def _arrays(draw):
+    """Arrays whose printed contents tell their dimensions (after a 0 every dimension is 0:
+    #2A() is read as 0 by 0, as in SBCL)."""
+    dimensions = draw(st.lists(st.integers(min_value=0, max_value=3), min_size=0, max_size=3))
+    if 0 in dimensions:
+        dimensions = dimensions[:dimensions.index(0)] + [0] * (len(dimensions)
+                                                                - dimensions.index(0))
+    items = draw(st.lists(_integers, min_size=math.prod(dimensions),
+                          max_size=math.prod(dimensions)))
+    return LispArray(dimensions, items) if len(dimensions) != 1 else LispVector(items)
+
+
+@settings(max_examples=200, deadline=None)
+@given(_arrays())
+def test_printed_arrays_read_back(array):
+    again = read_one(prin1_to_string(array))
+    assert getattr(again, "dimensions", (len(again.items),)) == getattr(
+        array, "dimensions", (len(array.items),))
+    assert again.items == array.items
+
+
+@settings(max_examples=200, deadline=None)
+@given(st.lists(st.integers(min_value=0, max_value=1), max_size=40))
+def test_printed_bit_vectors_read_back(bits):
+    assert read_one(prin1_to_string(BitVector(bits))).items == tuple(bits)
+
+
+@settings(max_examples=200, deadline=None)
+@given(_integers, _integers.filter(lambda imag: imag != 0))
+def test_printed_complex_numbers_read_back(real, imag):
+    assert read_one(prin1_to_string(Complex(real, imag))) == Complex(real, imag)
+
+
+# (Not ~: SBCL reads \~/x as (:relative "~") but writes it ~/x, which is (:absolute :home).)
+_path_piece = st.lists(st.sampled_from(["a", "b", ".", "*", "-", "\\.", "\\*", "\\\\", "\\a"]),
+                       max_size=5).map("".join)
+
+
+@settings(max_examples=300, deadline=None)
+@given(st.lists(_path_piece, max_size=4).map("/".join))
+def test_namestring_of_a_parsed_pathname_parses_the_same(text):
+    pathname = parse_namestring(text)
+    # SBCL writes a directory named ".." (\.\./) as ../, which reads as :up.
+    assume(".." not in list_items(pathname.directory))
+    again = parse_namestring(namestring(pathname))
+    assert prin1_to_string(again.directory) == prin1_to_string(pathname.directory)
+    assert (again.name, again.type, again.version) == (
+        pathname.name, pathname.type, pathname.version)

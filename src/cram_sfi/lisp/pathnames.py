@@ -119,9 +119,9 @@ def namestring(pathname: Pathname) -> str:
     parts = [_directory_text(pathname.directory)]
     name, type_ = pathname.name, pathname.type
     if name is not NIL:
-        parts.append(_component_text(name, escape_dots=type_ is NIL))
+        parts.append(_component_text(name, dots_from=1 if type_ is NIL else None))
     if type_ is not NIL:
-        parts.append("." + _component_text(type_, escape_dots=False))
+        parts.append("." + _component_text(type_, dots_from=0))
     return "".join(parts)
 
 
@@ -140,15 +140,17 @@ def _directory_text(directory: object) -> str:
 
 def _directory_component_text(component: object) -> str:
     special = {_UP: "..", _WILD: "*", _WILD_INFERIORS: "**"}.get(component)
-    return special if special is not None else _component_text(component, escape_dots=False)
+    return special if special is not None else _component_text(component, dots_from=None)
 
 
-def _component_text(component: object, escape_dots: bool) -> str:
+def _component_text(component: object, dots_from: int | None) -> str:
+    """A component as the namestring writes it; dots from index `dots_from` on are escaped
+    (a name's when there is no type, but for a leading one; every dot of a type)."""
     if component is _WILD:
         return "*"
-    text = str(component).replace("\\", "\\\\").replace("/", "\\/")
-    if escape_dots and "." in text[1:]:
-        text = text[0] + text[1:].replace(".", "\\.")
+    text = str(component).replace("\\", "\\\\").replace("/", "\\/").replace("*", "\\*")
+    if dots_from is not None and "." in text[dots_from:]:
+        text = text[:dots_from] + text[dots_from:].replace(".", "\\.")
     return text
 
 
