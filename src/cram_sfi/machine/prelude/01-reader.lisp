@@ -31,3 +31,13 @@
        (multiple-value-prog1 (progn ,@body)
          ,@(when index
              `((setf ,index (sfi-impl::string-input-stream-position ,var))))))))
+
+;; The user, asked a question, may answer either way: the exploration forks over the answer.
+;; The question is checked as FORMAT reads it, and not shown.
+(defun y-or-n-p (&optional format-control &rest arguments)
+  (when format-control (apply #'format nil format-control arguments))
+  (if (sfi:sym-bool "Y-OR-N-P") t nil))
+
+(defun yes-or-no-p (&optional format-control &rest arguments)
+  (when format-control (apply #'format nil format-control arguments))
+  (if (sfi:sym-bool "YES-OR-NO-P") t nil))

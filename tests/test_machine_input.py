@@ -1,0 +1,26 @@
+"""Input only the host could give: the terminal and the user (docs/semantics.md, Reading)."""
+
+from cram_sfi.explorer import evaluate_source
+
+
+def outcomes(source):
+    result = evaluate_source(source)
+    assert result.complete, result
+    return sorted(f"{outcome.kind}: {outcome.printed}" for outcome in result.outcomes)
+
+
+def test_y_or_n_p_may_be_answered_either_way():
+    assert outcomes('(if (y-or-n-p "Grasp ~a?" :cup) :yes :no)') == ["value: :NO", "value: :YES"]
+
+
+def test_yes_or_no_p_may_be_answered_either_way():
+    assert outcomes("(list (yes-or-no-p))") == ["value: (NIL)", "value: (T)"]
+
+
+def test_the_question_is_checked_as_format_reads_it():
+    assert outcomes('(y-or-n-p "~a")') == ["condition: COMMON-LISP:ERROR"]
+
+
+def test_reading_from_the_terminal_meets_the_end_of_file():
+    assert outcomes("(handler-case (read-line t) (end-of-file () :no-input))") == [
+        "value: :NO-INPUT"]
