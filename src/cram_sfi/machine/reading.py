@@ -25,6 +25,7 @@ from cram_sfi.lisp.data import (
     keyword,
     lisp_list,
 )
+from cram_sfi.lisp.printer import prin1_to_string
 from cram_sfi.lisp.streams import LispStream
 from cram_sfi.machine.builtins.registry import LispError, parse_keywords, type_error
 from cram_sfi.machine.conditions import FORMAT_CONTROL
@@ -363,6 +364,15 @@ def read_line(m, args, node) -> None:
     source.save()
     m.value = "".join(chars)
     m.mv = (m.value, T if char is None else NIL)
+
+
+# (read-byte stream &optional eof-error-p eof-value): no binary input stream exists (no file
+# can be opened for input)
+@primitive("READ-BYTE", 1, 3)
+def read_byte(m, args, node) -> None:
+    stream = _input_stream(m, args[0])
+    raise LispError("SIMPLE-TYPE-ERROR", f"{prin1_to_string(stream)} is not a binary input "
+                    f"stream.", DATUM=stream, EXPECTED_TYPE=NIL)
 
 
 # (listen &optional stream)

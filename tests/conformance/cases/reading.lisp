@@ -281,3 +281,7 @@
 (defpackage "READ-HERE" (:use "COMMON-LISP"))
 (let ((*package* (find-package "READ-HERE")))
   (package-name (symbol-package (read-from-string "fresh-symbol"))))
+
+;;; case: read-byte-on-a-character-stream-is-a-type-error
+(handler-case (read-byte (make-string-input-stream "a") nil :eof)
+  (type-error () :not-binary))
