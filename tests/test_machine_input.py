@@ -24,3 +24,9 @@ def test_the_question_is_checked_as_format_reads_it():
 def test_reading_from_the_terminal_meets_the_end_of_file():
     assert outcomes("(handler-case (read-line t) (end-of-file () :no-input))") == [
         "value: :NO-INPUT"]
+
+
+def test_read_time_code_that_forks_leaves_the_path_incomplete():
+    result = evaluate_source('(read-from-string "#.(if (sfi:sym-bool) 1 2)")')
+    assert not result.complete
+    assert [outcome.kind for outcome in result.outcomes] == ["incomplete"]

@@ -81,3 +81,8 @@ def test_error_in_read_eval_is_a_reader_error_at_its_position(session):
         load_and_print_last(session, "\n  #.(error \"no\")")
     assert (raised.value.span.line, raised.value.span.column) == (2, 2)
     assert "SIMPLE-ERROR" in raised.value.message and "no" in raised.value.message
+
+
+def test_read_eval_that_forks_is_a_reader_error(session):
+    with pytest.raises(ReaderError, match="one path"):
+        load_and_print_last(session, "#.(if (sfi:sym-bool) 1 2)")

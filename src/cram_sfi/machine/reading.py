@@ -31,6 +31,7 @@ from cram_sfi.machine.builtins.registry import LispError, parse_keywords, type_e
 from cram_sfi.machine.conditions import FORMAT_CONTROL
 from cram_sfi.machine.image import ExpansionError
 from cram_sfi.machine.primitives import primitive
+from cram_sfi.machine.values import IncompletePath
 from cram_sfi.reader import DEFAULT_FEATURES, EOF, Reader, ReaderError
 from cram_sfi.reader.readtable import (
     STANDARD_READTABLE,
@@ -56,6 +57,14 @@ class ReaderEscape(ReaderError):
     def __init__(self, message: str, span: Span, condition: object):
         super().__init__(message, span)
         self.condition = condition
+
+
+class ReaderIncomplete(ReaderError):
+    """Code the reader ran forked or met a limit; `incomplete` says why."""
+
+    def __init__(self, message: str, span: Span, incomplete: IncompletePath):
+        super().__init__(message, span)
+        self.incomplete = incomplete
 
 
 class MachineReaderHooks:
@@ -102,6 +111,9 @@ class MachineReaderHooks:
             said = f": {control}" if isinstance(control, str) else ""
             raise ReaderEscape(f"{what} signalled {condition.cls.name.name} while "
                                f"reading{said}", span, condition) from None
+        except IncompletePath as incomplete:
+            raise ReaderIncomplete(f"{what} could not be run to its end on one path while "
+                                   f"reading: {incomplete}", span, incomplete) from None
 
 
 def state_hooks(image, solver, owner) -> MachineReaderHooks:
@@ -274,7 +286,10 @@ def _eof_result(m, stream: object, eof_error: object, eof_value: object) -> None
 
 def _signal_reader_error(m, problem: ReaderError, stream: object) -> None:
     """A reader error while READ reads: the condition that escaped code it ran, END-OF-FILE
-    for an object cut short by the end, READER-ERROR otherwise."""
+    for an object cut short by the end, READER-ERROR otherwise (a fork in code it ran leaves
+    the path incomplete)."""
+    if isinstance(problem, ReaderIncomplete):
+        raise problem.incomplete
     if isinstance(problem, ReaderEscape):
         m.signal(problem.condition, True)
         return
