@@ -14,8 +14,6 @@ from cram_sfi.lisp.data import (
     PackageRegistry,
     Symbol,
     cl_symbol,
-    impl_symbol,
-    lisp_list,
     list_items,
 )
 from cram_sfi.loader.systems import NO_SEARCH, SystemSearch
@@ -165,32 +163,13 @@ class Session:
             self.state = results[0].state.with_changes(node=None, kont=self.state.kont,
                                                        env=(), mv=None, site=None, trace=None)
 
-    def run_function(self, function: object, args: tuple) -> tuple:
-        """The values of calling `function` on `args` on one concrete path (code the reader
-        runs: `#.`, a reader macro); its effects stay in the session's state."""
-        from cram_sfi.machine.image import ExpansionError
-        from cram_sfi.machine.values import IncompletePath
-
-        quote = cl_symbol("QUOTE")
-        form = lisp_list([impl_symbol("CALL-COLLECTING-VALUES"),
-                          *(lisp_list([quote, item]) for item in (function, *args))])
-        exploration = self.run(TopLevelForms(((form, self.current_package()),)))
-        results = exploration.results
-        if len(results) == 1 and results[0].kind == "value":
-            self.state = results[0].state.with_changes(node=None, kont=self.state.kont, env=(),
-                                                       mv=None, site=None, trace=None)
-            return tuple(list_items(results[0].value))
-        if len(results) == 1 and results[0].kind == "escaped":
-            raise ExpansionError(results[0].condition)
-        raise IncompletePath(describe_failure(exploration))
-
     def reader_options(self) -> dict:
         """How the reader of the next file reads: the current readtable, and hooks that run
         `#.` and reader macros on this session."""
-        from cram_sfi.machine.reading import MachineReaderHooks
+        from cram_sfi.machine.reading import state_hooks
 
         readtable = self.state.globals.get(cl_symbol("*READTABLE*"))
-        options: dict = {"hooks": MachineReaderHooks(self.image, self.run_function)}
+        options: dict = {"hooks": state_hooks(self.image, self.solver, self)}
         if readtable is not None:
             options["readtable"] = readtable
         return options

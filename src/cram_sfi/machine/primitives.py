@@ -26,6 +26,7 @@ from cram_sfi.machine.constant_forms import is_constant_form
 from cram_sfi.machine.streams import LispStream
 from cram_sfi.machine.symbolic import numeric_type_condition
 from cram_sfi.machine.values import Closure, ConditionObject, NativeFunction
+from cram_sfi.reader.readtable import Readtable
 from cram_sfi.solver.terms import Sym
 
 PRIMITIVES: dict[str, object] = {}
@@ -262,6 +263,8 @@ def _other_type_name(value: object) -> object:
         return cl_symbol("LOGICAL-PATHNAME" if isinstance(value.host, str) else "PATHNAME")
     if isinstance(value, Package):
         return cl_symbol("PACKAGE")
+    if isinstance(value, Readtable):
+        return cl_symbol("READTABLE")
     name = type(value).__name__
     return cl_symbol("HASH-TABLE") if name == "HashTable" else cl_symbol("T")
 

@@ -15,6 +15,7 @@ from dataclasses import dataclass
 from cram_sfi.lisp.data import (
     NIL,
     Char,
+    Package,
     Span,
     Symbol,
     T,
@@ -24,8 +25,10 @@ from cram_sfi.lisp.data import (
     keyword,
     lisp_list,
 )
+from cram_sfi.lisp.printer import prin1_to_string
 from cram_sfi.lisp.streams import LispStream
-from cram_sfi.machine.builtins.registry import LispError, type_error
+from cram_sfi.machine.builtins.registry import LispError, parse_keywords, type_error
+from cram_sfi.machine.conditions import FORMAT_CONTROL
 from cram_sfi.machine.image import ExpansionError
 from cram_sfi.machine.primitives import primitive
 from cram_sfi.machine.values import IncompletePath
@@ -34,15 +37,16 @@ from cram_sfi.reader.readtable import (
     STANDARD_READTABLE,
     Readtable,
     ReadtableCase,
+    Syntax,
 )
 from cram_sfi.reader.stream import ReaderStream
 
-_STANDARD_WHITESPACE = frozenset("\t\n\f\r ")
 _COLLECT_VALUES = impl_symbol("CALL-COLLECTING-VALUES")
+_CALL_SUPPRESSED = impl_symbol("CALL-WITH-READ-SUPPRESS")
 _EVAL = cl_symbol("EVAL")
 _VARIABLES = {name: cl_symbol(name) for name in (
     "*STANDARD-INPUT*", "*READTABLE*", "*READ-BASE*", "*READ-DEFAULT-FLOAT-FORMAT*",
-    "*READ-EVAL*", "*READ-SUPPRESS*", "*FEATURES*")}
+    "*READ-EVAL*", "*READ-SUPPRESS*", "*FEATURES*", "*PACKAGE*")}
 
 
 # -- the hooks ----------------------------------------------------------------------------------
@@ -53,6 +57,14 @@ class ReaderEscape(ReaderError):
     def __init__(self, message: str, span: Span, condition: object):
         super().__init__(message, span)
         self.condition = condition
+
+
+class ReaderIncomplete(ReaderError):
+    """Code the reader ran forked or met a limit; `incomplete` says why."""
+
+    def __init__(self, message: str, span: Span, incomplete: IncompletePath):
+        super().__init__(message, span)
+        self.incomplete = incomplete
 
 
 class MachineReaderHooks:
@@ -70,6 +82,11 @@ class MachineReaderHooks:
 
     def call_reader_macro(self, function: object, stream: object, arguments: tuple,
                           span: Span) -> tuple:
+        """Called with *read-suppress* true when the reader is skipping a form."""
+        if isinstance(stream, ReaderStream) and stream.reader.suppress:
+            suppressed = self.image.functions[_CALL_SUPPRESSED]
+            return self._call(suppressed, (function, stream, *arguments), span,
+                              "the reader macro")
         return self._call(function, (stream, *arguments), span, "the reader macro")
 
     def make_structure(self, name: object, initargs: list, span: Span) -> object:
@@ -90,11 +107,28 @@ class MachineReaderHooks:
             return self.run(function, args)
         except ExpansionError as escaped:
             condition = escaped.condition
-            raise ReaderEscape(f"{what} signalled {condition.cls.name.name} while reading",
-                               span, condition) from None
-        except IncompletePath as stopped:
-            raise ReaderError(f"{what} could not be run while reading: {stopped}",
-                              span) from None
+            control = condition.slots.get(FORMAT_CONTROL)
+            said = f": {control}" if isinstance(control, str) else ""
+            raise ReaderEscape(f"{what} signalled {condition.cls.name.name} while "
+                               f"reading{said}", span, condition) from None
+        except IncompletePath as incomplete:
+            raise ReaderIncomplete(f"{what} could not be run to its end on one path while "
+                                   f"reading: {incomplete}", span, incomplete) from None
+
+
+def state_hooks(image, solver, owner) -> MachineReaderHooks:
+    """Hooks that run code on `owner.state` (a Session's, say) and keep what it changes there:
+    what a loader reading and evaluating form by form hands to its Reader."""
+    from cram_sfi.machine.machine import Machine
+
+    def run(function: object, args: tuple) -> tuple:
+        m = Machine(image, solver, owner.state)
+        values = image.run_concretely(m, image.functions[_COLLECT_VALUES], (function, *args),
+                                      "reading")
+        owner.state = m.snapshot()
+        return tuple(iter_list(values))
+
+    return MachineReaderHooks(image, run)
 
 
 def machine_hooks(m) -> MachineReaderHooks:
@@ -147,6 +181,15 @@ class _Input:
             return self.reader.peek_char()
         return self.text[self.position] if self.position < self.end else None
 
+    @property
+    def whitespace(self) -> frozenset[str]:
+        """The whitespace of the readtable in use (what PEEK-CHAR T skips)."""
+        if self.reader is not None:
+            return self.reader.whitespace
+        readtable = _readtable(self.m, self.m.special_value(_VARIABLES["*READTABLE*"]))
+        return frozenset(char for char, kind in readtable.syntax.items()
+                         if kind is Syntax.WHITESPACE)
+
     def unread_char(self) -> None:
         if self.reader is not None:
             self.reader.unread_char()
@@ -182,6 +225,16 @@ class _Input:
 
 def machine_reader(m, text: str, start: int, end: int) -> Reader:
     """A Reader over `text[start:end]` with the program's reader variables and hooks."""
+    reader = Reader(text, "string", m.registry(), start=start, end=end)
+    configure_reader(reader, m)
+    reader.hooks = machine_hooks(m)
+    return reader
+
+
+def configure_reader(reader: Reader, m) -> None:
+    """Give `reader` the values machine `m` has for *package*, *readtable*, *read-base*,
+    *read-default-float-format*, *read-eval*, *read-suppress* and *features* (a loader does
+    this before each top-level form: the forms before may have changed them)."""
     readtable = m.special_value(_VARIABLES["*READTABLE*"])
     if not isinstance(readtable, Readtable):
         raise type_error(readtable, "READTABLE")
@@ -190,13 +243,17 @@ def machine_reader(m, text: str, start: int, end: int) -> Reader:
         raise LispError("TYPE-ERROR", f"*READ-BASE* is {base!r}: expected an integer from 2 "
                         f"to 36", DATUM=base, EXPECTED_TYPE=NIL)
     float_format = m.special_value(_VARIABLES["*READ-DEFAULT-FLOAT-FORMAT*"])
-    return Reader(text, "string", m.registry(), m.current_package(), _features(m),
-                  readtable=readtable, hooks=machine_hooks(m), read_base=base,
-                  double_floats=float_format in (cl_symbol("DOUBLE-FLOAT"),
-                                                 cl_symbol("LONG-FLOAT")),
-                  read_eval=m.special_value(_VARIABLES["*READ-EVAL*"]) is not NIL,
-                  suppress=m.special_value(_VARIABLES["*READ-SUPPRESS*"]) is not NIL,
-                  start=start, end=end)
+    package = m.special_value(_VARIABLES["*PACKAGE*"]) if m.special_is_bound(
+        _VARIABLES["*PACKAGE*"]) else m.current_package()
+    if not isinstance(package, Package):
+        raise type_error(package, "PACKAGE")
+    reader.package = package
+    reader.readtable = readtable
+    reader.read_base = base
+    reader.double_floats = float_format in (cl_symbol("DOUBLE-FLOAT"), cl_symbol("LONG-FLOAT"))
+    reader.read_eval = m.special_value(_VARIABLES["*READ-EVAL*"]) is not NIL
+    reader.suppress = m.special_value(_VARIABLES["*READ-SUPPRESS*"]) is not NIL
+    reader.features = _features(m)
 
 
 def _features(m) -> frozenset[str]:
@@ -229,7 +286,10 @@ def _eof_result(m, stream: object, eof_error: object, eof_value: object) -> None
 
 def _signal_reader_error(m, problem: ReaderError, stream: object) -> None:
     """A reader error while READ reads: the condition that escaped code it ran, END-OF-FILE
-    for an object cut short by the end, READER-ERROR otherwise."""
+    for an object cut short by the end, READER-ERROR otherwise (a fork in code it ran leaves
+    the path incomplete)."""
+    if isinstance(problem, ReaderIncomplete):
+        raise problem.incomplete
     if isinstance(problem, ReaderEscape):
         m.signal(problem.condition, True)
         return
@@ -273,7 +333,7 @@ def peek_char(m, args, node) -> None:
     stream = _input_stream(m, _optional(args, 1, NIL))
     source = _Input(m, stream)
     char = source.peek_char()
-    while char is not None and _skipped_by_peek(peek_type, char):
+    while char is not None and _skipped_by_peek(peek_type, char, source.whitespace):
         source.read_char()
         char = source.peek_char()
     if char is None:
@@ -283,12 +343,12 @@ def peek_char(m, args, node) -> None:
     _return(m, Char(ord(char)))
 
 
-def _skipped_by_peek(peek_type: object, char: str) -> bool:
+def _skipped_by_peek(peek_type: object, char: str, whitespace: frozenset[str]) -> bool:
     if peek_type is NIL:
         return False
     if isinstance(peek_type, Char):
         return char != peek_type.char
-    return char in _STANDARD_WHITESPACE
+    return char in whitespace
 
 
 # (unread-char character &optional stream)
@@ -319,6 +379,15 @@ def read_line(m, args, node) -> None:
     source.save()
     m.value = "".join(chars)
     m.mv = (m.value, T if char is None else NIL)
+
+
+# (read-byte stream &optional eof-error-p eof-value): no binary input stream exists (no file
+# can be opened for input)
+@primitive("READ-BYTE", 1, 3)
+def read_byte(m, args, node) -> None:
+    stream = _input_stream(m, args[0])
+    raise LispError("SIMPLE-TYPE-ERROR", f"{prin1_to_string(stream)} is not a binary input "
+                    f"stream.", DATUM=stream, EXPECTED_TYPE=NIL)
 
 
 # (listen &optional stream)
@@ -389,7 +458,8 @@ def read_from_string(m, args, node) -> None:
     if not isinstance(text, str):
         raise type_error(text, "STRING")
     eof_error, eof_value = _optional(args, 1, T), _optional(args, 2, NIL)
-    options = _keywords(args[3:], ("START", "END", "PRESERVE-WHITESPACE"), "READ-FROM-STRING")
+    options = parse_keywords(args[3:], ("START", "END", "PRESERVE-WHITESPACE"),
+                             "READ-FROM-STRING")
     start, end = _bounds(text, options.get("START", 0), options.get("END", NIL))
     stream = StringInputStream(m.allocate((text, start, end)))
     source = _Input(m, stream)
@@ -403,12 +473,6 @@ def read_from_string(m, args, node) -> None:
         value = m.value
     m.value = value
     m.mv = (value, source.position)
-
-
-def _keywords(args: tuple, allowed: tuple[str, ...], name: str) -> dict[str, object]:
-    from cram_sfi.machine.builtins.registry import parse_keywords
-
-    return parse_keywords(args, allowed, name)
 
 
 def _bounds(text: str, start: object, end: object) -> tuple[int, int]:

@@ -35,7 +35,7 @@ from cram_sfi.lisp.data import (
 from cram_sfi.reader.errors import ReaderError
 from cram_sfi.reader.features import DEFAULT_FEATURES
 from cram_sfi.reader.hooks import ReaderHooks
-from cram_sfi.reader.markers import _DOT, _MISSING, _SKIP, EOF
+from cram_sfi.reader.markers import DOT, EOF, MISSING, SKIP
 from cram_sfi.reader.packages import apply_in_package, find_or_create_package, operator_name
 from cram_sfi.reader.readtable import (
     STANDARD_READTABLE,
@@ -61,6 +61,7 @@ _STRING_ESCAPE = re.compile(r"\\(.)", re.DOTALL)
 _BLOCK_COMMENT_MARK = re.compile(r"#\||\|#")
 _INVALID_NAMES = {"\b": "Backspace", "\x7f": "Rubout"}
 _LOCKED_PACKAGES = (COMMON_LISP, KEYWORD, SFI_IMPL)
+_DIGIT_LETTERS = "abcdefghijklmnopqrstuvwxyz"
 
 _new_object = object.__new__
 _SET_FILE, _SET_LINE, _SET_COLUMN, _SET_END_LINE, _SET_END_COLUMN = (
@@ -126,7 +127,7 @@ class Reader(SharpSignSyntax):
         self.features = features
         self.readtable = readtable if readtable is not None else STANDARD_READTABLE
         self.hooks = hooks
-        self.read_base = read_base
+        self.read_base = read_base  # (sets _number_start too)
         self.double_floats = double_floats  # *read-default-float-format* is double-float
         self.read_eval = read_eval
         self.last_span: Span | None = None
@@ -150,6 +151,26 @@ class Reader(SharpSignSyntax):
         """Where in the text the next character to read is."""
         return self._pos
 
+    @property
+    def read_base(self) -> int:
+        """*read-base*: the radix of integers and ratios."""
+        return self._read_base
+
+    @read_base.setter
+    def read_base(self, base: int) -> None:
+        self._read_base = base
+        letters = _DIGIT_LETTERS[:max(base - 10, 0)]
+        self._number_start = NUMBER_START | frozenset(letters + letters.upper())
+
+    @property
+    def suppress(self) -> bool:
+        """*read-suppress*: objects are read without being made (NIL instead)."""
+        return self._suppress > 0
+
+    @suppress.setter
+    def suppress(self, flag: bool) -> None:
+        self._suppress = 1 if flag else 0
+
     def read(self) -> object:
         """The next top-level form, or `EOF`. Raises ReaderError on unreadable text."""
         self._sync_readtable()
@@ -160,9 +181,9 @@ class Reader(SharpSignSyntax):
                 return EOF
             start = self._pos
             value = self._read_nested_form(start)
-            if value is _SKIP:
+            if value is SKIP:
                 continue
-            if value is _DOT:
+            if value is DOT:
                 raise self._dot_context_error()
             self.last_span = self._span(self._object_start, self._pos)
             return value
@@ -182,7 +203,12 @@ class Reader(SharpSignSyntax):
                 self._synced[1] == readtable.version):
             return
         self._synced = (readtable, readtable.version)
-        self._classes = _syntax_classes(readtable)
+        self._classes = classes = _syntax_classes(readtable)
+        # The hot paths' patterns, one attribute away.
+        self._match_blank = classes.blank.match
+        self._match_plain_token = classes.plain_token.match
+        self._token_end = classes.token_end
+        self._block_comments = classes.block_comments
         self._fold = case_folder(readtable.case)
         self._macros: dict[str, Callable[[], object]] = {
             char: self._macro_reader(char, function)
@@ -215,7 +241,7 @@ class Reader(SharpSignSyntax):
         return self._call_hook_macro(function, arguments, start)
 
     def _call_hook_macro(self, function: object, arguments: tuple, start: int) -> object:
-        """The object a Lisp macro function returns (_SKIP for no values); it reads on from
+        """The object a Lisp macro function returns (SKIP for no values); it reads on from
         this reader's position through a stream."""
         from cram_sfi.reader.stream import ReaderStream
 
@@ -228,7 +254,7 @@ class Reader(SharpSignSyntax):
         self._sync_readtable()
         self._object_start = start
         if not values:
-            return _SKIP
+            return SKIP
         return NIL if self._suppress else values[0]
 
     # -- reading for a stream (a Lisp function reading on from here) ----------------------------
@@ -247,11 +273,10 @@ class Reader(SharpSignSyntax):
         if self._pos > 0:
             self._pos -= 1
 
-    def skip_whitespace(self) -> None:
-        """Skip whitespace (not comments): PEEK-CHAR T."""
-        whitespace = self._classes.whitespace
-        while self._pos < self._end and self.text[self._pos] in whitespace:
-            self._pos += 1
+    @property
+    def whitespace(self) -> frozenset[str]:
+        """The characters of syntax type whitespace (what PEEK-CHAR T skips)."""
+        return self._classes.whitespace
 
     def read_next(self, recursive: bool, preserve_whitespace: bool) -> object:
         """The next object for READ on a stream over this text, or EOF; a recursive read keeps
@@ -264,9 +289,9 @@ class Reader(SharpSignSyntax):
             if self._pos >= self._end:
                 return EOF
             value = self._read_nested_form(self._pos)
-            if value is _DOT:
+            if value is DOT:
                 raise self._dot_context_error()
-            if value is _SKIP:
+            if value is SKIP:
                 continue
             if not recursive and not preserve_whitespace and self._pos < self._end and (
                     self.text[self._pos] in self._classes.whitespace):
@@ -303,17 +328,18 @@ class Reader(SharpSignSyntax):
 
     def _skip_blank(self) -> None:
         """Skip whitespace, `;` comments and (nested) `#| |#` comments."""
-        text = self.text
-        blank = self._classes.blank
-        pos = blank.match(text, self._pos).end()
-        if self._classes.block_comments:
-            while text.startswith("#|", pos):
-                pos = blank.match(text, self._skip_block_comment(pos)).end()
-        self._pos = min(pos, self._end)
+        text, end = self.text, self._end
+        match_blank = self._match_blank
+        pos = match_blank(text, self._pos, end).end()
+        if self._block_comments:
+            while text.startswith("#|", pos, end):
+                pos = match_blank(text, self._skip_block_comment(pos, pos + 2), end).end()
+        self._pos = pos
 
-    def _skip_block_comment(self, start: int) -> int:
-        depth = 0
-        for mark in _BLOCK_COMMENT_MARK.finditer(self.text, start):
+    def _skip_block_comment(self, start: int, body: int) -> int:
+        """The position after the comment whose `#|` is at `start` and its text at `body`."""
+        depth = 1
+        for mark in _BLOCK_COMMENT_MARK.finditer(self.text, body, self._end):
             depth += 1 if mark.group() == "#|" else -1
             if depth == 0:
                 return mark.end()
@@ -323,12 +349,12 @@ class Reader(SharpSignSyntax):
     def _read_line_comment(self) -> object:
         newline = self.text.find("\n", self._pos)
         self._pos = self._end if newline < 0 else newline
-        return _SKIP
+        return SKIP
 
     # -- forms ---------------------------------------------------------------------------------
 
     def _read_form(self) -> object:
-        """At a non-blank character: the next object, or _SKIP, or _DOT."""
+        """At a non-blank character: the next object, or SKIP, or DOT."""
         macro = self._macros.get(self.text[self._pos])
         return macro() if macro is not None else self._read_token()
 
@@ -341,9 +367,9 @@ class Reader(SharpSignSyntax):
             if self.text[self._pos] == ")":
                 raise self._error(f"')' {after}: expected a form", self._pos, self._pos + 1)
             value = self._read_form()
-            if value is _DOT:
+            if value is DOT:
                 raise self._dot_context_error()
-            if value is not _SKIP:
+            if value is not SKIP:
                 return value
 
     def _read_close(self) -> object:
@@ -379,9 +405,9 @@ class Reader(SharpSignSyntax):
                 self._pos += 1
                 return items, spans, NIL
             value = self._read_form()
-            if value is _SKIP:
+            if value is SKIP:
                 continue
-            if value is _DOT:
+            if value is DOT:
                 if no_dot is not None:
                     raise self._error(f"a '.' cannot appear {no_dot}: expected elements only",
                                       self._object_start, self._pos)
@@ -394,22 +420,22 @@ class Reader(SharpSignSyntax):
 
     def _read_dotted_tail(self, start: int) -> object:
         """After `.` in a list: exactly one object, then ')'."""
-        tail = _MISSING
+        tail = MISSING
         while True:
             self._skip_blank()
             if self._pos >= self._end:
                 raise self._error("end of file inside a list that starts here: expected ')'",
                                   start, start + 1)
             if self.text[self._pos] == ")":
-                if tail is _MISSING:
+                if tail is MISSING:
                     raise self._error("nothing after '.' in a list: expected one element",
                                       self._pos, self._pos + 1)
                 self._pos += 1
                 return tail
             value = self._read_form()
-            if value is _SKIP:
+            if value is SKIP:
                 continue
-            if tail is not _MISSING or value is _DOT:
+            if tail is not MISSING or value is DOT:
                 raise self._error("more than one element after '.' in a list: expected ')'",
                                   self._object_start, self._pos)
             tail = value
@@ -463,8 +489,8 @@ class Reader(SharpSignSyntax):
 
     def _read_token(self) -> object:
         start = self._pos
-        end = self._classes.plain_token.match(self.text, start, self._end).end()
-        if end < self._end and self.text[end] not in self._classes.token_end:
+        end = self._match_plain_token(self.text, start, self._end).end()
+        if end < self._end and self.text[end] not in self._token_end:
             folded, markers, end = self._scan_escaped_token(start)
             self._pos = end
             self._object_start = start
@@ -476,13 +502,13 @@ class Reader(SharpSignSyntax):
         return self._plain_token(self.text[start:end], start)
 
     def _plain_token(self, token: str, start: int) -> object:
-        if token[0] in NUMBER_START or self.read_base > 10:
+        if token[0] in self._number_start:
             number = self._number(token, start)
             if number is not None:
                 return number
             if not token.strip("."):
                 if token == ".":
-                    return _DOT
+                    return DOT
                 raise self._error(f"the token {token} has only dots: "
                                   f"expected a symbol or number", start, self._pos)
         markers = [index for index, char in enumerate(token) if char == ":"] if ":" in token else []
@@ -496,8 +522,8 @@ class Reader(SharpSignSyntax):
 
     def _scan_token(self, start: int) -> tuple[str, list[int], str | None, int]:
         """(case-folded text, unescaped colon positions, raw text if nothing is escaped, end)."""
-        end = self._classes.plain_token.match(self.text, start, self._end).end()
-        if end < self._end and self.text[end] not in self._classes.token_end:
+        end = self._match_plain_token(self.text, start, self._end).end()
+        if end < self._end and self.text[end] not in self._token_end:
             folded, markers, end = self._scan_escaped_token(start)
             return folded, markers, None, end
         raw = self.text[start:end]

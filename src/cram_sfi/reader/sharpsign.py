@@ -29,7 +29,7 @@ from cram_sfi.lisp.pathnames import parse_namestring
 from cram_sfi.reader.characters import name_char
 from cram_sfi.reader.errors import ReaderError
 from cram_sfi.reader.features import FeatureError, feature_matches
-from cram_sfi.reader.markers import _SKIP
+from cram_sfi.reader.markers import SKIP
 from cram_sfi.reader.tokens import NUMBER_START, TokenError, parse_radix_rational
 
 _DIGITS = re.compile(r"[0-9]*")
@@ -81,8 +81,8 @@ class SharpSignSyntax:
 
     # #| comment |#, where blanks are not being skipped (after a numeric argument, say)
     def _read_block_comment(self, start: int, sub_char: str, argument: int | None) -> object:
-        self._pos = self._skip_block_comment(self._pos - 2)
-        return _SKIP
+        self._pos = self._skip_block_comment(start, self._pos)
+        return SKIP
 
     # #'f -> (FUNCTION f)
     def _read_function(self, start: int, sub_char: str, argument: int | None) -> object:
@@ -112,12 +112,13 @@ class SharpSignSyntax:
 
     # #*1011 -> a bit vector
     def _read_bit_vector(self, start: int, sub_char: str, argument: int | None) -> object:
-        _folded, _markers, raw, self._pos = self._scan_token(self._pos)
+        token_start = self._pos
+        _folded, _markers, raw, self._pos = self._scan_token(token_start)
         self._object_start = start
         if self._suppress:
             return NIL
         if raw is None or raw.strip("01"):
-            raise self._error(f"#* is followed by {self.text[start + 2:self._pos]!r}: "
+            raise self._error(f"#* is followed by {self.text[token_start:self._pos]!r}: "
                               f"expected only 0 and 1", start, self._pos)
         bits = self._filled([int(bit) for bit in raw], argument, start, "#*")
         return BitVector(bits)
@@ -288,7 +289,7 @@ class SharpSignSyntax:
             self._read_object(after, start)
         finally:
             self._suppress -= 1
-        return _SKIP
+        return SKIP
 
     def _read_feature_expression(self, start: int, sub_char: str) -> tuple[object, Span]:
         """The expression after #+ / #-, read in the KEYWORD package (and never suppressed)."""

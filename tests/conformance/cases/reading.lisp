@@ -222,3 +222,66 @@
   (set-macro-character #\! (lambda (s c) (declare (ignore s c)) :bang) nil copy)
   (list (let ((*readtable* copy)) (read-from-string "!"))
         (read-from-string "!")))
+
+;;; case: peek-char-t-skips-the-readtables-whitespace
+(let ((*readtable* (copy-readtable nil)))
+  (set-syntax-from-char #\_ #\Space)
+  (with-input-from-string (s "__ x") (peek-char t s)))
+
+;;; case: readtable-type
+(list (typep *readtable* 'readtable) (type-of (copy-readtable nil)) (typep 1 'readtable))
+
+;;; case: read-char-from-a-reader-macro-stream-then-unread
+(let ((*readtable* (copy-readtable nil)))
+  (set-macro-character #\$ (lambda (stream char)
+                             (declare (ignore char))
+                             (let ((c (read-char stream)))
+                               (unread-char c stream)
+                               (list 'dollar c (read stream t nil t)))))
+  (read-from-string "$abc"))
+
+;;; case: reader-macro-error-reaches-the-handler
+(let ((*readtable* (copy-readtable nil)))
+  (set-macro-character #\$ (lambda (stream char)
+                             (declare (ignore stream char))
+                             (error "no dollars")))
+  (handler-case (read-from-string "$x")
+    (simple-error (e) (format nil "caught: ~a" e))))
+
+;;; case: read-eval-error-reaches-the-handler
+(handler-case (read-from-string "#.(error \"at read time\")")
+  (simple-error (e) (format nil "caught: ~a" e)))
+
+;;; case: reader-macro-in-a-skipped-form-sees-read-suppress
+(let ((*readtable* (copy-readtable nil))
+      (seen '()))
+  (set-macro-character #\$ (lambda (stream char)
+                             (declare (ignore char))
+                             (push *read-suppress* seen)
+                             (read stream t nil t)))
+  (list (read-from-string "(#+nil $a $b)") seen))
+
+;;; case: read-char-no-hang-and-clear-input
+(with-input-from-string (s "ab")
+  (list (read-char-no-hang s) (clear-input s) (read-char-no-hang s) (read-char-no-hang s nil :eof)))
+
+;;; case: read-preserving-whitespace-on-a-stream
+(with-input-from-string (s "abc def")
+  (list (read-preserving-whitespace s) (read-char s) (read s)))
+
+;;; case: with-input-from-string-body-declarations
+(with-input-from-string (s "42")
+  (declare (ignorable s))
+  (+ 1 (read s)))
+
+;;; case: read-on-standard-input-eof-value
+(list (read *standard-input* nil :eof) (read-char nil nil :none) (listen))
+
+;;; case: read-from-string-uses-the-current-package
+(defpackage "READ-HERE" (:use "COMMON-LISP"))
+(let ((*package* (find-package "READ-HERE")))
+  (package-name (symbol-package (read-from-string "fresh-symbol"))))
+
+;;; case: read-byte-on-a-character-stream-is-a-type-error
+(handler-case (read-byte (make-string-input-stream "a") nil :eof)
+  (type-error () :not-binary))

@@ -47,6 +47,7 @@ from cram_sfi.machine.builtins.strings import (
     require_char,
     string_designator,
 )
+from cram_sfi.reader.readtable import Readtable
 
 # --- equality -----------------------------------------------------------------------------------
 
@@ -290,6 +291,7 @@ ATOMIC_TYPES: dict[str, Callable[[object], bool]] = {
     "SEQUENCE": lambda value: _is_list(value) or is_vector(value),
     "HASH-TABLE": lambda value: type(value) is HashTable,
     "PACKAGE": lambda value: type(value) is Package,
+    "READTABLE": lambda value: type(value) is Readtable,
 }
 
 NUMERIC_RANGE_TYPES = ("INTEGER", "RATIONAL", "REAL", "FLOAT", "SINGLE-FLOAT", "DOUBLE-FLOAT",

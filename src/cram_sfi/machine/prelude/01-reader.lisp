@@ -15,6 +15,11 @@
   "The values of FUNCTION called on ARGUMENTS, as a list (for the reader's hooks)."
   (multiple-value-list (apply function arguments)))
 
+(defun sfi-impl::call-with-read-suppress (function &rest arguments)
+  "FUNCTION called on ARGUMENTS with *read-suppress* true (a reader macro in a skipped form)."
+  (let ((*read-suppress* t))
+    (apply function arguments)))
+
 (defun (setf readtable-case) (mode readtable)
   (sfi-impl::set-readtable-case readtable mode))
 
@@ -26,3 +31,13 @@
        (multiple-value-prog1 (progn ,@body)
          ,@(when index
              `((setf ,index (sfi-impl::string-input-stream-position ,var))))))))
+
+;; The user, asked a question, may answer either way: the exploration forks over the answer.
+;; The question is checked as FORMAT reads it, and not shown.
+(defun y-or-n-p (&optional format-control &rest arguments)
+  (when format-control (apply #'format nil format-control arguments))
+  (if (sfi:sym-bool "Y-OR-N-P") t nil))
+
+(defun yes-or-no-p (&optional format-control &rest arguments)
+  (when format-control (apply #'format nil format-control arguments))
+  (if (sfi:sym-bool "YES-OR-NO-P") t nil))
