@@ -1,8 +1,9 @@
-"""The CRAM tree's systems as cram-sfi resolves them: one row per system defined by an .asd
-(CRAM's own, then the libraries of cram_3rdparty), each resolved alone with
-`--systems $CRAM_ROOT`.
+"""The CRAM tree's systems as cram-sfi resolves and loads them: one row per system defined by
+an .asd (CRAM's own, then the libraries of cram_3rdparty), each resolved alone with
+`--systems $CRAM_ROOT`, then (with --load) loaded alone in a fresh session as `check` loads
+it: the outcome is `loads` or the first load error, and the CPU seconds it took.
 
-Usage: CRAM_ROOT=path/to/cram python benchmarks/cram_systems.py [--output FILE]
+Usage: CRAM_ROOT=path/to/cram python benchmarks/cram_systems.py [--load] [--output FILE]
 (default benchmarks/out/cram_systems.md)
 """
 
@@ -26,7 +27,7 @@ from cram_sfi.reader import DEFAULT_FEATURES
 LIBRARIES = "cram_3rdparty"
 Row = tuple[str, Path, list[ResolvedSystem]]
 HEADER = ("| system | .asd | resolution | systems it needs: source / substitute / missing | "
-          "missing | files |\n| --- | --- | --- | --- | --- | --- |")
+          "missing | files | load | seconds |\n| --- | --- | --- | --- | --- | --- | --- | --- |")
 
 
 def cram_systems(root: Path) -> tuple[list[Row], list[Row]]:
@@ -54,21 +55,45 @@ def reading_time(root: Path) -> float:
     return time.perf_counter() - start
 
 
-def table_row(name: str, asd: Path, root: Path, systems: list[ResolvedSystem]) -> str:
+def load_outcome(root: Path, name: str) -> tuple[str, float]:
+    """`loads`, or the first load error, of the system `name` loaded alone as `check` loads
+    it; and the CPU seconds loading took (the prelude excluded)."""
+    from cram_sfi.explorer import Session
+    from cram_sfi.loader.systems import system_search
+
+    session = Session()
+    start = time.process_time()
+    loaded = session.load([], systems=system_search([str(root)], [name]))
+    seconds = time.process_time() - start
+    errors = [d for d in loaded.diagnostics if d.severity == "error"]
+    if not errors:
+        return "loads", seconds
+    where = errors[0].location or ""
+    where = where.replace(str(root) + "/", "")
+    return f"{where}: {errors[0].message}".replace("|", "\\|")[:300], seconds
+
+
+def table_row(name: str, asd: Path, root: Path, systems: list[ResolvedSystem],
+              load: bool) -> str:
     itself = next(system for system in systems if system.name == name)
     needed = [system for system in systems if system.name != name]
     counts = Counter(system.resolution for system in needed)
     missing = ", ".join(system.name for system in needed
                         if system.resolution is Resolution.MISSING)
     files = sum(len(system.files) for system in systems)
+    outcome, seconds = load_outcome(root, name) if load and \
+        itself.resolution is Resolution.SOURCE else ("", 0.0)
     return (f"| {name} | {asd.relative_to(root)} | {itself.resolution.value} | "
             f"{counts[Resolution.SOURCE]} / {counts[Resolution.SUBSTITUTE]} / "
-            f"{counts[Resolution.MISSING]} | {missing} | {files} |")
+            f"{counts[Resolution.MISSING]} | {missing} | {files} | {outcome} | "
+            f"{seconds:.2f} |")
 
 
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--output", default="benchmarks/out/cram_systems.md")
+    parser.add_argument("--load", action="store_true",
+                        help="also load each system (a fresh session each; minutes)")
     options = parser.parse_args()
     root = Path(os.environ["CRAM_ROOT"])
     reading = reading_time(root)
@@ -80,8 +105,11 @@ def main() -> None:
              f"Reading every .asd of the tree: {reading:.2f} s. Each system resolved alone with "
              f"`--systems {root}`: {elapsed:.2f} s for all.", ""]
     for title, rows in (("CRAM", own), (f"Libraries ({LIBRARIES})", libraries)):
-        lines += [f"## {title}", "", HEADER,
-                  *(table_row(name, asd, root, systems) for name, asd, systems in rows), ""]
+        table = [table_row(name, asd, root, systems, options.load)
+                 for name, asd, systems in rows]
+        loads = sum("| loads |" in row for row in table)
+        summary = [f"{loads} of {len(rows)} load with no error.", ""] if options.load else []
+        lines += [f"## {title}", "", *summary, HEADER, *table, ""]
     output = Path(options.output)
     output.parent.mkdir(parents=True, exist_ok=True)
     output.write_text("\n".join(lines))
