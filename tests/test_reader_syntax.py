@@ -502,3 +502,15 @@ def test_namestring_of_a_parsed_pathname_parses_the_same(text):
     assert prin1_to_string(again.directory) == prin1_to_string(pathname.directory)
     assert (again.name, again.type, again.version) == (
         pathname.name, pathname.type, pathname.version)
+
+
+def test_character_given_the_syntax_of_a_double_quote_delimits_strings():
+    readtable = standard_readtable()
+    readtable.set_syntax_from_char("'", '"', standard_readtable())
+    assert read_one("'it\\'s'", readtable=readtable) == "it's"
+
+
+def test_other_single_escape_character_in_strings():
+    readtable = standard_readtable()
+    readtable.set_syntax_from_char("!", "\\", standard_readtable())
+    assert read_one('"a!"b"', readtable=readtable) == 'a"b'

@@ -60,6 +60,7 @@ _STRING = re.compile(r'"((?:[^"\\]|\\.)*+)"', re.DOTALL)
 _STRING_ESCAPE = re.compile(r"\\(.)", re.DOTALL)
 _BLOCK_COMMENT_MARK = re.compile(r"#\||\|#")
 _INVALID_NAMES = {"\b": "Backspace", "\x7f": "Rubout"}
+_BACKSLASH = frozenset("\\")
 _LOCKED_PACKAGES = (COMMON_LISP, KEYWORD, SFI_IMPL)
 _DIGIT_LETTERS = "abcdefghijklmnopqrstuvwxyz"
 
@@ -476,6 +477,8 @@ class Reader(SharpSignSyntax):
     # "text", with \ escaping the next character
     def _read_string(self) -> object:
         start = self._pos
+        if self.text[start] != '"' or self._classes.single_escapes != _BACKSLASH:
+            return self._read_other_string(start, self.text[start])
         match = _STRING.match(self.text, start, self._end)
         if match is None:
             raise self._error('end of file inside a string that starts here: expected \'"\'',
@@ -484,6 +487,28 @@ class Reader(SharpSignSyntax):
         self._object_start = start
         body = match.group(1)
         return _STRING_ESCAPE.sub(r"\1", body) if "\\" in body else body
+
+    def _read_other_string(self, start: int, delimiter: str) -> str:
+        """A string delimited by another character given the syntax of `"`, or with other
+        single escape characters than `\\`."""
+        text, escapes = self.text, self._classes.single_escapes
+        chars: list[str] = []
+        pos = start + 1
+        while pos < self._end:
+            char = text[pos]
+            if char == delimiter:
+                self._pos = pos + 1
+                self._object_start = start
+                return "".join(chars)
+            if char in escapes:
+                pos += 1
+                if pos >= self._end:
+                    break
+                char = text[pos]
+            chars.append(char)
+            pos += 1
+        raise self._error(f"end of file inside a string that starts here: expected "
+                          f"{delimiter!r}", start, start + 1)
 
     # -- tokens: symbols and numbers -----------------------------------------------------------
 

@@ -285,3 +285,8 @@
 ;;; case: read-byte-on-a-character-stream-is-a-type-error
 (handler-case (read-byte (make-string-input-stream "a") nil :eof)
   (type-error () :not-binary))
+
+;;; case: set-syntax-from-char-makes-a-string-delimiter
+(let ((*readtable* (copy-readtable nil)))
+  (set-syntax-from-char #\' #\")
+  (read-from-string "('ab' 'c\\'d')"))
