@@ -55,3 +55,34 @@ def test_every_corpus_file_reads_but_for_what_needs_a_loader():
             if not needs_a_loader(problem):
                 unreadable.append(str(problem))
     assert unreadable == []
+
+
+def test_iterate_reads_with_its_own_sharp_l_when_loaded_form_by_form():
+    """iterate.lisp defines #L with set-dispatch-macro-character at compile time and uses it
+    further down: read and evaluate form by form, every #L reads (whatever loading does)."""
+    from cram_sfi.explorer import Session, TopLevelForms
+    from cram_sfi.machine.machine import Machine
+    from cram_sfi.machine.reading import configure_reader, state_hooks
+
+    session = Session()
+    source = Path(CRAM_ROOT) / "cram_3rdparty" / "iterate" / "src"
+    text = (source / "package.lisp").read_text() + (source / "iterate.lisp").read_text()
+    reader = Reader(text, "iterate.lisp", session.registry,
+                    hooks=state_hooks(session.image, session.solver, session))
+    sharp_l_uses = 0
+    while True:
+        configure_reader(reader, Machine(session.image, session.solver, session.state))
+        start = reader.position
+        form = reader.read()
+        if form is EOF:
+            break
+        sharp_l_uses += text.count("#L(", start, reader.position)
+        if operator_name(form) == "IN-PACKAGE":
+            reader.package = apply_in_package(form, session.registry, reader.last_span)
+        elif operator_name(form) == "DEFPACKAGE":
+            apply_defpackage(form, session.registry, reader.last_span)
+        results = session.run(TopLevelForms(((form, reader.package),))).results
+        if len(results) == 1 and results[0].kind == "value":
+            session.state = results[0].state.with_changes(
+                node=None, kont=session.state.kont, env=(), mv=None, site=None, trace=None)
+    assert sharp_l_uses > 10
