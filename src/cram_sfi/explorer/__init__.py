@@ -5,6 +5,7 @@ search.py, the state cache in cache.py.
 
 from __future__ import annotations
 
+import os
 from dataclasses import dataclass, field
 from pathlib import Path
 
@@ -14,6 +15,8 @@ from cram_sfi.lisp.data import (
     PackageRegistry,
     Symbol,
     cl_symbol,
+    keyword,
+    lisp_list,
     list_items,
 )
 from cram_sfi.loader.systems import NO_SEARCH, SystemSearch
@@ -94,7 +97,7 @@ class Session:
         from cram_sfi.reader import DEFAULT_FEATURES
 
         loaded = LoadResult(self.registry)
-        load_file(filename, DEFAULT_FEATURES, loaded, SessionEvaluator(self), text)
+        load_file(filename, DEFAULT_FEATURES, loaded, SessionEvaluator(self, prelude=True), text)
         if loaded.has_errors:
             raise InputError(*[d for d in loaded.diagnostics if d.severity == "error"])
 
@@ -117,6 +120,7 @@ class Session:
         from cram_sfi.reader import DEFAULT_FEATURES
 
         preloaded = frozenset(self.registry.all())
+        self.set_features(features or DEFAULT_FEATURES)
         self.image.compiler_options(file_compilation=True, user_code=True)
         try:
             loaded = load_paths(paths, features or DEFAULT_FEATURES, self.registry,
@@ -131,14 +135,26 @@ class Session:
     def current_package(self):
         return self.state.globals.get(cl_symbol("*PACKAGE*")) or self.registry.cl_user
 
-    def begin_file(self) -> dict:
-        """What `load` binds for a file: *package* (it starts as COMMON-LISP-USER) and
-        *readtable*; their values before, for `end_file`."""
+    def begin_file(self, path: str) -> dict:
+        """What `load` binds for a file: *package* (it starts as COMMON-LISP-USER),
+        *readtable*, *load-pathname* and *load-truename*; their values before, for
+        `end_file`."""
+        from cram_sfi.lisp.pathnames import parse_namestring
+
         globals_ = self.state.globals
         bound = {symbol: globals_.get(symbol) for symbol in _LOAD_BINDINGS}
-        self.state = self.state.with_changes(
-            globals=globals_.set(cl_symbol("*PACKAGE*"), self.registry.cl_user))
+        pathname = parse_namestring(os.path.abspath(path))
+        globals_ = globals_.set(cl_symbol("*PACKAGE*"), self.registry.cl_user)
+        for variable in ("*LOAD-PATHNAME*", "*LOAD-TRUENAME*"):
+            globals_ = globals_.set(cl_symbol(variable), pathname)
+        self.state = self.state.with_changes(globals=globals_)
         return bound
+
+    def set_features(self, features: frozenset[str]) -> None:
+        """*features*: what `#+`/`#-` test (the user's --feature set)."""
+        value = lisp_list([keyword(name) for name in sorted(features)])
+        self.state = self.state.with_changes(
+            globals=self.state.globals.set(cl_symbol("*FEATURES*"), value))
 
     def end_file(self, bound: dict) -> None:
         globals_ = self.state.globals
@@ -164,15 +180,11 @@ class Session:
                                                        env=(), mv=None, site=None, trace=None)
 
     def reader_options(self) -> dict:
-        """How the reader of the next file reads: the current readtable, and hooks that run
-        `#.` and reader macros on this session."""
+        """Hooks for the reader of the next file, that run `#.` and reader macros on this
+        session."""
         from cram_sfi.machine.reading import state_hooks
 
-        readtable = self.state.globals.get(cl_symbol("*READTABLE*"))
-        options: dict = {"hooks": state_hooks(self.image, self.solver, self)}
-        if readtable is not None:
-            options["readtable"] = readtable
-        return options
+        return {"hooks": state_hooks(self.image, self.solver, self)}
 
     def run(self, node) -> Exploration:
         initial = self.state.with_changes(node=node, env=())
@@ -187,16 +199,18 @@ class Session:
         return list(seen.values())
 
 
-_LOAD_BINDINGS = (cl_symbol("*PACKAGE*"), cl_symbol("*READTABLE*"))
+_LOAD_BINDINGS = tuple(cl_symbol(name) for name in (
+    "*PACKAGE*", "*READTABLE*", "*LOAD-PATHNAME*", "*LOAD-TRUENAME*"))
 
 
 class SessionEvaluator:
     """Runs the forms of the files a session loads as they are read (the loader's
     TopLevelEvaluator)."""
 
-    def __init__(self, session: Session, compile_only: bool = False):
+    def __init__(self, session: Session, compile_only: bool = False, prelude: bool = False):
         self.session = session
         self.compile_only = compile_only
+        self.prelude = prelude
         self.diagnostics: list = []
         self.bound: dict = {}
 
@@ -204,13 +218,18 @@ class SessionEvaluator:
         return self.session.reader_options()
 
     def begin_file(self, path: str) -> None:
-        self.bound = self.session.begin_file()
+        self.bound = self.session.begin_file(path)
 
     def end_file(self) -> None:
         self.session.end_file(self.bound)
 
-    def current_readtable(self) -> object:
-        return self.session.state.globals.get(cl_symbol("*READTABLE*"))
+    def configure(self, reader) -> None:
+        from cram_sfi.machine.machine import Machine
+        from cram_sfi.machine.reading import configure_reader
+
+        if not self.prelude:  # the prelude defines the reader's variables: it reads as is
+            configure_reader(reader, Machine(self.session.image, self.session.solver,
+                                             self.session.state))
 
     def evaluate(self, form: object, span, package):
         from cram_sfi.diagnostics import InputError, error, warning

@@ -46,8 +46,9 @@ class TopLevelEvaluator(Protocol):
         """Run `form`, read in `package`; the package current afterwards. Raises InputError
         when the form cannot be loaded."""
 
-    def current_readtable(self) -> object:
-        """The readtable the next form is read with (a form may have set *readtable*)."""
+    def configure(self, reader: Reader) -> None:
+        """Give `reader` what the next form is read with (*package*, *readtable*, *read-base*,
+        *features*, ...: the forms before may have changed them)."""
 
 
 def load_paths(paths: list[str], features: frozenset[str] = DEFAULT_FEATURES,
@@ -79,6 +80,7 @@ def load_file(path: str, features: frozenset[str], result: LoadResult,
     result.files.append(source)
     if evaluator is not None:
         evaluator.begin_file(path)
+        evaluator.configure(reader)
     try:
         for form in reader:
             top = TopLevelForm(form, reader.last_span, reader.package)
@@ -86,7 +88,7 @@ def load_file(path: str, features: frozenset[str], result: LoadResult,
             _take_warnings(reader.diagnostics, result)
             if evaluator is not None:
                 reader.package = evaluator.evaluate(form, top.span, top.package)
-                reader.readtable = evaluator.current_readtable() or reader.readtable
+                evaluator.configure(reader)
                 _take_warnings(evaluator.diagnostics, result)
             _process(form, top.span, top.package, reader, result, evaluator is None)
     except ReaderError as problem:

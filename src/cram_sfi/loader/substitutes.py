@@ -24,7 +24,7 @@ ALWAYS, FALLBACK = Substitution.ALWAYS, Substitution.FALLBACK
 SUBSTITUTES: dict[str, Substitution] = {
     # CRAM's core, where the model stands in (machine/prelude, model/prelude).
     "cram-language": ALWAYS,         # tasks and fluents are sb-thread threads; prelude 10-cpl
-    "cram-utilities": FALLBACK,      # pure Lisp but for its threads.lisp (sb-thread); prelude 40-prolog
+    "cram-utilities": FALLBACK,      # pure Lisp but its threads (sb-thread substitute)
     "cram-designators": ALWAYS,      # the model's native designators; resolving one is a
                                      # reasoning subroutine of the worst case
     "cram-executive": ALWAYS,        # exe:perform is the model's atomic-action boundary
