@@ -29,7 +29,7 @@ QUOTE = cl_symbol("QUOTE")
 IMPL = {name: impl_symbol(name) for name in (
     "PUTHASH", "SET-SLOT-VALUE", "WITH-CAR", "WITH-CDR", "WITH-NTH", "WITH-NTHCDR",
     "WITH-GETF", "WITH-ELT", "WITH-AREF", "WITH-ROW-MAJOR-AREF", "WITHOUT-PROPERTY",
-    "HASH-TABLE-PAIRS", "WITH-LDB", "WITH-MASK-FIELD")}
+    "HASH-TABLE-PAIRS", "WITH-LDB", "WITH-MASK-FIELD", "%PACKAGE-SYMBOLS")}
 
 
 def form(origin: object, *items: object, tail: object = NIL) -> object:

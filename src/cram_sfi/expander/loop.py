@@ -30,7 +30,8 @@ from __future__ import annotations
 from collections.abc import Callable
 from dataclasses import dataclass
 
-from cram_sfi.lisp.data import NIL, Cons, SingleFloat, Symbol, T, cl_symbol
+from cram_sfi.lisp.data import NIL, Cons, SingleFloat, Symbol, T, cl_symbol, lisp_list
+from cram_sfi.lisp.data import keyword as keyword_symbol
 
 from .forms import IMPL, call, form, is_constant, let, progn
 from .syntax import (
@@ -361,11 +362,19 @@ class _LoopParser:
 
     def for_being(self, keyword: Symbol, pattern: object, preposition: Symbol) -> None:
         """for var being {the | each} {hash-key | hash-value}[s] {of | in} table
-        [using ({hash-value | hash-key} other-var)]"""
+        [using ({hash-value | hash-key} other-var)]
+        for var being {the | each} {symbol | present-symbol | external-symbol}[s]
+        [{of | in} package]"""
         expect(self.take("THE", "EACH"), self.whole, "expected THE or EACH after BEING")
-        kind = self.next_token("HASH-KEYS or HASH-VALUES after BEING THE")
+        kind = self.next_token("HASH-KEYS, HASH-VALUES or SYMBOLS after BEING THE")
+        statuses = _PACKAGE_SYMBOL_KINDS.get(kind.name.removesuffix("S")) \
+            if isinstance(kind, Symbol) else None
+        if statuses is not None:
+            self.for_package_symbols(keyword, pattern, statuses)
+            return
         expect(symbol_named(kind, "HASH-KEY", "HASH-KEYS", "HASH-VALUE", "HASH-VALUES"), self.whole,
-               "expected HASH-KEYS or HASH-VALUES after BEING THE")
+               "expected HASH-KEYS, HASH-VALUES, SYMBOLS, PRESENT-SYMBOLS or EXTERNAL-SYMBOLS "
+               "after BEING THE")
         expect(self.take("OF", "IN"), self.whole, "expected OF or IN after BEING THE HASH-...")
         table = self.form_after("OF")
         keys_first = kind.name.startswith("HASH-KEY")
@@ -386,6 +395,20 @@ class _LoopParser:
             bindings += _pattern_bindings(self.whole, variable)
         steps.append(call(self.whole, "SETQ", entries, call(self.whole, "CDR", entries)))
         self.add_iteration(keyword, bindings, steps)
+
+    def for_package_symbols(self, keyword: Symbol, pattern: object, statuses: tuple) -> None:
+        """The symbols of a package (*package* when no OF is given) with the given statuses,
+        walked as a list, as DO-SYMBOLS does."""
+        package = self.form_after("OF") if self.take("OF", "IN") else cl_symbol("*PACKAGE*")
+        symbols = self.gensym("SYMBOLS")
+        kinds = form(self.whole, cl_symbol("QUOTE"),
+                     lisp_list([keyword_symbol(name) for name in statuses]))
+        bindings: VariableBindings = [(symbols, form(self.whole, IMPL["%PACKAGE-SYMBOLS"],
+                                                     package, kinds))]
+        steps = [self.end_if(call(self.whole, "ENDP", symbols)),
+                 *_assign_pattern(self, pattern, call(self.whole, "CAR", symbols)),
+                 call(self.whole, "SETQ", symbols, call(self.whole, "CDR", symbols))]
+        self.add_iteration(keyword, bindings + _pattern_bindings(self.whole, pattern), steps)
 
     def for_arithmetic(self, keyword: Symbol, pattern: object, preposition: Symbol) -> None:
         """for var [from | downfrom | upfrom x] [to | upto | below | downto | above y] [by n]"""
@@ -645,3 +668,10 @@ _FOR_DRIVERS: dict[str, Callable[[_LoopParser, Symbol, object, Symbol], None]] =
     "ACROSS": _LoopParser.for_across, "BEING": _LoopParser.for_being,
     **{name: _LoopParser.for_arithmetic for name in _ARITHMETIC if name != "BY"},
 }
+
+
+# LOOP's package iteration: the statuses each kind of symbol has (as DO-SYMBOLS and
+# DO-EXTERNAL-SYMBOLS walk them).
+_PACKAGE_SYMBOL_KINDS = {"SYMBOL": ("INTERNAL", "EXTERNAL", "INHERITED"),
+                         "PRESENT-SYMBOL": ("INTERNAL", "EXTERNAL"),
+                         "EXTERNAL-SYMBOL": ("EXTERNAL",)}

@@ -185,3 +185,11 @@
 (let ((stack '(1 2 3)) (popped '()))
   (loop while stack do (push (pop stack) popped))
   popped)
+
+;;; case: loop-being-the-external-symbols-of-a-package
+(defpackage :loop-syms (:use) (:export #:beta #:alpha) (:intern #:hidden))
+(sort (loop for s being the external-symbols of :loop-syms collect (symbol-name s)) #'string<)
+
+;;; case: loop-being-each-present-symbol-in-a-package
+(defpackage :loop-present (:use) (:export #:shown) (:intern #:hidden))
+(sort (loop for s being each present-symbol in :loop-present collect (symbol-name s)) #'string<)
