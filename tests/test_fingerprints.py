@@ -48,3 +48,13 @@ def test_a_state_that_is_not_cached_is_equal_to_no_other():
     closure = self_reaching_closure()
     first, second = fingerprints(closure, closure)
     assert first != second
+
+
+def test_instances_of_different_structure_classes_give_different_fingerprints():
+    from cram_sfi.lisp.data import Symbol
+    from cram_sfi.machine.structures import StructureClass, StructureInstance
+    from cram_sfi.machine.values import Location
+
+    first, second = fingerprints(StructureInstance(StructureClass(Symbol("A")), Location(1)),
+                                 StructureInstance(StructureClass(Symbol("B")), Location(1)))
+    assert first != second

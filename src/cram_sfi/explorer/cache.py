@@ -41,7 +41,8 @@ from cram_sfi.solver.terms import Sym
 _VARIABLE = re.compile(r"[^\s()|]+![0-9]+")
 _VARIABLE_SPLIT = re.compile(r"([^\s()|]+![0-9]+)")
 _BY_IDENTITY = frozenset({"Builtin", "LambdaInfo",
-                          "ConditionClass", "StandardClass", "Scope", "Package", "function",
+                          "ConditionClass", "StandardClass", "StructureClass", "BuiltInClass",
+                          "Method", "GenericFunction", "Scope", "Package", "function",
                           "builtin_function_or_method", "method", "Image", "Halt"})
 _ATOM_TYPES = (int, float, str, bool, type(None), Symbol, Span, Fraction, Char)
 # Leaves worth remembering by identity: symbolic values (printing their term is costly) and
