@@ -426,11 +426,18 @@ def _builtin_precedence(value: object) -> list[str]:
         return ["CHARACTER"]
     if isinstance(value, LispVector):
         return ["SIMPLE-VECTOR", "VECTOR", "ARRAY", "SEQUENCE"]
+    if isinstance(value, NativeFunction) and _is_generic(value):
+        return ["STANDARD-GENERIC-FUNCTION", "GENERIC-FUNCTION", "FUNCTION"]
     if isinstance(value, Closure | NativeFunction):
         return ["FUNCTION"]
     if type(value).__name__ == "HashTable":
         return ["HASH-TABLE"]
     return []
+
+
+def _is_generic(function: NativeFunction) -> bool:
+    implementation = getattr(function.implementation, "function", None)
+    return isinstance(implementation, partial) and implementation.func is _dispatch
 
 
 def _metaclass(value: object) -> str | None:

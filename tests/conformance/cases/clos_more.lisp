@@ -192,3 +192,8 @@
 (defgeneric classy (x))
 (defmethod classy ((x t)) x)
 (class-name (class-of (find-method #'classy '() (list (find-class 't)))))
+
+;;; case: a-generic-function-is-a-standard-generic-function
+(defgeneric generic-thing (x))
+(list (class-name (class-of #'generic-thing)) (typep #'generic-thing 'generic-function)
+      (typep #'generic-thing 'function) (typep #'car 'generic-function))
