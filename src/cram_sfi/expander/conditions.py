@@ -124,17 +124,19 @@ def assert_(whole: Cons, env: MacroEnvironment) -> object:
 
 def _until(whole: Cons, env: MacroEnvironment, bindings: list, test: object, failure: object,
            restart: tuple) -> object:
-    """NIL once `test` is true (with `bindings` made before each test); until then, `failure`
-    is signalled with the restart (name, lambda list, body, report) that runs its body and
-    tests again."""
+    """NIL once `test` is true (with `bindings` made first, and made again before each new
+    test); until then, `failure` is signalled with the restart (name, lambda list, body,
+    report) that runs its body and tests again. A true test costs one IF."""
     name, lambda_list, body, report = restart
-    again = env.gensym("AGAIN")
+    signal, retest = env.gensym("SIGNAL"), env.gensym("RETEST")
     clause = form(whole, cl_symbol(name), form(whole, *lambda_list), keyword("REPORT"), report,
-                  *body, call(whole, "GO", again))
-    attempt = [call(whole, "WHEN", test, call(whole, "RETURN", NIL)),
-               call(whole, "RESTART-CASE", failure, clause)]
-    return call(whole, "BLOCK", NIL,
-                call(whole, "TAGBODY", again, let(whole, "LET", bindings, attempt)))
+                  *body, call(whole, "GO", retest))
+    again = [call(whole, "SETQ", variable, value) for variable, value in bindings]
+    loop = call(whole, "TAGBODY", signal, call(whole, "RESTART-CASE", failure, clause),
+                retest, *again, call(whole, "WHEN", test, call(whole, "RETURN", NIL)),
+                call(whole, "GO", signal))
+    checked = call(whole, "UNLESS", test, call(whole, "BLOCK", NIL, loop))
+    return let(whole, "LET", bindings, [checked])
 
 
 @macro("CHECK-TYPE")
