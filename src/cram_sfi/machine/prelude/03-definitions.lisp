@@ -127,3 +127,6 @@ prints them (the identity is a number of the machine's, not an address)."
   "Compiling defers no warnings here: the body runs as it is."
   (declare (ignore options))
   `(progn ,@body))
+
+(defconstant lambda-list-keywords
+  '(&allow-other-keys &aux &body &environment &key &optional &rest &whole))
