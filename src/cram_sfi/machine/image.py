@@ -68,7 +68,6 @@ class Image:
         self.standard_macro_functions: dict[Symbol, object] = {}  # see language.macro_function
         self.type_expanders: dict[Symbol, object] = {}   # deftype name -> expander function
         self.type_expansions: dict[object, object] = {}  # type specifier -> what it stands for
-        self.documentation: dict[tuple, object] = {}     # (name, doc-type) -> string
         from cram_sfi.machine.clos import define_standard_classes
 
         define_standard_classes(self)
