@@ -436,6 +436,8 @@ def _builtin_precedence(value: object) -> list[str]:
         return ["CHARACTER"]
     if isinstance(value, LispVector):
         return ["SIMPLE-VECTOR", "VECTOR", "ARRAY", "SEQUENCE"]
+    if isinstance(value, NativeFunction) and _is_generic(value):
+        return ["STANDARD-GENERIC-FUNCTION", "GENERIC-FUNCTION", "FUNCTION"]
     if isinstance(value, Closure | NativeFunction):
         return ["FUNCTION"]
     if type(value).__name__ == "HashTable":
@@ -451,6 +453,11 @@ def _builtin_precedence(value: object) -> list[str]:
     if isinstance(value, Package):
         return ["PACKAGE"]
     return []
+
+
+def _is_generic(function: NativeFunction) -> bool:
+    implementation = getattr(function.implementation, "function", None)
+    return isinstance(implementation, partial) and implementation.func is _dispatch
 
 
 def _metaclass(value: object) -> str | None:
