@@ -12,6 +12,7 @@ from cram_sfi.lisp.data import (
     NIL,
     PackageRegistry,
     Symbol,
+    T,
     cl_symbol,
     impl_symbol,
 )
@@ -37,7 +38,7 @@ class Image:
         self.functions: dict[object, object] = {}
         self.macros: dict[Symbol, object] = {}
         self.specials: set[Symbol] = set()
-        self.constants: dict[Symbol, object] = {}
+        self.constants: dict[Symbol, object] = {NIL: NIL, T: T}
         self.condition_classes: dict[Symbol, ConditionClass] = {}
         self.gensym_counter = 0
         self._unknown_function_objects: dict[object, NativeFunction] = {}

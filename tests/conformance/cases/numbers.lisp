@@ -145,3 +145,6 @@
 (defmethod kind-of-number ((x float)) :float)
 (list (kind-of-number 1) (kind-of-number (expt 2 80)) (kind-of-number (complex 1 2))
       (kind-of-number 1.5) (kind-of-number 1/2))
+
+;;; case: nil-and-t-are-constants-with-values
+(list (symbol-value 'nil) (symbol-value t) (constantp 'nil) (constantp t) (boundp 'nil))
