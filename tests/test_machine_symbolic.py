@@ -214,3 +214,21 @@ def test_typep_of_a_symbolic_integer_and_a_narrower_range_forks():
 def test_typep_of_a_symbolic_real_and_a_float_type_ends_the_path_as_incomplete():
     result = evaluate_source("(typep (sfi:sym-real) 'single-float)")
     assert not result.complete
+
+
+def test_floor_ceiling_truncate_and_rem_of_a_symbolic_integer_by_a_positive_one():
+    source = """(let ((x (sfi:sym-int "x")))
+                  (sfi:assume (= x -7))
+                  (list (multiple-value-bind (q r) (floor x 2)
+                          (if (and (= q -4) (= r 1)) :floor :wrong))
+                        (multiple-value-bind (q r) (ceiling x 2)
+                          (if (and (= q -3) (= r -1)) :ceiling :wrong))
+                        (multiple-value-bind (q r) (truncate x 2)
+                          (if (and (= q -3) (= r -1)) :truncate :wrong))
+                        (if (= (rem x 4) -3) :rem :wrong)))"""
+    assert outcomes(source) == ["(:FLOOR :CEILING :TRUNCATE :REM)"]
+
+
+def test_floor_of_a_symbolic_integer_by_a_negative_one_ends_the_path_naming_it():
+    result = evaluate_source("(floor (sfi:sym-int) -2)")
+    assert not result.complete and any("FLOOR" in reason for reason in result.incomplete_reasons)

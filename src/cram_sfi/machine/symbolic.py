@@ -13,7 +13,7 @@ from functools import reduce
 import z3
 
 from cram_sfi.lisp.data import NIL, Char, Cons, Symbol, T, cl_symbol
-from cram_sfi.machine.builtins.registry import Builtin, LispError
+from cram_sfi.machine.builtins.registry import Builtin, LispError, Values
 from cram_sfi.machine.values import IncompletePath
 from cram_sfi.solver.terms import TRUTHY, Atom, Sym, literal, type_predicate
 
@@ -54,8 +54,11 @@ def call_symbolic(m, builtin: Builtin, args: tuple) -> None:
     if implementation is None:
         raise IncompletePath(f"a symbolic value reached {name}, which only takes concrete "
                              "values")
-    m.value = implementation(*args)
-    m.mv = None
+    result = implementation(*args)
+    if type(result) is Values:
+        m.value, m.mv = result.items[0], result.items
+    else:
+        m.value, m.mv = result, None
 
 
 def _decided_for_designator(m, builtin: Builtin, args: tuple) -> object | None:
@@ -310,12 +313,43 @@ def _parity(remainder: int, function_name: str):
     return apply
 
 
+def _positive_divisor(number: object, divisor: object, function_name: str
+                      ) -> tuple[z3.ExprRef, frozenset[str], int]:
+    if type(divisor) is Sym or type(divisor) is not int or divisor <= 0:
+        raise IncompletePath(f"{function_name} of a symbolic value other than an integer by a "
+                             "positive integer")
+    term, variables = _symbolic_integer(number, function_name)
+    return term, variables, divisor
+
+
 def _mod(number: object, divisor: object) -> Sym:
     """Of a symbolic integer by a positive integer (z3's mod is then MOD)."""
-    if type(divisor) is Sym or type(divisor) is not int or divisor <= 0:
-        raise IncompletePath("MOD of a symbolic value other than an integer by a positive one")
-    term, variables = _symbolic_integer(number, "MOD")
+    term, variables, divisor = _positive_divisor(number, divisor, "MOD")
     return Sym(term % divisor, "int", variables)
+
+
+def _floor(number: object, divisor: object = 1) -> Values:
+    """Quotient and remainder: z3's div and mod round down for a positive divisor."""
+    term, variables, divisor = _positive_divisor(number, divisor, "FLOOR")
+    return Values((Sym(term / divisor, "int", variables), Sym(term % divisor, "int", variables)))
+
+
+def _ceiling(number: object, divisor: object = 1) -> Values:
+    term, variables, divisor = _positive_divisor(number, divisor, "CEILING")
+    quotient = -((-term) / divisor)
+    return Values((Sym(quotient, "int", variables),
+                   Sym(term - quotient * divisor, "int", variables)))
+
+
+def _truncate(number: object, divisor: object = 1) -> Values:
+    term, variables, divisor = _positive_divisor(number, divisor, "TRUNCATE")
+    quotient = z3.If(term >= 0, term / divisor, -((-term) / divisor))
+    return Values((Sym(quotient, "int", variables),
+                   Sym(term - quotient * divisor, "int", variables)))
+
+
+def _rem(number: object, divisor: object) -> Sym:
+    return _truncate(number, divisor).items[1]
 
 
 _STAR = cl_symbol("*")
@@ -424,6 +458,10 @@ SYMBOLIC = {
     "EVENP": _parity(0, "EVENP"),
     "ODDP": _parity(1, "ODDP"),
     "MOD": _mod,
+    "FLOOR": _floor,
+    "CEILING": _ceiling,
+    "TRUNCATE": _truncate,
+    "REM": _rem,
 }
 
 _TYPE_TESTS = _type_tests()
