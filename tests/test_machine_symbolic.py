@@ -232,3 +232,13 @@ def test_floor_ceiling_truncate_and_rem_of_a_symbolic_integer_by_a_positive_one(
 def test_floor_of_a_symbolic_integer_by_a_negative_one_ends_the_path_naming_it():
     result = evaluate_source("(floor (sfi:sym-int) -2)")
     assert not result.complete and any("FLOOR" in reason for reason in result.incomplete_reasons)
+
+
+def test_dpb_mask_field_ldb_test_and_lognot_of_a_symbolic_integer():
+    source = """(let ((x (sfi:sym-int "x")))
+                  (sfi:assume (= x -5))
+                  (list (if (= (dpb 5 (byte 4 4) x) -165) :dpb :wrong)
+                        (if (= (mask-field (byte 3 2) x) 24) :mask-field :wrong)
+                        (if (ldb-test (byte 2 0) x) :set :clear)
+                        (if (= (lognot x) 4) :lognot :wrong)))"""
+    assert outcomes(source) == ["(:DPB :MASK-FIELD :SET :LOGNOT)"]

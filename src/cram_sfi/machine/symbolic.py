@@ -280,13 +280,48 @@ def _ash(integer: object, count: object) -> Sym:
     return Sym(term * (1 << shift) if shift >= 0 else term / (1 << -shift), "int", variables)
 
 
+def _byte(bytespec: object, function_name: str) -> tuple[int, int]:
+    if type(bytespec) is Sym or not isinstance(bytespec, Cons):
+        raise IncompletePath(f"{function_name} of a byte specifier that is not concrete")
+    return _concrete_index(bytespec.car, function_name), \
+        _concrete_index(bytespec.cdr, function_name)
+
+
 def _ldb(bytespec: object, integer: object) -> Sym:
     """(x div 2^position) mod 2^size: z3's mod is never negative, as LDB of a negative x."""
-    if type(bytespec) is Sym or not isinstance(bytespec, Cons):
-        raise IncompletePath("LDB of a byte specifier that is not concrete")
-    size, position = (_concrete_index(part, "LDB") for part in (bytespec.car, bytespec.cdr))
+    size, position = _byte(bytespec, "LDB")
     term, variables = _symbolic_integer(integer, "LDB")
     return Sym((term / (1 << position)) % (1 << size), "int", variables)
+
+
+def _ldb_test(bytespec: object, integer: object) -> Sym:
+    field = _ldb(bytespec, integer)
+    return Sym(field.term != 0, "bool", field.variables)
+
+
+def _mask_field_term(term: z3.ExprRef, size: int, position: int) -> z3.ExprRef:
+    """The bits of the byte in place: x mod 2^(size+position) - x mod 2^position."""
+    return term % (1 << (size + position)) - term % (1 << position)
+
+
+def _mask_field(bytespec: object, integer: object) -> Sym:
+    size, position = _byte(bytespec, "MASK-FIELD")
+    term, variables = _symbolic_integer(integer, "MASK-FIELD")
+    return Sym(_mask_field_term(term, size, position), "int", variables)
+
+
+def _dpb(newbyte: object, bytespec: object, integer: object) -> Sym:
+    """x with its byte replaced: x - (mask-field x) + (new mod 2^size) 2^position."""
+    size, position = _byte(bytespec, "DPB")
+    (term, variables), (new, new_variables) = (_symbolic_integer(value, "DPB")
+                                               for value in (integer, newbyte))
+    return Sym(term - _mask_field_term(term, size, position)
+               + (new % (1 << size)) * (1 << position), "int", variables | new_variables)
+
+
+def _lognot(integer: object) -> Sym:
+    term, variables = _symbolic_integer(integer, "LOGNOT")
+    return Sym(-term - 1, "int", variables)
 
 
 def _logbitp(index: object, integer: object) -> Sym:
@@ -453,6 +488,10 @@ SYMBOLIC = {
     "REALP": lambda x: T if type(x) is Sym and x.sort in ("int", "real") else NIL,
     "ASH": _ash,
     "LDB": _ldb,
+    "LDB-TEST": _ldb_test,
+    "MASK-FIELD": _mask_field,
+    "DPB": _dpb,
+    "LOGNOT": _lognot,
     "LOGBITP": _logbitp,
     "LOGAND": _logand,
     "EVENP": _parity(0, "EVENP"),
