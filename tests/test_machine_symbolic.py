@@ -242,3 +242,16 @@ def test_dpb_mask_field_ldb_test_and_lognot_of_a_symbolic_integer():
                         (if (ldb-test (byte 2 0) x) :set :clear)
                         (if (= (lognot x) 4) :lognot :wrong)))"""
     assert outcomes(source) == ["(:DPB :MASK-FIELD :SET :LOGNOT)"]
+
+
+def test_typep_of_a_symbolic_integer_and_combined_number_types():
+    source = """(let ((r (random 10)))
+                  (list (if (typep r '(or (integer 0 4) (integer 5 9))) :in :out)
+                        (if (typep r '(or (integer 0 9) null)) :in :out)
+                        (typep r '(not float)) (typep r 'list)))"""
+    assert outcomes(source) == ["(:IN :IN T NIL)"]
+
+
+def test_typep_of_a_symbolic_integer_and_an_undecidable_compound_type_is_incomplete():
+    result = evaluate_source("(typep (random 10) '(or (integer 0 4) (satisfies evenp)))")
+    assert not result.complete

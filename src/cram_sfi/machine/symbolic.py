@@ -13,6 +13,7 @@ from functools import reduce
 import z3
 
 from cram_sfi.lisp.data import NIL, Char, Cons, Symbol, T, cl_symbol
+from cram_sfi.machine.builtins.predicates import ATOMIC_TYPES, NUMBER_TYPES
 from cram_sfi.machine.builtins.registry import Builtin, LispError, Values
 from cram_sfi.machine.values import IncompletePath
 from cram_sfi.solver.terms import TRUTHY, Atom, Sym, literal, type_predicate
@@ -400,6 +401,10 @@ def numeric_type_condition(value: Sym, spec: object) -> object | None:
     head, arguments = _type_parts(spec)
     if head in _ANY_NUMBER and not arguments:
         return T
+    if head in ("OR", "AND", "NOT"):
+        return _combined_type_condition(value, head, arguments)
+    if not arguments and head in ATOMIC_TYPES and head not in NUMBER_TYPES:
+        return NIL  # LIST, SYMBOL, STRING, ...: no number is one
     if value.sort == "int":
         return _integer_type_condition(value, head, arguments)
     if head == "REAL":
@@ -407,6 +412,24 @@ def numeric_type_condition(value: Sym, spec: object) -> object | None:
     if head in _NUMBER_TYPES:
         raise IncompletePath(f"a type test ({head}) of a symbolic real here")
     return None
+
+
+def _combined_type_condition(value: Sym, head: str, specs: list[object]) -> object | None:
+    """(or ...), (and ...), (not ...) of number types; None if a part is no number type."""
+    parts = [numeric_type_condition(value, spec) for spec in specs]
+    if None in parts:
+        return None
+    if head == "NOT":
+        return (NIL if parts[0] is T else T) if type(parts[0]) is not Sym else _not(parts[0])
+    decided, short_circuit = (NIL, T) if head == "OR" else (T, NIL)
+    symbolic = [part for part in parts if type(part) is Sym]
+    if short_circuit in parts:
+        return short_circuit
+    if not symbolic:
+        return decided
+    terms = [part.term for part in symbolic]
+    term = z3.Or(*terms) if head == "OR" else z3.And(*terms)
+    return Sym(term, "bool", frozenset().union(*(part.variables for part in symbolic)))
 
 
 def _type_parts(spec: object) -> tuple[str | None, list[object]]:
