@@ -255,3 +255,16 @@ def test_typep_of_a_symbolic_integer_and_combined_number_types():
 def test_typep_of_a_symbolic_integer_and_an_undecidable_compound_type_is_incomplete():
     result = evaluate_source("(typep (random 10) '(or (integer 0 4) (satisfies evenp)))")
     assert not result.complete
+
+
+def test_a_symbolic_integer_divided_by_a_constant_is_a_symbolic_real():
+    source = """(let ((x (sfi:sym-int "x")))
+                  (sfi:assume (= x 3))
+                  (list (if (= (/ x 2) 3/2) :ratio :wrong) (if (< (/ x 2.0 3) 1) :below :above)
+                        (if (= (float x 1d0) 3) :float :wrong)))"""
+    assert outcomes(source) == ["(:RATIO :BELOW :FLOAT)"]
+
+
+def test_a_symbolic_divisor_ends_the_path_as_incomplete():
+    result = evaluate_source("(/ 1 (sfi:sym-int))")
+    assert not result.complete and any("/" in reason for reason in result.incomplete_reasons)

@@ -259,6 +259,30 @@ def _extremum(pick_first):
     return apply
 
 
+def _divide(number: object, *divisors: object) -> Sym:
+    """(/ x d...) by concrete non-zero numbers: a symbolic real (whether it is an integer, a
+    ratio or a float is not tracked, as for any symbolic real)."""
+    if not divisors:
+        raise IncompletePath("/ of a symbolic value alone (its reciprocal)")
+    term, variables, _ = _numeric(number)
+    for divisor in divisors:
+        if type(divisor) is Sym:
+            raise IncompletePath("/ by a symbolic value")
+        _numeric(divisor)  # a number
+        if divisor == 0:
+            raise LispError("DIVISION-BY-ZERO", "arithmetic error DIVISION-BY-ZERO signalled "
+                                                "by /")
+        term = z3.ToReal(term) / z3.RealVal(Fraction(divisor)) if term.is_int() \
+            else term / z3.RealVal(Fraction(divisor))
+    return Sym(z3.simplify(term), "real", variables)
+
+
+def _float(number: object, prototype: object = None) -> Sym:
+    """The same symbolic number, as a real (its float format is not tracked)."""
+    term, variables, _ = _numeric(number)
+    return Sym(z3.ToReal(term) if term.is_int() else term, "real", variables)
+
+
 def _symbolic_integer(value: object, function_name: str) -> tuple[z3.ExprRef, frozenset[str]]:
     term, variables, sort = _numeric(value)
     if sort != "int":
@@ -509,6 +533,8 @@ SYMBOLIC = {
     "NUMBERP": lambda x: T if type(x) is Sym and x.sort in ("int", "real") else NIL,
     "INTEGERP": lambda x: T if type(x) is Sym and x.sort == "int" else NIL,
     "REALP": lambda x: T if type(x) is Sym and x.sort in ("int", "real") else NIL,
+    "/": _divide,
+    "FLOAT": _float,
     "ASH": _ash,
     "LDB": _ldb,
     "LDB-TEST": _ldb_test,
