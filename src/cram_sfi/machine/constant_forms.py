@@ -4,13 +4,12 @@ A form is constant when it is self-evaluating, a constant variable (NIL, T, keyw
 DEFCONSTANTs), a QUOTE form, a PROGN, IF or THE of constant forms, or a call of a builtin with
 no side effect on constant forms that folds: the call succeeds and returns no fresh list,
 string or vector (those SBCL does not fold: `(list 1)`, `(reverse '(1))`, `(string 'x)`),
-except that the number functions always fold (`(byte 8 0)` is a cons).
+except that BYTE's byte specifiers (conses) fold.
 """
 
 from __future__ import annotations
 
 from cram_sfi.lisp.data import NIL, Cons, LispVector, Symbol, T, cl_symbol, is_list, iter_list
-from cram_sfi.machine.builtins.numbers import is_number_builtin
 from cram_sfi.machine.builtins.registry import Builtin, LispError, Values
 from cram_sfi.machine.values import NativeFunction
 
@@ -64,6 +63,6 @@ def _folded_call(function: object, values: list[object]) -> object:
         return NOT_CONSTANT
     if isinstance(result, Values):
         result = result.items[0] if result.items else NIL
-    if isinstance(result, Cons | str | LispVector) and not is_number_builtin(builtin):
+    if isinstance(result, Cons | str | LispVector) and builtin.symbol_name != "BYTE":
         return NOT_CONSTANT
     return result

@@ -36,7 +36,7 @@ from cram_sfi.lisp.data import (
     make_ratio,
 )
 from cram_sfi.machine.builtins.random_states import RandomState
-from cram_sfi.machine.builtins.registry import Builtin, LispError, Values, builtin, type_error
+from cram_sfi.machine.builtins.registry import LispError, Values, builtin, type_error
 
 REAL_TYPES = (int, Fraction, float)
 NUMBER_TYPES_PYTHON = (int, Fraction, float, Complex)
@@ -47,12 +47,6 @@ DOUBLE_MANTISSA_BITS = 53
 SINGLE_LOWEST_EXPONENT = -149   # exponent of the least subnormal single-float
 FIXNUM_LIMIT = 1 << 62          # SBCL x86-64: fixnums are 63-bit signed
 LOG2_E = 1.4426950408889634
-# The modules of the number functions (CONSTANTP counts calls of them on constants as constant).
-NUMBER_MODULES = frozenset({__name__, f"{__package__}.bits", f"{__package__}.floats"})
-
-
-def is_number_builtin(function: Builtin) -> bool:
-    return function.function.__module__ in NUMBER_MODULES
 
 
 # --- checks -------------------------------------------------------------------------------------
