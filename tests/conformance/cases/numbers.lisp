@@ -148,3 +148,8 @@
 
 ;;; case: nil-and-t-are-constants-with-values
 (list (symbol-value 'nil) (symbol-value t) (constantp 'nil) (constantp t) (boundp 'nil))
+
+;;; case: number-classes-are-found
+(list (class-name (find-class 'integer)) (eq (class-of 1) (find-class 'fixnum))
+      (eq (class-of 1/2) (find-class 'ratio)) (class-name (class-of (complex 1 2)))
+      (not (null (find-class 'random-state nil))) (find-class 'signed-byte nil))
