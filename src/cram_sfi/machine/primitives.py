@@ -18,7 +18,7 @@ from cram_sfi.lisp.data import (
     iter_list,
     lisp_list,
 )
-from cram_sfi.machine.builtins.numbers import number_type_of
+from cram_sfi.machine.builtins.numbers import number_subtypep, number_type_of
 from cram_sfi.machine.builtins.registry import LispError
 from cram_sfi.machine.constant_forms import is_constant_form
 from cram_sfi.machine.symbolic import numeric_type_condition
@@ -256,7 +256,11 @@ def _other_type_name(value: object) -> object:
 def subtypep(m, args, node) -> None:
     classes = m.image.condition_classes
     sub, sup = classes.get(args[0]), classes.get(args[1])
-    if sub is not None and sup is not None:
+    number_answer = number_subtypep(args[0], args[1])
+    if number_answer is not None:
+        m.value = T if number_answer else NIL
+        m.mv = (m.value, T)
+    elif sub is not None and sup is not None:
         m.value = T if sub.is_subclass_of(sup) else NIL
         m.mv = (m.value, T)
     else:

@@ -153,3 +153,11 @@
 (list (class-name (find-class 'integer)) (eq (class-of 1) (find-class 'fixnum))
       (eq (class-of 1/2) (find-class 'ratio)) (class-name (class-of (complex 1 2)))
       (not (null (find-class 'random-state nil))) (find-class 'signed-byte nil))
+
+;;; case: subtypep-of-number-types
+(mapcar (lambda (pair) (multiple-value-list (subtypep (first pair) (second pair))))
+        '((fixnum integer) (integer fixnum) (bit unsigned-byte) (bit fixnum)
+          (unsigned-byte fixnum) (signed-byte integer) (integer signed-byte)
+          (short-float single-float) (long-float double-float) (double-float float)
+          (ratio rational) (integer float) (complex number) (real complex) (fixnum t)
+          (number atom) (bignum fixnum) (float number)))

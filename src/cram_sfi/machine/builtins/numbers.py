@@ -26,9 +26,11 @@ from fractions import Fraction
 from itertools import pairwise
 
 from cram_sfi.lisp.data import (
+    COMMON_LISP,
     NIL,
     Complex,
     SingleFloat,
+    Symbol,
     T,
     as_bool,
     cl_symbol,
@@ -331,6 +333,41 @@ def number_type_of(value: object) -> object | None:
         else "RATIONAL"
     low, high = sorted((value.real, value.imag))
     return lisp_list([cl_symbol("COMPLEX"), lisp_list([cl_symbol(kind), low, high])])
+
+
+# The atomic number types and their direct supertypes (SIGNED-BYTE is INTEGER, SHORT-FLOAT is
+# SINGLE-FLOAT, LONG-FLOAT is DOUBLE-FLOAT).
+NUMBER_SUPERTYPES = {
+    "NUMBER": (), "REAL": ("NUMBER",), "COMPLEX": ("NUMBER",), "RATIONAL": ("REAL",),
+    "FLOAT": ("REAL",), "INTEGER": ("RATIONAL",), "RATIO": ("RATIONAL",),
+    "FIXNUM": ("INTEGER",), "BIGNUM": ("INTEGER",), "UNSIGNED-BYTE": ("INTEGER",),
+    "BIT": ("FIXNUM", "UNSIGNED-BYTE"), "SINGLE-FLOAT": ("FLOAT",), "DOUBLE-FLOAT": ("FLOAT",),
+}
+NUMBER_TYPE_ALIASES = {"SIGNED-BYTE": "INTEGER", "SHORT-FLOAT": "SINGLE-FLOAT",
+                       "LONG-FLOAT": "DOUBLE-FLOAT"}
+
+
+def number_subtypep(sub: object, sup: object) -> bool | None:
+    """Is the atomic number type `sub` a subtype of `sup` (a number type, T or ATOM)? None when
+    `sub` or `sup` is no such type."""
+    sub_name, sup_name = (_number_type_name(spec) for spec in (sub, sup))
+    if sub_name is None or (sup_name is None and sup not in (T, cl_symbol("ATOM"))):
+        return None
+    return sup_name is None or sup_name in _number_supertypes(sub_name)
+
+
+def _number_type_name(spec: object) -> str | None:
+    if not (isinstance(spec, Symbol) and spec.package is COMMON_LISP):
+        return None
+    name = NUMBER_TYPE_ALIASES.get(spec.name, spec.name)
+    return name if name in NUMBER_SUPERTYPES else None
+
+
+def _number_supertypes(name: str) -> set[str]:
+    found = {name}
+    for parent in NUMBER_SUPERTYPES[name]:
+        found |= _number_supertypes(parent)
+    return found
 
 
 @builtin("COMPLEX")
