@@ -6,7 +6,7 @@ import pytest
 
 from cram_sfi.lisp.data import SingleFloat
 from cram_sfi.machine.builtins.numbers import add2, lisp_add, to_single
-from test_builtins_support import check_case, recorded_cases
+from test_builtins_support import check_case, python_outcome, recorded_cases
 
 
 @pytest.mark.parametrize("case", recorded_cases("numbers"), ids=lambda case: case.form)
@@ -41,3 +41,12 @@ def test_ratio_to_single_loses_shifted_out_bits_like_sbcl():
     # SBCL 2.2.9 converts 227257161/2 (= 113628580.5) to 113628576.0, not the nearest
     # single 113628584.0.
     assert to_single(Fraction(227257161, 2)) == 113628576.0
+
+
+def test_an_integer_too_long_for_any_heap_signals_a_storage_condition():
+    assert python_outcome("(ash 1 (expt 10 12))") == ["error", "STORAGE-CONDITION"]
+    assert python_outcome("(dpb 1 (byte 1 (expt 10 12)) 0)") == ["error", "STORAGE-CONDITION"]
+
+
+def test_ldb_of_a_huge_byte_of_a_small_positive_integer_is_the_integer():
+    assert python_outcome("(ldb (byte (expt 10 12) 0) 5)") == ["values", [["integer", 5]]]

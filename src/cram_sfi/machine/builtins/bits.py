@@ -12,7 +12,17 @@ from functools import reduce
 
 from cram_sfi.lisp.data import NIL, Cons, T, as_bool
 from cram_sfi.machine.builtins.numbers import require_integer
-from cram_sfi.machine.builtins.registry import builtin, type_error
+from cram_sfi.machine.builtins.registry import LispError, builtin, type_error
+
+# Integers longer than this many bits exhaust SBCL's default heap (of 8 GB) well before; the
+# machine signals the STORAGE-CONDITION instead of trying.
+LONGEST_INTEGER_BITS = 1 << 32
+
+
+def checked_length(bits: int) -> int:
+    if bits > LONGEST_INTEGER_BITS:
+        raise LispError("STORAGE-CONDITION", f"Heap exhausted: an integer of {bits} bits")
+    return bits
 
 
 def require_index(value: object) -> int:
@@ -115,7 +125,11 @@ def lisp_integer_length(integer: object) -> int:
 @builtin("ASH")
 def lisp_ash(integer: object, count: object) -> int:
     value, shift = require_integer(integer), require_integer(count)
-    return value << shift if shift >= 0 else value >> -shift
+    if shift < 0:
+        return value >> -shift
+    if value:
+        checked_length(value.bit_length() + shift)
+    return value << shift
 
 
 # --- bytes --------------------------------------------------------------------------------------
@@ -147,13 +161,17 @@ def lisp_byte_position(bytespec: object) -> int:
 def field_mask(bytespec: object) -> int:
     """The byte's bits set, in their place."""
     size, position = byte_spec(bytespec)
+    checked_length(size + position)
     return ((1 << size) - 1) << position
 
 
 @builtin("LDB")
 def lisp_ldb(bytespec: object, integer: object) -> int:
     size, position = byte_spec(bytespec)
-    return require_integer(integer) >> position & ((1 << size) - 1)
+    value = require_integer(integer) >> position
+    if value >= 0:
+        return value & ((1 << min(size, value.bit_length())) - 1)
+    return value & ((1 << checked_length(size)) - 1)
 
 
 @builtin("LDB-TEST")
@@ -174,8 +192,8 @@ def lisp_deposit_field(newbyte: object, bytespec: object, integer: object) -> in
 
 @builtin("DPB")
 def lisp_dpb(newbyte: object, bytespec: object, integer: object) -> int:
-    position = byte_spec(bytespec)[1]
-    return lisp_deposit_field(require_integer(newbyte) << position, bytespec, integer)
+    mask, position = field_mask(bytespec), byte_spec(bytespec)[1]
+    return require_integer(integer) & ~mask | require_integer(newbyte) << position & mask
 
 
 # The helpers of the places (ldb bytespec place) and (mask-field bytespec place): the new
