@@ -50,3 +50,8 @@ def test_an_integer_too_long_for_any_heap_signals_a_storage_condition():
 
 def test_ldb_of_a_huge_byte_of_a_small_positive_integer_is_the_integer():
     assert python_outcome("(ldb (byte (expt 10 12) 0) 5)") == ["values", [["integer", 5]]]
+
+
+def test_an_exact_power_too_long_for_any_heap_signals_a_storage_condition():
+    assert python_outcome("(expt 2 (expt 10 12))") == ["error", "STORAGE-CONDITION"]
+    assert python_outcome("(expt 1/3 (- (expt 10 12)))") == ["error", "STORAGE-CONDITION"]

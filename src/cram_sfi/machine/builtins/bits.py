@@ -11,12 +11,8 @@ from collections.abc import Callable
 from functools import reduce
 
 from cram_sfi.lisp.data import NIL, Cons, T, as_bool
-from cram_sfi.machine.builtins.numbers import require_integer
+from cram_sfi.machine.builtins.numbers import LONGEST_INTEGER_BITS, require_integer
 from cram_sfi.machine.builtins.registry import LispError, builtin, type_error
-
-# Integers longer than this many bits exhaust SBCL's default heap (of 8 GB) well before; the
-# machine signals the STORAGE-CONDITION instead of trying.
-LONGEST_INTEGER_BITS = 1 << 32
 
 
 def checked_length(bits: int) -> int:

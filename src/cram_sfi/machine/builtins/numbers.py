@@ -48,6 +48,9 @@ SINGLE_MANTISSA_BITS = 24
 DOUBLE_MANTISSA_BITS = 53
 SINGLE_LOWEST_EXPONENT = -149   # exponent of the least subnormal single-float
 FIXNUM_LIMIT = 1 << 62          # SBCL x86-64: fixnums are 63-bit signed
+# Integers longer than this many bits exhaust SBCL's default heap well before; the machine
+# signals the STORAGE-CONDITION instead of trying.
+LONGEST_INTEGER_BITS = 1 << 32
 LOG2_E = 1.4426950408889634
 
 
@@ -1024,6 +1027,9 @@ def _complex_expt(base: object, power: object) -> Complex:
 def _exact_expt(base: int | Fraction, power: int) -> int | Fraction:
     if base == 0 and power < 0:
         raise division_by_zero("EXPT")
+    digits = max(abs(base.numerator).bit_length(), base.denominator.bit_length()) - 1
+    if digits * abs(power) > LONGEST_INTEGER_BITS:
+        raise LispError("STORAGE-CONDITION", f"Heap exhausted: (EXPT {base} {power})")
     if type(base) is int and power >= 0:
         return base ** power
     return canonical(Fraction(base) ** power)
