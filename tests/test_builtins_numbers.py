@@ -4,9 +4,9 @@ from fractions import Fraction
 
 import pytest
 
-from cram_sfi.lisp.data import SingleFloat
-from cram_sfi.machine.builtins.numbers import add2, lisp_add, to_single
-from test_builtins_support import check_case, python_outcome, recorded_cases
+from cram_sfi.lisp.data import SingleFloat, complex_literal
+from cram_sfi.machine.builtins.numbers import add2, lisp_add, make_complex, to_single
+from test_builtins_support import check_case, comparable, python_outcome, recorded_cases
 
 
 @pytest.mark.parametrize("case", recorded_cases("numbers"), ids=lambda case: case.form)
@@ -55,3 +55,11 @@ def test_ldb_of_a_huge_byte_of_a_small_positive_integer_is_the_integer():
 def test_an_exact_power_too_long_for_any_heap_signals_a_storage_condition():
     assert python_outcome("(expt 2 (expt 10 12))") == ["error", "STORAGE-CONDITION"]
     assert python_outcome("(expt 1/3 (- (expt 10 12)))") == ["error", "STORAGE-CONDITION"]
+
+
+@pytest.mark.parametrize("parts", [(1, 0), (1, 2), (Fraction(1, 2), -3), (SingleFloat(1.5), 0),
+                                   (1, SingleFloat(2.0)), (Fraction(1, 4), 2.0),
+                                   (SingleFloat(1.0), 2.5)])
+def test_complex_literals_read_as_the_arithmetic_builds_complex_numbers(parts):
+    literal, built = complex_literal(*parts), make_complex(*parts)
+    assert comparable(literal) == comparable(built)

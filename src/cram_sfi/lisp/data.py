@@ -307,6 +307,19 @@ def make_ratio(numerator: int, denominator: int) -> int | Fraction:
     return value.numerator if value.denominator == 1 else value
 
 
+def complex_literal(real: object, imag: object) -> object:
+    """The number `#C(real imag)` reads as: the rational `real` when both parts are rational
+    and `imag` is 0; otherwise a Complex with both parts rational, or both floats of the wider
+    format of the two (a rational part rounded to it). The machine's arithmetic builds its
+    results with `machine.builtins.numbers.make_complex`, which converts as SBCL does."""
+    kinds = {type(real), type(imag)}
+    if float in kinds:
+        return Complex(float(real), float(imag))
+    if SingleFloat in kinds:
+        return Complex(SingleFloat(real), SingleFloat(imag))
+    return real if imag == 0 else Complex(real, imag)
+
+
 def lisp_list(items: Iterable[object], tail: object = NIL) -> object:
     """A Lisp list of `items` (ending in `tail`)."""
     result = tail
