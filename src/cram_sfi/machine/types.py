@@ -66,8 +66,8 @@ def _compound_typep(image, m, value: object, spec: Cons) -> bool:
         return is_eql(value, parts[0])
     from cram_sfi.machine.builtins.predicates import builtin_typep
 
-    if type(value) is Sym:
-        raise IncompletePath(f"a type test ({_name(head)} ...) on a symbolic value here")
+    if type(value) is Sym and value.sort in ("int", "real"):
+        raise IncompletePath(f"a type test ({_name(head)} ...) on a symbolic number here")
     answer = builtin_typep(value, spec)
     if answer is None:
         raise LispError("SIMPLE-ERROR", f"unsupported type specifier {head!r}")
