@@ -214,3 +214,57 @@ def test_typep_of_a_symbolic_integer_and_a_narrower_range_forks():
 def test_typep_of_a_symbolic_real_and_a_float_type_ends_the_path_as_incomplete():
     result = evaluate_source("(typep (sfi:sym-real) 'single-float)")
     assert not result.complete
+
+
+def test_floor_ceiling_truncate_and_rem_of_a_symbolic_integer_by_a_positive_one():
+    source = """(let ((x (sfi:sym-int "x")))
+                  (sfi:assume (= x -7))
+                  (list (multiple-value-bind (q r) (floor x 2)
+                          (if (and (= q -4) (= r 1)) :floor :wrong))
+                        (multiple-value-bind (q r) (ceiling x 2)
+                          (if (and (= q -3) (= r -1)) :ceiling :wrong))
+                        (multiple-value-bind (q r) (truncate x 2)
+                          (if (and (= q -3) (= r -1)) :truncate :wrong))
+                        (if (= (rem x 4) -3) :rem :wrong)))"""
+    assert outcomes(source) == ["(:FLOOR :CEILING :TRUNCATE :REM)"]
+
+
+def test_floor_of_a_symbolic_integer_by_a_negative_one_ends_the_path_naming_it():
+    result = evaluate_source("(floor (sfi:sym-int) -2)")
+    assert not result.complete and any("FLOOR" in reason for reason in result.incomplete_reasons)
+
+
+def test_dpb_mask_field_ldb_test_and_lognot_of_a_symbolic_integer():
+    source = """(let ((x (sfi:sym-int "x")))
+                  (sfi:assume (= x -5))
+                  (list (if (= (dpb 5 (byte 4 4) x) -165) :dpb :wrong)
+                        (if (= (mask-field (byte 3 2) x) 24) :mask-field :wrong)
+                        (if (ldb-test (byte 2 0) x) :set :clear)
+                        (if (= (lognot x) 4) :lognot :wrong)))"""
+    assert outcomes(source) == ["(:DPB :MASK-FIELD :SET :LOGNOT)"]
+
+
+def test_typep_of_a_symbolic_integer_and_combined_number_types():
+    source = """(let ((r (random 10)))
+                  (list (if (typep r '(or (integer 0 4) (integer 5 9))) :in :out)
+                        (if (typep r '(or (integer 0 9) null)) :in :out)
+                        (typep r '(not float)) (typep r 'list)))"""
+    assert outcomes(source) == ["(:IN :IN T NIL)"]
+
+
+def test_typep_of_a_symbolic_integer_and_an_undecidable_compound_type_is_incomplete():
+    result = evaluate_source("(typep (random 10) '(or (integer 0 4) (satisfies evenp)))")
+    assert not result.complete
+
+
+def test_a_symbolic_integer_divided_by_a_constant_is_a_symbolic_real():
+    source = """(let ((x (sfi:sym-int "x")))
+                  (sfi:assume (= x 3))
+                  (list (if (= (/ x 2) 3/2) :ratio :wrong) (if (< (/ x 2.0 3) 1) :below :above)
+                        (if (= (float x 1d0) 3) :float :wrong)))"""
+    assert outcomes(source) == ["(:RATIO :BELOW :FLOAT)"]
+
+
+def test_a_symbolic_divisor_ends_the_path_as_incomplete():
+    result = evaluate_source("(/ 1 (sfi:sym-int))")
+    assert not result.complete and any("/" in reason for reason in result.incomplete_reasons)

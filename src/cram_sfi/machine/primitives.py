@@ -20,7 +20,7 @@ from cram_sfi.lisp.data import (
     iter_list,
     lisp_list,
 )
-from cram_sfi.machine.builtins.numbers import number_type_of
+from cram_sfi.machine.builtins.numbers import number_subtypep, number_type_of
 from cram_sfi.machine.builtins.registry import LispError
 from cram_sfi.machine.constant_forms import is_constant_form
 from cram_sfi.machine.streams import LispStream
@@ -273,7 +273,11 @@ def _other_type_name(value: object) -> object:
 def subtypep(m, args, node) -> None:
     from cram_sfi.machine.types import subtypep as answer
 
-    result, certain = answer(m.image, m, args[0], args[1])
+    number_answer = number_subtypep(args[0], args[1])
+    if number_answer is not None:
+        result, certain = number_answer, True
+    else:
+        result, certain = answer(m.image, m, args[0], args[1])
     m.value = T if result else NIL
     m.mv = (m.value, T if certain else NIL)
 
@@ -761,8 +765,16 @@ def find_class_(m, args, node) -> None:
     from cram_sfi.machine.clos import find_class
 
     name = args[0]
+    if name in NUMBER_CLASS_NAMES:  # built-in classes stand for themselves, as in CLASS-OF
+        _return(m, name)
+        return
     if len(args) > 1 and args[1] is NIL and name not in m.image.classes \
             and name not in m.image.condition_classes:
         _return(m, NIL)
         return
     _return(m, find_class(m.image, name))
+
+
+NUMBER_CLASS_NAMES = frozenset(cl_symbol(name) for name in (
+    "NUMBER", "REAL", "RATIONAL", "INTEGER", "FIXNUM", "BIGNUM", "RATIO", "FLOAT",
+    "SINGLE-FLOAT", "DOUBLE-FLOAT", "COMPLEX", "RANDOM-STATE"))

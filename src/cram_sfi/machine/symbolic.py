@@ -13,7 +13,8 @@ from functools import reduce
 import z3
 
 from cram_sfi.lisp.data import NIL, Char, Cons, Symbol, T, cl_symbol
-from cram_sfi.machine.builtins.registry import Builtin, LispError
+from cram_sfi.machine.builtins.predicates import ATOMIC_TYPES, NUMBER_TYPES
+from cram_sfi.machine.builtins.registry import Builtin, LispError, Values
 from cram_sfi.machine.values import IncompletePath
 from cram_sfi.solver.terms import TRUTHY, Atom, Sym, literal, type_predicate
 
@@ -54,8 +55,11 @@ def call_symbolic(m, builtin: Builtin, args: tuple) -> None:
     if implementation is None:
         raise IncompletePath(f"a symbolic value reached {name}, which only takes concrete "
                              "values")
-    m.value = implementation(*args)
-    m.mv = None
+    result = implementation(*args)
+    if type(result) is Values:
+        m.value, m.mv = result.items[0], result.items
+    else:
+        m.value, m.mv = result, None
 
 
 def _decided_for_designator(m, builtin: Builtin, args: tuple) -> object | None:
@@ -255,6 +259,30 @@ def _extremum(pick_first):
     return apply
 
 
+def _divide(number: object, *divisors: object) -> Sym:
+    """(/ x d...) by concrete non-zero numbers: a symbolic real (whether it is an integer, a
+    ratio or a float is not tracked, as for any symbolic real)."""
+    if not divisors:
+        raise IncompletePath("/ of a symbolic value alone (its reciprocal)")
+    term, variables, _ = _numeric(number)
+    for divisor in divisors:
+        if type(divisor) is Sym:
+            raise IncompletePath("/ by a symbolic value")
+        _numeric(divisor)  # a number
+        if divisor == 0:
+            raise LispError("DIVISION-BY-ZERO", "arithmetic error DIVISION-BY-ZERO signalled "
+                                                "by /")
+        term = z3.ToReal(term) / z3.RealVal(Fraction(divisor)) if term.is_int() \
+            else term / z3.RealVal(Fraction(divisor))
+    return Sym(z3.simplify(term), "real", variables)
+
+
+def _float(number: object, prototype: object = None) -> Sym:
+    """The same symbolic number, as a real (its float format is not tracked)."""
+    term, variables, _ = _numeric(number)
+    return Sym(z3.ToReal(term) if term.is_int() else term, "real", variables)
+
+
 def _symbolic_integer(value: object, function_name: str) -> tuple[z3.ExprRef, frozenset[str]]:
     term, variables, sort = _numeric(value)
     if sort != "int":
@@ -277,13 +305,48 @@ def _ash(integer: object, count: object) -> Sym:
     return Sym(term * (1 << shift) if shift >= 0 else term / (1 << -shift), "int", variables)
 
 
+def _byte(bytespec: object, function_name: str) -> tuple[int, int]:
+    if type(bytespec) is Sym or not isinstance(bytespec, Cons):
+        raise IncompletePath(f"{function_name} of a byte specifier that is not concrete")
+    return _concrete_index(bytespec.car, function_name), \
+        _concrete_index(bytespec.cdr, function_name)
+
+
 def _ldb(bytespec: object, integer: object) -> Sym:
     """(x div 2^position) mod 2^size: z3's mod is never negative, as LDB of a negative x."""
-    if type(bytespec) is Sym or not isinstance(bytespec, Cons):
-        raise IncompletePath("LDB of a byte specifier that is not concrete")
-    size, position = (_concrete_index(part, "LDB") for part in (bytespec.car, bytespec.cdr))
+    size, position = _byte(bytespec, "LDB")
     term, variables = _symbolic_integer(integer, "LDB")
     return Sym((term / (1 << position)) % (1 << size), "int", variables)
+
+
+def _ldb_test(bytespec: object, integer: object) -> Sym:
+    field = _ldb(bytespec, integer)
+    return Sym(field.term != 0, "bool", field.variables)
+
+
+def _mask_field_term(term: z3.ExprRef, size: int, position: int) -> z3.ExprRef:
+    """The bits of the byte in place: x mod 2^(size+position) - x mod 2^position."""
+    return term % (1 << (size + position)) - term % (1 << position)
+
+
+def _mask_field(bytespec: object, integer: object) -> Sym:
+    size, position = _byte(bytespec, "MASK-FIELD")
+    term, variables = _symbolic_integer(integer, "MASK-FIELD")
+    return Sym(_mask_field_term(term, size, position), "int", variables)
+
+
+def _dpb(newbyte: object, bytespec: object, integer: object) -> Sym:
+    """x with its byte replaced: x - (mask-field x) + (new mod 2^size) 2^position."""
+    size, position = _byte(bytespec, "DPB")
+    (term, variables), (new, new_variables) = (_symbolic_integer(value, "DPB")
+                                               for value in (integer, newbyte))
+    return Sym(term - _mask_field_term(term, size, position)
+               + (new % (1 << size)) * (1 << position), "int", variables | new_variables)
+
+
+def _lognot(integer: object) -> Sym:
+    term, variables = _symbolic_integer(integer, "LOGNOT")
+    return Sym(-term - 1, "int", variables)
 
 
 def _logbitp(index: object, integer: object) -> Sym:
@@ -310,12 +373,43 @@ def _parity(remainder: int, function_name: str):
     return apply
 
 
+def _positive_divisor(number: object, divisor: object, function_name: str
+                      ) -> tuple[z3.ExprRef, frozenset[str], int]:
+    if type(divisor) is Sym or type(divisor) is not int or divisor <= 0:
+        raise IncompletePath(f"{function_name} of a symbolic value other than an integer by a "
+                             "positive integer")
+    term, variables = _symbolic_integer(number, function_name)
+    return term, variables, divisor
+
+
 def _mod(number: object, divisor: object) -> Sym:
     """Of a symbolic integer by a positive integer (z3's mod is then MOD)."""
-    if type(divisor) is Sym or type(divisor) is not int or divisor <= 0:
-        raise IncompletePath("MOD of a symbolic value other than an integer by a positive one")
-    term, variables = _symbolic_integer(number, "MOD")
+    term, variables, divisor = _positive_divisor(number, divisor, "MOD")
     return Sym(term % divisor, "int", variables)
+
+
+def _floor(number: object, divisor: object = 1) -> Values:
+    """Quotient and remainder: z3's div and mod round down for a positive divisor."""
+    term, variables, divisor = _positive_divisor(number, divisor, "FLOOR")
+    return Values((Sym(term / divisor, "int", variables), Sym(term % divisor, "int", variables)))
+
+
+def _ceiling(number: object, divisor: object = 1) -> Values:
+    term, variables, divisor = _positive_divisor(number, divisor, "CEILING")
+    quotient = -((-term) / divisor)
+    return Values((Sym(quotient, "int", variables),
+                   Sym(term - quotient * divisor, "int", variables)))
+
+
+def _truncate(number: object, divisor: object = 1) -> Values:
+    term, variables, divisor = _positive_divisor(number, divisor, "TRUNCATE")
+    quotient = z3.If(term >= 0, term / divisor, -((-term) / divisor))
+    return Values((Sym(quotient, "int", variables),
+                   Sym(term - quotient * divisor, "int", variables)))
+
+
+def _rem(number: object, divisor: object) -> Sym:
+    return _truncate(number, divisor).items[1]
 
 
 _STAR = cl_symbol("*")
@@ -331,6 +425,10 @@ def numeric_type_condition(value: Sym, spec: object) -> object | None:
     head, arguments = _type_parts(spec)
     if head in _ANY_NUMBER and not arguments:
         return T
+    if head in ("OR", "AND", "NOT"):
+        return _combined_type_condition(value, head, arguments)
+    if not arguments and head in ATOMIC_TYPES and head not in NUMBER_TYPES:
+        return NIL  # LIST, SYMBOL, STRING, ...: no number is one
     if value.sort == "int":
         return _integer_type_condition(value, head, arguments)
     if head == "REAL":
@@ -338,6 +436,24 @@ def numeric_type_condition(value: Sym, spec: object) -> object | None:
     if head in _NUMBER_TYPES:
         raise IncompletePath(f"a type test ({head}) of a symbolic real here")
     return None
+
+
+def _combined_type_condition(value: Sym, head: str, specs: list[object]) -> object | None:
+    """(or ...), (and ...), (not ...) of number types; None if a part is no number type."""
+    parts = [numeric_type_condition(value, spec) for spec in specs]
+    if None in parts:
+        return None
+    if head == "NOT":
+        return (NIL if parts[0] is T else T) if type(parts[0]) is not Sym else _not(parts[0])
+    decided, short_circuit = (NIL, T) if head == "OR" else (T, NIL)
+    symbolic = [part for part in parts if type(part) is Sym]
+    if short_circuit in parts:
+        return short_circuit
+    if not symbolic:
+        return decided
+    terms = [part.term for part in symbolic]
+    term = z3.Or(*terms) if head == "OR" else z3.And(*terms)
+    return Sym(term, "bool", frozenset().union(*(part.variables for part in symbolic)))
 
 
 def _type_parts(spec: object) -> tuple[str | None, list[object]]:
@@ -417,13 +533,23 @@ SYMBOLIC = {
     "NUMBERP": lambda x: T if type(x) is Sym and x.sort in ("int", "real") else NIL,
     "INTEGERP": lambda x: T if type(x) is Sym and x.sort == "int" else NIL,
     "REALP": lambda x: T if type(x) is Sym and x.sort in ("int", "real") else NIL,
+    "/": _divide,
+    "FLOAT": _float,
     "ASH": _ash,
     "LDB": _ldb,
+    "LDB-TEST": _ldb_test,
+    "MASK-FIELD": _mask_field,
+    "DPB": _dpb,
+    "LOGNOT": _lognot,
     "LOGBITP": _logbitp,
     "LOGAND": _logand,
     "EVENP": _parity(0, "EVENP"),
     "ODDP": _parity(1, "ODDP"),
     "MOD": _mod,
+    "FLOOR": _floor,
+    "CEILING": _ceiling,
+    "TRUNCATE": _truncate,
+    "REM": _rem,
 }
 
 _TYPE_TESTS = _type_tests()

@@ -145,3 +145,19 @@
 (defmethod kind-of-number ((x float)) :float)
 (list (kind-of-number 1) (kind-of-number (expt 2 80)) (kind-of-number (complex 1 2))
       (kind-of-number 1.5) (kind-of-number 1/2))
+
+;;; case: nil-and-t-are-constants-with-values
+(list (symbol-value 'nil) (symbol-value t) (constantp 'nil) (constantp t) (boundp 'nil))
+
+;;; case: number-classes-are-found
+(list (class-name (find-class 'integer)) (eq (class-of 1) (find-class 'fixnum))
+      (eq (class-of 1/2) (find-class 'ratio)) (class-name (class-of (complex 1 2)))
+      (not (null (find-class 'random-state nil))) (find-class 'signed-byte nil))
+
+;;; case: subtypep-of-number-types
+(mapcar (lambda (pair) (multiple-value-list (subtypep (first pair) (second pair))))
+        '((fixnum integer) (integer fixnum) (bit unsigned-byte) (bit fixnum)
+          (unsigned-byte fixnum) (signed-byte integer) (integer signed-byte)
+          (short-float single-float) (long-float double-float) (double-float float)
+          (ratio rational) (integer float) (complex number) (real complex) (fixnum t)
+          (number atom) (bignum fixnum) (float number)))

@@ -26,9 +26,11 @@ from fractions import Fraction
 from itertools import pairwise
 
 from cram_sfi.lisp.data import (
+    COMMON_LISP,
     NIL,
     Complex,
     SingleFloat,
+    Symbol,
     T,
     as_bool,
     cl_symbol,
@@ -36,7 +38,7 @@ from cram_sfi.lisp.data import (
     make_ratio,
 )
 from cram_sfi.machine.builtins.random_states import RandomState
-from cram_sfi.machine.builtins.registry import Builtin, LispError, Values, builtin, type_error
+from cram_sfi.machine.builtins.registry import LispError, Values, builtin, type_error
 
 REAL_TYPES = (int, Fraction, float)
 NUMBER_TYPES_PYTHON = (int, Fraction, float, Complex)
@@ -46,13 +48,10 @@ SINGLE_MANTISSA_BITS = 24
 DOUBLE_MANTISSA_BITS = 53
 SINGLE_LOWEST_EXPONENT = -149   # exponent of the least subnormal single-float
 FIXNUM_LIMIT = 1 << 62          # SBCL x86-64: fixnums are 63-bit signed
+# Integers longer than this many bits exhaust SBCL's default heap well before; the machine
+# signals the STORAGE-CONDITION instead of trying.
+LONGEST_INTEGER_BITS = 1 << 32
 LOG2_E = 1.4426950408889634
-# The modules of the number functions (CONSTANTP counts calls of them on constants as constant).
-NUMBER_MODULES = frozenset({__name__, f"{__package__}.bits", f"{__package__}.floats"})
-
-
-def is_number_builtin(function: Builtin) -> bool:
-    return function.function.__module__ in NUMBER_MODULES
 
 
 # --- checks -------------------------------------------------------------------------------------
@@ -337,6 +336,41 @@ def number_type_of(value: object) -> object | None:
         else "RATIONAL"
     low, high = sorted((value.real, value.imag))
     return lisp_list([cl_symbol("COMPLEX"), lisp_list([cl_symbol(kind), low, high])])
+
+
+# The atomic number types and their direct supertypes (SIGNED-BYTE is INTEGER, SHORT-FLOAT is
+# SINGLE-FLOAT, LONG-FLOAT is DOUBLE-FLOAT).
+NUMBER_SUPERTYPES = {
+    "NUMBER": (), "REAL": ("NUMBER",), "COMPLEX": ("NUMBER",), "RATIONAL": ("REAL",),
+    "FLOAT": ("REAL",), "INTEGER": ("RATIONAL",), "RATIO": ("RATIONAL",),
+    "FIXNUM": ("INTEGER",), "BIGNUM": ("INTEGER",), "UNSIGNED-BYTE": ("INTEGER",),
+    "BIT": ("FIXNUM", "UNSIGNED-BYTE"), "SINGLE-FLOAT": ("FLOAT",), "DOUBLE-FLOAT": ("FLOAT",),
+}
+NUMBER_TYPE_ALIASES = {"SIGNED-BYTE": "INTEGER", "SHORT-FLOAT": "SINGLE-FLOAT",
+                       "LONG-FLOAT": "DOUBLE-FLOAT"}
+
+
+def number_subtypep(sub: object, sup: object) -> bool | None:
+    """Is the atomic number type `sub` a subtype of `sup` (a number type, T or ATOM)? None when
+    `sub` or `sup` is no such type."""
+    sub_name, sup_name = (_number_type_name(spec) for spec in (sub, sup))
+    if sub_name is None or (sup_name is None and sup not in (T, cl_symbol("ATOM"))):
+        return None
+    return sup_name is None or sup_name in _number_supertypes(sub_name)
+
+
+def _number_type_name(spec: object) -> str | None:
+    if not (isinstance(spec, Symbol) and spec.package is COMMON_LISP):
+        return None
+    name = NUMBER_TYPE_ALIASES.get(spec.name, spec.name)
+    return name if name in NUMBER_SUPERTYPES else None
+
+
+def _number_supertypes(name: str) -> set[str]:
+    found = {name}
+    for parent in NUMBER_SUPERTYPES[name]:
+        found |= _number_supertypes(parent)
+    return found
 
 
 @builtin("COMPLEX")
@@ -993,6 +1027,9 @@ def _complex_expt(base: object, power: object) -> Complex:
 def _exact_expt(base: int | Fraction, power: int) -> int | Fraction:
     if base == 0 and power < 0:
         raise division_by_zero("EXPT")
+    digits = max(abs(base.numerator).bit_length(), base.denominator.bit_length()) - 1
+    if digits * abs(power) > LONGEST_INTEGER_BITS:
+        raise LispError("STORAGE-CONDITION", f"Heap exhausted: (EXPT {base} {power})")
     if type(base) is int and power >= 0:
         return base ** power
     return canonical(Fraction(base) ** power)
