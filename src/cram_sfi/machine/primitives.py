@@ -592,13 +592,37 @@ def _set_fdefinition(m, args, node) -> None:
     _return(m, args[0])
 
 
+def _set_macro_function(m, args, node) -> None:
+    """(setf (macro-function name) function): defines the macro, as DEFMACRO does."""
+    m.image.macros[_symbol(args[1])] = args[0]
+    _return(m, args[0])
+
+
+def _set_find_class(m, args, node) -> None:
+    """(setf (find-class name) class): names the class (NIL removes the name)."""
+    name = _symbol(args[1])
+    if args[0] is NIL:
+        m.image.classes.pop(name, None)
+    else:
+        m.image.classes[name] = args[0]
+    _return(m, args[0])
+
+
+def _set_class_name(m, args, node) -> None:
+    args[1].name = _symbol(args[0])
+    _return(m, args[0])
+
+
 def _setf_primitives() -> dict[str, object]:
     from cram_sfi.machine.machine import Primitive
 
     return {"GET": Primitive("(SETF GET)", _set_get, 3, 4),
             "SYMBOL-PLIST": Primitive("(SETF SYMBOL-PLIST)", _set_symbol_plist, 2, 2),
             "FDEFINITION": Primitive("(SETF FDEFINITION)", _set_fdefinition, 2, 2),
-            "SYMBOL-FUNCTION": Primitive("(SETF SYMBOL-FUNCTION)", _set_fdefinition, 2, 2)}
+            "SYMBOL-FUNCTION": Primitive("(SETF SYMBOL-FUNCTION)", _set_fdefinition, 2, 2),
+            "MACRO-FUNCTION": Primitive("(SETF MACRO-FUNCTION)", _set_macro_function, 2, 3),
+            "FIND-CLASS": Primitive("(SETF FIND-CLASS)", _set_find_class, 2, 4),
+            "CLASS-NAME": Primitive("(SETF CLASS-NAME)", _set_class_name, 2, 2)}
 
 
 # Functions named (setf NAME), by NAME in COMMON-LISP.

@@ -156,3 +156,19 @@
   (setf (fdefinition 'defined-by-setf) (lambda (x) (* x 2)))
   (setf (symbol-function 'also-defined-by-setf) #'1+)
   (list (defined-by-setf 4) (also-defined-by-setf 1)))
+
+;;; case: setf-macro-function-defines-a-macro
+(setf (macro-function 'quote-rest) (lambda (form env) (declare (ignore env)) (list 'quote (cdr form))))
+(quote-rest 1 2)
+
+;;; case: setf-find-class-names-a-class
+(defclass named-twice () ())
+(setf (find-class 'also-named) (find-class 'named-twice))
+(list (eq (find-class 'also-named) (find-class 'named-twice))
+      (class-name (find-class 'also-named)))
+
+;;; case: setf-class-name-renames-a-class
+(defclass renamed-class () ())
+(let ((class (find-class 'renamed-class)))
+  (setf (class-name class) 'new-class-name)
+  (class-name class))
