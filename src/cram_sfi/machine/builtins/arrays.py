@@ -252,6 +252,23 @@ def _flattened_contents(ctx: BuiltinContext, contents: object, sizes: tuple[int,
     return flat
 
 
+def vector_length(ctx: BuiltinContext, vector: HeapArray) -> int:
+    """The length of a non-simple vector: its fill pointer, else its size."""
+    if vector.rank != 1:
+        raise type_error(vector, "SEQUENCE")
+    contents = _contents(ctx, vector)
+    fill = contents.fill_pointer
+    return contents.dimensions[0] if fill is None else fill
+
+
+def vector_element(ctx: BuiltinContext, vector: HeapArray, index: object) -> object:
+    """ELT of a non-simple vector: an element below its length."""
+    size = vector_length(ctx, vector)
+    if type(index) is not int or not 0 <= index < size:
+        raise index_error(index, size)
+    return _contents(ctx, vector).items[index]
+
+
 def sequence_elements(ctx: BuiltinContext, sequence: object) -> Sequence[object]:
     """The active elements of any sequence (a heap vector's up to its fill pointer)."""
     if sequence is NIL or isinstance(sequence, Cons):

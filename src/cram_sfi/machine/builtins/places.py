@@ -8,10 +8,9 @@ that are not simple are changed in place and returned (arrays.py: WITH-AREF).
 from __future__ import annotations
 
 from cram_sfi.lisp.data import NIL, Cons, T, iter_list, lisp_list
-from cram_sfi.machine.builtins.arrays import is_vector, sequence_elements, with_aref
+from cram_sfi.machine.builtins.arrays import is_vector, vector_element, with_aref
 from cram_sfi.machine.builtins.heap_arrays import HeapArray
 from cram_sfi.machine.builtins.registry import BuiltinContext, Values, builtin, type_error
-from cram_sfi.machine.builtins.strings import index_error
 
 
 @builtin("SFI-IMPL:WITH-CAR")
@@ -79,9 +78,7 @@ def with_elt(ctx: BuiltinContext, sequence: object, new: object, index: object) 
     if sequence is NIL or isinstance(sequence, Cons):
         return with_nth(sequence, new, index)
     if type(sequence) is HeapArray and sequence.rank == 1:
-        size = len(sequence_elements(ctx, sequence))
-        if type(index) is not int or not 0 <= index < size:
-            raise index_error(index, size)
+        vector_element(ctx, sequence, index)  # an index beyond the fill pointer is an error
     elif not is_vector(sequence):
         raise type_error(sequence, "SEQUENCE")
     return with_aref(ctx, sequence, new, index)

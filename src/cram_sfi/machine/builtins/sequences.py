@@ -25,7 +25,12 @@ from cram_sfi.lisp.data import (
     cl_symbol,
     lisp_list,
 )
-from cram_sfi.machine.builtins.arrays import sequence_elements, store_active_items
+from cram_sfi.machine.builtins.arrays import (
+    sequence_elements,
+    store_active_items,
+    vector_element,
+    vector_length,
+)
 from cram_sfi.machine.builtins.heap_arrays import HeapArray
 from cram_sfi.machine.builtins.numbers import REAL_TYPES, to_double, to_single
 from cram_sfi.machine.builtins.predicates import ATOMIC_TYPES, builtin_typep, test_function
@@ -95,8 +100,10 @@ def length(ctx: BuiltinContext, sequence: object) -> int:
         count += 1
         cell = cell.cdr
     if cell is not NIL:
-        if count == 0 and (type(sequence) is BitVector or type(sequence) is HeapArray):
-            return len(sequence_elements(ctx, sequence))
+        if type(sequence) is HeapArray:
+            return vector_length(ctx, sequence)
+        if type(sequence) is BitVector:
+            return len(sequence.items)
         raise type_error(sequence, "LIST" if count else "SEQUENCE")
     return count
 
@@ -104,8 +111,9 @@ def length(ctx: BuiltinContext, sequence: object) -> int:
 @builtin("ELT", context=True)
 def elt(ctx: BuiltinContext, sequence: object, index: object) -> object:
     """(elt sequence index): of a vector with a fill pointer, an active element."""
-    items = sequence_elements(ctx, sequence) if type(sequence) is HeapArray \
-        else sequence_items(sequence)
+    if type(sequence) is HeapArray:
+        return vector_element(ctx, sequence, index)
+    items = sequence_items(sequence)
     if type(index) is not int or not 0 <= index < len(items):
         raise index_error(index, len(items))
     return items[index]

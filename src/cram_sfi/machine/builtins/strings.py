@@ -26,6 +26,7 @@ from cram_sfi.lisp.data import (
 from cram_sfi.lisp.printer import char_name
 from cram_sfi.machine.builtins.heap_arrays import HeapArray
 from cram_sfi.machine.builtins.registry import (
+    BuiltinContext,
     LispError,
     Values,
     builtin,
@@ -313,8 +314,14 @@ def _string_index(string: object, index: object) -> Char:
     return Char(ord(text[index]))
 
 
-@builtin("CHAR")
-def lisp_char(string: object, index: object) -> Char:
+@builtin("CHAR", context=True)
+def lisp_char(ctx: BuiltinContext, string: object, index: object) -> Char:
+    """(char string index): of a string with a fill pointer, any character (as AREF)."""
+    if type(string) is HeapArray and string.is_string:
+        items = ctx.heap_get(string.location).items
+        if type(index) is not int or not 0 <= index < len(items):
+            raise index_error(index, len(items))
+        return items[index]
     return _string_index(string, index)
 
 
