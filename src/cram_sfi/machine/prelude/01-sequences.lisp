@@ -139,25 +139,15 @@
     (error "(SETF ~A): a list or simple array cannot be changed in place (conses and simple ~
             vectors are immutable in cram-sfi); use SETF on the place instead" name)))
 
-(defmacro sfi-impl::define-list-setters (&rest names)
-  `(progn
-     ,@(mapcar (lambda (name)
-                 `(defun (setf ,name) (new list)
-                    (declare (ignore list))
-                    (sfi-impl::changed-in-place ',name nil t)
-                    new))
-               names)))
-
-(sfi-impl::define-list-setters
-  car cdr caar cadr cdar cddr caaar caadr cadar caddr cdaar cdadr cddar cdddr
-  caaaar caaadr caadar caaddr cadaar cadadr caddar cadddr
-  cdaaar cdaadr cdadar cdaddr cddaar cddadr cdddar cddddr
-  first second third fourth fifth sixth seventh eighth ninth tenth rest)
-
-(defun (setf nth) (new n list)
-  (declare (ignore n list))
-  (sfi-impl::changed-in-place 'nth nil t)
-  new)
+(dolist (name '(car cdr caar cadr cdar cddr caaar caadr cadar caddr cdaar cdadr cddar cdddr
+                caaaar caaadr caadar caaddr cadaar cadadr caddar cadddr
+                cdaaar cdaadr cdadar cdaddr cddaar cddadr cdddar cddddr
+                first second third fourth fifth sixth seventh eighth ninth tenth rest nth))
+  (let ((name name))
+    (setf (fdefinition (list 'setf name))
+          (lambda (new &rest arguments)
+            (declare (ignore new arguments))
+            (sfi-impl::changed-in-place name nil t)))))
 
 (defun (setf elt) (new sequence index)
   (sfi-impl::changed-in-place 'elt sequence (sfi-impl::with-elt sequence new index))
