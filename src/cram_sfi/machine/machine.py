@@ -8,9 +8,10 @@ from __future__ import annotations
 
 import operator
 from dataclasses import dataclass
+from functools import partial
 
 from cram_sfi.lisp.data import NIL, Symbol, cl_symbol
-from cram_sfi.machine.builtins.heap_arrays import HeapArray, snapshot
+from cram_sfi.machine.builtins.arrays import call_with_copies
 from cram_sfi.machine.builtins.registry import Builtin, HeapArgument, LispError, Values
 from cram_sfi.machine.nodes import (
     HALT,
@@ -338,8 +339,9 @@ class Machine:
                 return
         try:
             result = builtin.function(self, *args) if builtin.context else builtin.function(*args)
-        except HeapArgument:
-            result = self.call_with_simple_arrays(builtin, args)
+        except HeapArgument as error:
+            function = partial(builtin.function, self) if builtin.context else builtin.function
+            result = call_with_copies(self.heap_get, function, args, error)
         if type(result) is Values:
             items = result.items
             self.value = items[0] if items else NIL
@@ -347,12 +349,6 @@ class Machine:
         else:
             self.value = result
             self.mv = None
-
-    def call_with_simple_arrays(self, builtin: Builtin, args: tuple) -> object:
-        """Call a builtin that does not take non-simple arrays with simple copies of them."""
-        args = tuple(snapshot(self.heap_get, arg) if type(arg) is HeapArray else arg
-                     for arg in args)
-        return builtin.function(self, *args) if builtin.context else builtin.function(*args)
 
     def call_primitive(self, primitive: Primitive, args: tuple, node: Node | None) -> None:
         count = len(args)

@@ -209,7 +209,22 @@
 
 ;;; case: equalp-of-a-non-simple-vector-and-a-simple-one
 (let ((v (make-array 2 :fill-pointer 2 :initial-contents '(1 2))))
-  (list (equalp v #(1 2)) (equal v v) (eql v v)))
+  (list (equalp v #(1 2)) (equal v v) (eql v v) (equal v #(1 2))
+        (equalp (list v) (list #(1 2))) (equal (list v) (list v))))
+
+;;; case: equal-compares-strings-with-fill-pointers-by-contents
+(let ((s (make-array 2 :element-type 'character :fill-pointer 2 :initial-contents "ab")))
+  (list (equal s "ab") (equal "ab" s) (equal (list s) (list "ab"))
+        (member s '("x" "ab") :test #'equal) (find "ab" (list s) :test #'string=)))
+
+;;; case: hash-tables-find-keys-that-are-strings-with-fill-pointers
+(let ((s (make-array 2 :element-type 'character :fill-pointer 2 :initial-contents "ab"))
+      (v (make-array 2 :fill-pointer 2 :initial-contents '(1 2)))
+      (equal-table (make-hash-table :test 'equal))
+      (equalp-table (make-hash-table :test 'equalp)))
+  (setf (gethash "ab" equal-table) 1)
+  (setf (gethash #(1 2) equalp-table) 2)
+  (list (gethash s equal-table) (gethash v equalp-table)))
 
 ;;; case: setf-functions-of-arrays
 (let ((v (make-array 2 :adjustable t :initial-element 0))

@@ -12,7 +12,7 @@ from __future__ import annotations
 
 import math
 import operator
-from collections.abc import Sequence
+from collections.abc import Callable, Sequence
 
 from cram_sfi.lisp.data import (
     NIL,
@@ -39,6 +39,7 @@ from cram_sfi.machine.builtins.heap_arrays import (
 )
 from cram_sfi.machine.builtins.registry import (
     BuiltinContext,
+    HeapArgument,
     LispError,
     Values,
     builtin,
@@ -700,22 +701,15 @@ def resolved(heap_get, value: object) -> object:
     """`value` with each non-simple array in it, at any depth of conses and simple vectors,
     replaced by a simple copy (for printing); `value` itself when it holds none. `heap_get`
     reads the heap (a machine's `heap_get`)."""
-    kind = type(value)
-    if kind is HeapArray:
-        return resolved(heap_get, snapshot(heap_get, value))
-    if kind is Cons:
-        cells, tail = [], value
-        while type(tail) is Cons:
-            cells.append(tail.car)
-            tail = tail.cdr
-        items = [resolved(heap_get, item) for item in cells]
-        new_tail = resolved(heap_get, tail)
-        unchanged = new_tail is tail and all(map(operator.is_, items, cells))
-        return value if unchanged else lisp_list(items, new_tail)
-    if kind is LispVector:
-        items = [resolved(heap_get, item) for item in value.items]
-        return value if all(map(operator.is_, items, value.items)) else LispVector(items)
-    return value
+    copies: dict[HeapArray, object] = {}
+
+    def copy_of(array: HeapArray) -> object:
+        if array not in copies:
+            copies[array] = snapshot(heap_get, array)  # what an array inside itself shows
+            copies[array] = with_copies(copies[array], copy_of)
+        return copies[array]
+
+    return with_copies(value, copy_of)
 
 
 def array_type_of(ctx: BuiltinContext, array: object) -> object:
@@ -750,3 +744,42 @@ def array_class_names(array: object) -> list[str]:
     if array.is_bit_vector:
         return ["BIT-VECTOR", "VECTOR", "ARRAY", "SEQUENCE"]
     return ["VECTOR", "ARRAY", "SEQUENCE"]
+
+
+def call_with_copies(heap_get, function, args: tuple, error: HeapArgument) -> object:
+    """Call `function` again with `args`, after it raised `error` for a non-simple array it
+    does not take: with a simple copy of that array wherever it is in the arguments (in
+    conses and simple vectors too), until it takes what it is given (each array is copied
+    once, so the copies of one array are one object)."""
+    copies: dict[HeapArray, object] = {}
+    while True:
+        datum = error.slots["DATUM"]
+        if datum in copies:
+            raise error
+        copies[datum] = snapshot(heap_get, datum)
+        try:
+            return function(*(with_copies(arg, lambda array: copies.get(array, array))
+                              for arg in args))
+        except HeapArgument as again:
+            error = again
+
+
+def with_copies(value: object, copy_of: Callable[[HeapArray], object]) -> object:
+    """`value` with each non-simple array in it, at any depth of conses and simple vectors,
+    replaced by `copy_of(array)`; `value` itself when that changes nothing."""
+    kind = type(value)
+    if kind is HeapArray:
+        return copy_of(value)
+    if kind is Cons:
+        cells, tail = [], value
+        while type(tail) is Cons:
+            cells.append(tail.car)
+            tail = tail.cdr
+        items = [with_copies(item, copy_of) for item in cells]
+        new_tail = with_copies(tail, copy_of)
+        unchanged = new_tail is tail and all(map(operator.is_, items, cells))
+        return value if unchanged else lisp_list(items, new_tail)
+    if kind is LispVector:
+        items = [with_copies(item, copy_of) for item in value.items]
+        return value if all(map(operator.is_, items, value.items)) else LispVector(items)
+    return value

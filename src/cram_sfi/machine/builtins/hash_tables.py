@@ -25,6 +25,7 @@ from cram_sfi.lisp.data import (
     cl_symbol,
     lisp_list,
 )
+from cram_sfi.machine.builtins.heap_arrays import HeapArray
 from cram_sfi.machine.builtins.numbers import REAL_TYPES
 from cram_sfi.machine.builtins.registry import (
     BuiltinContext,
@@ -110,6 +111,8 @@ def eql_key(key: object) -> object:
 
 
 def equal_key(key: object) -> object:
+    if type(key) is HeapArray and key.is_string:
+        raise type_error(key, "SIMPLE-STRING")  # looked up again with a simple copy
     if isinstance(key, Cons):
         items = []
         while isinstance(key, Cons):
@@ -122,6 +125,8 @@ def equal_key(key: object) -> object:
 
 
 def equalp_key(key: object) -> object:
+    if type(key) is HeapArray:
+        raise type_error(key, "SIMPLE-ARRAY")  # looked up again with a simple copy
     if isinstance(key, Cons):
         items = []
         while isinstance(key, Cons):

@@ -66,7 +66,11 @@ def is_equal(a: object, b: object) -> bool:
             a, b = a.cdr, b.cdr
             continue
         if type(a) is str:
+            if type(b) is HeapArray and b.is_string:
+                raise type_error(b, "SIMPLE-STRING")  # compared again with a simple copy
             return type(b) is str and a == b
+        if type(a) is HeapArray and a.is_string and _is_string(b):
+            raise type_error(a, "SIMPLE-STRING")
         return is_eql(a, b)
 
 
@@ -87,7 +91,7 @@ def is_equalp(a: object, b: object) -> bool:
         if type(a) is str and type(b) is str:
             return len(a) == len(b) and _fold(a) == _fold(b)
         if type(a) is HeapArray or type(b) is HeapArray:
-            # compared by contents: the machine calls EQUALP again with simple copies
+            # compared by contents: the machine calls EQUALP again with a simple copy
             raise type_error(a if type(a) is HeapArray else b, "SIMPLE-ARRAY")
         if _is_vector(a):
             return _is_vector(b) and _vectors_equalp(a, b)
