@@ -8,8 +8,9 @@ element type, the rank, whether there is a fill pointer) is kept in the handle, 
 need no heap.
 
 Builtins that only read a sequence need not know these arrays: `registry.type_error` of a
-`HeapArray` raises `HeapArgument`, and the machine calls the builtin again with each heap array
-replaced by `snapshot`, a simple array of its active elements.
+`HeapArray` raises `HeapArgument`, and the machine calls the builtin again with `snapshot` of
+that array, a simple array of its active elements, wherever the array is in the arguments
+(`arrays.call_with_copies`).
 """
 
 from __future__ import annotations

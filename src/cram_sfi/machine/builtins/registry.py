@@ -42,7 +42,8 @@ class LispError(Exception):
 
 class HeapArgument(LispError):
     """A TYPE-ERROR for a non-simple array (`heap_arrays.HeapArray`) given to a builtin that
-    does not take one: the machine calls the builtin again with a simple copy of the array."""
+    does not take one: the machine calls the builtin again with a simple copy of the array
+    (a builtin must raise it before any side effect)."""
 
 
 def type_error(datum: object, expected_type: str) -> LispError:
