@@ -28,7 +28,7 @@ QUOTE = cl_symbol("QUOTE")
 # The SFI-IMPL functions expansions call (places.py and loop.py say what each does).
 IMPL = {name: impl_symbol(name) for name in (
     "PUTHASH", "SET-SLOT-VALUE", "WITH-CAR", "WITH-CDR", "WITH-NTH", "WITH-NTHCDR",
-    "WITH-GETF", "WITH-ELT", "WITH-AREF", "WITH-ROW-MAJOR-AREF", "WITHOUT-PROPERTY",
+    "WITH-GETF", "WITH-ELT", "WITH-AREF", "WITH-ROW-MAJOR-AREF", "WITH-SUBSEQ", "WITHOUT-PROPERTY",
     "HASH-TABLE-PAIRS")}
 
 

@@ -4,14 +4,15 @@ DECF REMF MULTIPLE-VALUE-SETQ.
 A place is analysed once into a `Place`, as CL's GET-SETF-EXPANSION does: temporaries that
 evaluate its subforms exactly once, left to right, a form that reads it and a way to write it.
 
-Deliberate deviation from CL: conses, vectors and strings are immutable in this machine, so the
-places CAR CDR FIRST..TENTH REST NTH NTHCDR C[AD]{2,4}R GETF AREF SVREF CHAR SCHAR ELT are
-*functional*. Writing one rebuilds its structure with an SFI-IMPL helper and writes the rebuilt
-structure to the enclosing place: `(setf (car x) v)` stores `(sfi-impl::with-car x v)` into `x`,
-`(setf (cadr (gethash k h)) v)` rebuilds the list and stores it with PUTHASH. The enclosing place
-is read again when it is written, so several updates of one structure in one form, as in
-`(rotatef (car x) (cadr x))`, compose as they would by mutation. The difference is observable only
-when the structure is shared: another variable holding the same list keeps seeing the old one.
+Deliberate deviation from CL: conses and simple arrays are immutable in this machine, so the
+places CAR CDR FIRST..TENTH REST NTH NTHCDR C[AD]{2,4}R GETF AREF SVREF CHAR SCHAR BIT SBIT
+ROW-MAJOR-AREF ELT SUBSEQ are *functional*. Writing one rebuilds its structure with an SFI-IMPL
+helper and writes the rebuilt structure to the enclosing place: `(setf (car x) v)` stores
+`(sfi-impl::with-car x v)` into `x`, `(setf (cadr (gethash k h)) v)` rebuilds the list and stores
+it with PUTHASH. The enclosing place is read again when it is written, so several updates of one
+structure in one form, as in `(rotatef (car x) (cadr x))`, compose as they would by mutation. The
+difference is observable only when the structure is shared: another variable holding the same
+list keeps seeing the old one. (A non-simple array is changed in place, and shared as usual.)
 Where CL would mutate a structure returned by an arbitrary function, `(setf (car (f y)) v)`
 calls `(setf f)` with the rebuilt list. (SETF GETF) on a missing key adds `key value` in front,
 as CL does.
@@ -23,7 +24,8 @@ Helpers the machine implements (each returns a fresh structure, old first, new v
 `(with-car cons new)`, `(with-cdr cons new)`, `(with-nth list new n)`, `(with-nthcdr list new n)`,
 `(with-getf plist new indicator)`, `(with-elt sequence new index)`,
 `(with-aref array new subscript...)`, `(with-row-major-aref array new index)` (these two change
-a non-simple array in place and return it); `(without-property plist indicator)` => the plist
+a non-simple array in place and return it), `(with-subseq sequence new start [end])` (as
+REPLACE); `(without-property plist indicator)` => the plist
 without its first `indicator` property, and whether it had one; and the mutating stores
 `(puthash key table new)`, `(set-slot-value object slot-name new)`, which return `new`.
 """
@@ -256,6 +258,7 @@ ACCESSORS: dict[Symbol, Callable[[Cons, MacroEnvironment], Place]] = {
     cl_symbol("BIT"): Functional("WITH-AREF", keys=(0, None)),
     cl_symbol("SBIT"): Functional("WITH-AREF", keys=(0, None)),
     cl_symbol("ROW-MAJOR-AREF"): Functional("WITH-ROW-MAJOR-AREF", keys=(1, 1)),
+    cl_symbol("SUBSEQ"): Functional("WITH-SUBSEQ", keys=(1, 2)),
     cl_symbol("FIRST"): _rewritten(lambda place: call(place, "CAR", _one_argument(place))),
     cl_symbol("REST"): _rewritten(lambda place: call(place, "CDR", _one_argument(place))),
     **{cl_symbol(name): _rewritten(_nth_alias(index + 1)) for index, name in enumerate(_ORDINALS)},

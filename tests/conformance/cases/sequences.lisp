@@ -172,3 +172,14 @@
 (let ((class (find-class 'renamed-class)))
   (setf (class-name class) 'new-class-name)
   (class-name class))
+
+;;; case: setf-subseq-replaces-part-of-a-sequence
+(let ((s (copy-seq "abcdef")) (l (list 1 2 3 4)) (v (make-array 4 :adjustable t :initial-element 0)))
+  (setf (subseq s 1 3) "XYZ")
+  (setf (subseq l 2) '(a b c))
+  (setf (subseq v 1) #(7 8))
+  (list s l v))
+
+;;; case: sxhash-of-a-string-with-a-fill-pointer-is-that-of-its-contents
+(= (sxhash (make-array 2 :element-type 'character :fill-pointer 2 :initial-contents "ab"))
+   (sxhash "ab"))

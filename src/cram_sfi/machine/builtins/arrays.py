@@ -48,7 +48,7 @@ from cram_sfi.machine.builtins.registry import (
 )
 from cram_sfi.machine.builtins.strings import index_error
 
-ARRAY_DIMENSION_LIMIT = 2 ** 62 - 1  # SBCL's ARRAY-DIMENSION-LIMIT on 64 bits
+ARRAY_DIMENSION_LIMIT = 4611686018427387901  # SBCL's on 64 bits
 
 
 # --- element types ------------------------------------------------------------------------------

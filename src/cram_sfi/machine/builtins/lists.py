@@ -12,8 +12,16 @@ import zlib
 
 from cram_sfi.lisp.data import NIL, Cons, T, as_bool, cl_symbol, lisp_list
 from cram_sfi.lisp.printer import prin1_to_string
+from cram_sfi.machine.builtins.arrays import with_copies
+from cram_sfi.machine.builtins.heap_arrays import HeapArray, snapshot
 from cram_sfi.machine.builtins.predicates import is_eq, is_eql, test_function
-from cram_sfi.machine.builtins.registry import LispError, builtin, parse_keywords, type_error
+from cram_sfi.machine.builtins.registry import (
+    BuiltinContext,
+    LispError,
+    builtin,
+    parse_keywords,
+    type_error,
+)
 from cram_sfi.machine.builtins.sequences import Test, list_items, sequence_options
 
 # --- accessors ----------------------------------------------------------------------------------
@@ -240,11 +248,16 @@ def nbutlast(value: object, count: object = 1) -> object:
     return butlast(value, count)
 
 
-@builtin("SXHASH")
-def sxhash(value: object) -> int:
+@builtin("SXHASH", context=True)
+def sxhash(ctx: BuiltinContext, value: object) -> int:
     """A non-negative fixnum, equal for EQUAL objects (the same in every run: from the
-    printed form, which EQUAL objects share)."""
-    return zlib.crc32(prin1_to_string(value, pretty=False).encode("utf-8"))
+    printed form, which EQUAL objects share; a string with a fill pointer is printed as its
+    contents, as EQUAL compares it)."""
+    def copy_of(array: HeapArray) -> object:
+        return snapshot(ctx.heap_get, array) if array.is_string else array
+
+    printed = prin1_to_string(with_copies(value, copy_of), pretty=False)
+    return zlib.crc32(printed.encode("utf-8"))
 
 
 @builtin("LDIFF")

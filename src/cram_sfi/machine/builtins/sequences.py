@@ -23,6 +23,7 @@ from cram_sfi.lisp.data import (
     Symbol,
     as_bool,
     cl_symbol,
+    keyword,
     lisp_list,
 )
 from cram_sfi.machine.builtins.arrays import (
@@ -498,6 +499,14 @@ def replace(ctx: BuiltinContext, target: object, source: object, *keywords: obje
     count = min(end1 - start1, end2 - start2)
     items[start1:start1 + count] = source_items[start2:start2 + count]
     return _store_items(ctx, target, items)
+
+
+@builtin("SFI-IMPL:WITH-SUBSEQ", context=True)
+def with_subseq(ctx: BuiltinContext, sequence: object, new: object, start: object,
+                end: object = NIL) -> object:
+    """(setf (subseq sequence start end) new): the sequence with [start, end) replaced by the
+    elements of `new`, as many as both have (see REPLACE)."""
+    return replace(ctx, sequence, new, keyword("START1"), start, keyword("END1"), end)
 
 
 @builtin("FILL", context=True)
