@@ -24,6 +24,15 @@ STRUCTURAL = frozenset({
     "SFI-IMPL:PUTHASH", "SFI-IMPL:LOG-MESSAGE",
 })
 
+# Builtins that store one argument (by position) without looking at it: a symbolic value there
+# is stored as it is.
+STORED_ARGUMENT = {
+    "SFI-IMPL:WITH-CAR": 1, "SFI-IMPL:WITH-CDR": 1, "SFI-IMPL:WITH-NTH": 1,
+    "SFI-IMPL:WITH-NTHCDR": 1, "SFI-IMPL:WITH-GETF": 1, "SFI-IMPL:WITH-ELT": 1,
+    "SFI-IMPL:WITH-AREF": 1, "SFI-IMPL:WITH-ROW-MAJOR-AREF": 1, "VECTOR-PUSH": 0,
+    "VECTOR-PUSH-EXTEND": 0, "FILL": 1,
+}
+
 
 def truth_of(value: Sym) -> Sym:
     """The boolean Sym 'value is non-NIL'."""
@@ -40,7 +49,7 @@ def negate(condition: Sym) -> Sym:
 
 def call_symbolic(m, builtin: Builtin, args: tuple) -> None:
     name = builtin.symbol_name
-    if name in STRUCTURAL:
+    if name in STRUCTURAL or _only_stored_symbolic(name, args):
         m.value = builtin.function(m, *args) if builtin.context else builtin.function(*args)
         m.mv = None
         return
@@ -56,6 +65,12 @@ def call_symbolic(m, builtin: Builtin, args: tuple) -> None:
                              "values")
     m.value = implementation(*args)
     m.mv = None
+
+
+def _only_stored_symbolic(name: str, args: tuple) -> bool:
+    stored = STORED_ARGUMENT.get(name)
+    return stored is not None and all(type(arg) is not Sym
+                                      for index, arg in enumerate(args) if index != stored)
 
 
 def _decided_for_designator(m, builtin: Builtin, args: tuple) -> object | None:

@@ -47,6 +47,8 @@ from cram_sfi.machine.builtins.registry import (
     type_error,
 )
 from cram_sfi.machine.builtins.strings import index_error
+from cram_sfi.machine.values import IncompletePath
+from cram_sfi.solver.terms import Sym
 
 ARRAY_DIMENSION_LIMIT = 4611686018427387901  # SBCL's on 64 bits
 
@@ -170,7 +172,10 @@ def row_major_index(dimensions: tuple[int, ...], subscripts: Sequence[object]) -
 
 
 def check_element(element_type: object, value: object) -> None:
-    """A TYPE-ERROR unless an array of `element_type` can hold `value`."""
+    """A TYPE-ERROR unless an array of `element_type` can hold `value` (a symbolic value in a
+    string or bit array ends the path as incomplete)."""
+    if element_type is not T and type(value) is Sym:
+        raise IncompletePath(f"a symbolic value stored in an array of {element_type.name}")
     if _is_character_type(element_type) and type(value) is not Char:
         raise type_error(value, "CHARACTER")
     if element_type is BIT and value not in (0, 1):
