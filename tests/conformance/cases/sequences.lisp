@@ -183,3 +183,7 @@
 ;;; case: sxhash-of-a-string-with-a-fill-pointer-is-that-of-its-contents
 (= (sxhash (make-array 2 :element-type 'character :fill-pointer 2 :initial-contents "ab"))
    (sxhash "ab"))
+
+;;; case: coerce-and-make-sequence-to-bit-vectors
+(list (coerce (coerce '(1 0 1) 'bit-vector) 'list) (bit-vector-p (coerce '(1 0) '(vector bit)))
+      (coerce (make-sequence 'bit-vector 3) 'list) (length (make-sequence '(vector bit) 2)))

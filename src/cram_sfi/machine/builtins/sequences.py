@@ -179,17 +179,20 @@ _STRING_ELEMENT_TYPES = {"CHARACTER", "BASE-CHAR", "STANDARD-CHAR"}
 
 _SEQUENCE_KINDS = {"LIST": "list", "CONS": "list", "STRING": "string", "SIMPLE-STRING": "string",
                    "BASE-STRING": "string", "SIMPLE-BASE-STRING": "string", "VECTOR": "vector",
-                   "SIMPLE-VECTOR": "vector", "ARRAY": "vector", "SIMPLE-ARRAY": "vector"}
+                   "SIMPLE-VECTOR": "vector", "ARRAY": "vector", "SIMPLE-ARRAY": "vector",
+                   "BIT-VECTOR": "bits", "SIMPLE-BIT-VECTOR": "bits"}
 
 
 def _sequence_kind(type_spec: object) -> str | None:
-    """"list", "string" or "vector" for a sequence type specifier, else None."""
+    """"list", "string", "bits" or "vector" for a sequence type specifier, else None."""
     if isinstance(type_spec, Cons):
         head, arguments = type_spec.car, type_spec.cdr
         element = arguments.car if isinstance(arguments, Cons) else cl_symbol("*")
-        if isinstance(element, Symbol) and element.name in _STRING_ELEMENT_TYPES \
-                and head in (cl_symbol("VECTOR"), cl_symbol("SIMPLE-ARRAY"), cl_symbol("ARRAY")):
-            return "string"
+        if head in (cl_symbol("VECTOR"), cl_symbol("SIMPLE-ARRAY"), cl_symbol("ARRAY")):
+            if isinstance(element, Symbol) and element.name in _STRING_ELEMENT_TYPES:
+                return "string"
+            if element is cl_symbol("BIT"):
+                return "bits"
         type_spec = head
     if isinstance(type_spec, Symbol) and type_spec.package is COMMON_LISP:
         return _SEQUENCE_KINDS.get(type_spec.name)
@@ -201,6 +204,11 @@ def _as_kind(kind: str, items: Sequence[object]) -> object:
         return lisp_list(items)
     if kind == "string":
         return string_from_items(items)
+    if kind == "bits":
+        for item in items:
+            if type(item) is not int or item not in (0, 1):
+                raise type_error(item, "BIT")
+        return BitVector(items)
     return LispVector(items)
 
 
@@ -535,5 +543,5 @@ def make_sequence(result_type: object, size: object, *keywords: object) -> objec
         raise _unsupported_type("MAKE-SEQUENCE", result_type)
     if type(size) is not int or size < 0:
         raise type_error(size, "UNSIGNED-BYTE")
-    default = Char(0) if kind == "string" else 0 if kind == "vector" else NIL
+    default = Char(0) if kind == "string" else NIL if kind == "list" else 0
     return _as_kind(kind, [options.get("INITIAL-ELEMENT", default)] * size)
