@@ -149,7 +149,9 @@
 (mapcar #'upgraded-array-element-type
         '(t character standard-char base-char bit fixnum (integer 0 5) (unsigned-byte 8)
           (signed-byte 8) (signed-byte 32) (mod 300) single-float double-float symbol
-          (integer -1 1) (unsigned-byte 64) (integer 0 1)))
+          (integer -1 1) (unsigned-byte 64) (integer 0 1) (unsigned-byte 62) (unsigned-byte 63)
+          (integer 0 4611686018427387903) (signed-byte 62) (signed-byte 64) (unsigned-byte 65)
+          (integer -5 300) (signed-byte 9) (signed-byte *)))
 
 ;;; case: compound-array-types
 (list (typep "ab" '(simple-array character (2))) (typep "ab" '(string 3))

@@ -15,6 +15,7 @@ import operator
 from collections.abc import Callable, Sequence
 
 from cram_sfi.lisp.data import (
+    COMMON_LISP,
     NIL,
     BitVector,
     Char,
@@ -55,7 +56,7 @@ ARRAY_DIMENSION_LIMIT = 4611686018427387901  # SBCL's on 64 bits
 
 # --- element types ------------------------------------------------------------------------------
 
-_UNSIGNED_WIDTHS = (1, 2, 4, 7, 8, 15, 16, 31, 32, 62, 64)
+_UNSIGNED_WIDTHS = (1, 2, 4, 7, 8, 15, 16, 31, 32, 62, 63, 64)
 _SIGNED_WIDTHS = (8, 16, 32, 64)
 _FIXNUM_BITS = 62
 
@@ -63,7 +64,7 @@ _FIXNUM_BITS = 62
 def upgraded_element_type(spec: object) -> object:
     """The element type SBCL makes arrays of for `spec` (UPGRADED-ARRAY-ELEMENT-TYPE)."""
     if isinstance(spec, Symbol):
-        name = spec.name if spec.package is cl_symbol("T").package else None
+        name = spec.name if spec.package is COMMON_LISP else None
         if name == "CHARACTER":
             return CHARACTER
         if name == "STANDARD-CHAR":
@@ -102,8 +103,6 @@ def _integer_range_type(low: int, high: int) -> object:
             if high < 2 ** width:
                 if width == 1:
                     return BIT
-                if width == _FIXNUM_BITS:
-                    return lisp_list([cl_symbol("UNSIGNED-BYTE"), 62])
                 return lisp_list([cl_symbol("UNSIGNED-BYTE"), width])
         return T
     for width in _SIGNED_WIDTHS:
