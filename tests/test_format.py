@@ -126,6 +126,9 @@ class RecordingContext:
     def current_package(self):
         return REGISTRY.cl_user
 
+    def heap_get(self, location: int) -> object:
+        raise AssertionError("nothing printed here lives in the heap")
+
 
 def test_format_builtin_is_registered_with_a_context():
     assert BUILTINS["FORMAT"].context and BUILTINS["FORMAT"].function is lisp_format

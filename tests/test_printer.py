@@ -425,6 +425,9 @@ class OutputContext:
     def current_package(self):
         return self.package
 
+    def heap_get(self, location: int) -> object:
+        raise AssertionError("nothing printed here lives in the heap")
+
 
 def _call(name: str, ctx: OutputContext, *args: object) -> object:
     return BUILTINS[name].function(ctx, *args)

@@ -7,7 +7,6 @@ from __future__ import annotations
 
 from dataclasses import dataclass, field
 from pathlib import Path
-from types import SimpleNamespace
 
 from cram_sfi.explorer.search import DEFAULT_LIMITS, Exploration, Explorer, Limits
 from cram_sfi.lisp.data import Cons, PackageRegistry, Symbol, cl_symbol
@@ -179,7 +178,7 @@ def to_outcome(result: RunResult, registry: PackageRegistry) -> Outcome:
     from cram_sfi.machine.builtins.arrays import resolved
 
     if result.kind == "value":
-        value = resolved(SimpleNamespace(heap_get=result.state.heap.__getitem__), result.value)
+        value = resolved(result.state.heap.__getitem__, result.value)
         return Outcome("value", prin1_to_string(value, registry.cl_user, pretty=False), result)
     if result.kind == "escaped":
         return Outcome("condition", condition_name(result.condition), result)

@@ -701,15 +701,15 @@ def bit_not(ctx: BuiltinContext, array: object, result: object = NIL) -> object:
     return _bit_result(ctx, array, result, dimensions, [1 - item for item in items])
 
 
-def resolved(ctx: BuiltinContext, value: object) -> object:
+def resolved(heap_get, value: object) -> object:
     """`value` with each non-simple array in it, at any depth of conses and simple vectors,
-    replaced by a simple copy (for printing); `value` itself when it holds none (then the
-    heap is not read)."""
+    replaced by a simple copy (for printing); `value` itself when it holds none. `heap_get`
+    reads the heap (a machine's `heap_get`)."""
     copies: dict[HeapArray, object] = {}
 
     def copy_of(array: HeapArray) -> object:
         if array not in copies:
-            copies[array] = snapshot(ctx.heap_get, array)  # what an array inside itself shows
+            copies[array] = snapshot(heap_get, array)  # what an array inside itself shows
             copies[array] = with_copies(copies[array], copy_of)
         return copies[array]
 

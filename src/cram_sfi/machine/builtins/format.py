@@ -57,7 +57,7 @@ def lisp_format(ctx: BuiltinContext, destination: object, control: object, *args
     """(format destination control &rest args): destination NIL returns the string, T writes."""
     if not isinstance(control, str):
         raise type_error(control, "STRING")
-    args = tuple(resolved(ctx, arg) for arg in args)
+    args = tuple(resolved(ctx.heap_get, arg) for arg in args)
     if destination is NIL:
         return format_to_string(control, list(args), ctx.current_package(),
                                 pretty=print_pretty(ctx))

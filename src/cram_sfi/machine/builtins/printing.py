@@ -27,27 +27,27 @@ def _check_stream(stream: object) -> None:
 
 
 def _print(ctx: BuiltinContext, obj: object, escape: bool) -> None:
-    ctx.write_output(write_to_string(resolved(ctx, obj), escape=escape,
+    ctx.write_output(write_to_string(resolved(ctx.heap_get, obj), escape=escape,
                                      package=ctx.current_package(), column=output_column(ctx),
                                      pretty=print_pretty(ctx)))
 
 
 @builtin("PRIN1-TO-STRING", context=True)
 def prin1_to_string(ctx: BuiltinContext, obj: object) -> str:
-    return write_to_string(resolved(ctx, obj), escape=True, package=ctx.current_package(),
+    return write_to_string(resolved(ctx.heap_get, obj), escape=True, package=ctx.current_package(),
                            pretty=print_pretty(ctx))
 
 
 @builtin("PRINC-TO-STRING", context=True)
 def princ_to_string(ctx: BuiltinContext, obj: object) -> str:
-    return write_to_string(resolved(ctx, obj), escape=False, package=ctx.current_package(),
+    return write_to_string(resolved(ctx.heap_get, obj), escape=False, package=ctx.current_package(),
                            pretty=print_pretty(ctx))
 
 
 @builtin("WRITE-TO-STRING", context=True)
 def write_to_string_builtin(ctx: BuiltinContext, obj: object, *keywords: object) -> str:
     """(write-to-string object &key ...): printed as by PRIN1; the keywords are ignored."""
-    return write_to_string(resolved(ctx, obj), escape=True, package=ctx.current_package(),
+    return write_to_string(resolved(ctx.heap_get, obj), escape=True, package=ctx.current_package(),
                            pretty=print_pretty(ctx))
 
 
@@ -70,7 +70,7 @@ def lisp_print(ctx: BuiltinContext, obj: object, stream: object = NIL) -> object
     """(print object): a newline, the object as by PRIN1, then a space."""
     _check_stream(stream)
     ctx.write_output("\n")
-    ctx.write_output(write_to_string(resolved(ctx, obj), escape=True,
+    ctx.write_output(write_to_string(resolved(ctx.heap_get, obj), escape=True,
                                      package=ctx.current_package(), pretty=print_pretty(ctx)))
     ctx.write_output(" ")
     return obj
