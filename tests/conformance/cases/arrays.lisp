@@ -266,3 +266,12 @@
 (list (kind-of (make-array 2 :fill-pointer 0))
       (kind-of (make-array 2 :element-type 'character :adjustable t))
       (kind-of (make-array '(2 2))) (kind-of (make-array 2 :element-type 'bit)) (kind-of 1))
+
+;;; case: delete-from-a-vector-with-a-fill-pointer-keeps-it-extensible
+(let ((v (make-array 0 :adjustable t :fill-pointer 0)))
+  (dolist (x '(1 2 3 2 4)) (vector-push-extend x v))
+  (setf v (delete 2 v))
+  (vector-push-extend 5 v)
+  (setf v (delete-if #'oddp v :count 1))
+  (setf v (delete-duplicates (progn (vector-push-extend 4 v) v)))
+  (list v (length v) (array-has-fill-pointer-p v)))

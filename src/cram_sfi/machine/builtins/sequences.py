@@ -28,6 +28,7 @@ from cram_sfi.lisp.data import (
 )
 from cram_sfi.machine.builtins.arrays import (
     sequence_elements,
+    set_fill_pointer,
     store_active_items,
     vector_element,
     vector_length,
@@ -532,6 +533,18 @@ def store_elements(ctx: BuiltinContext, sequence: object, items: object) -> obje
     """The sequence holding the elements of the list `items` (for SORT, NREVERSE, MAP-INTO):
     see REPLACE."""
     return _store_items(ctx, sequence, list_items(items))
+
+
+@builtin("SFI-IMPL:KEEP-ELEMENTS", context=True)
+def keep_elements(ctx: BuiltinContext, sequence: object, kept: object) -> object:
+    """What DELETE returns: a vector with a fill pointer holding the elements kept (its fill
+    pointer set to their number), else `kept` (what REMOVE returned)."""
+    if type(sequence) is not HeapArray or not sequence.has_fill_pointer:
+        return kept
+    items = _elements(ctx, kept)
+    store_active_items(ctx, sequence, items)
+    set_fill_pointer(ctx, sequence, len(items))
+    return sequence
 
 
 @builtin("MAKE-SEQUENCE")

@@ -222,10 +222,12 @@
     (remove-if (lambda (x) (funcall test item x)) sequence
                :key key :from-end from-end :start start :end end :count count)))
 
-(defun delete (item sequence &rest options) (apply #'remove item sequence options))
-(defun delete-if (predicate sequence &rest options) (apply #'remove-if predicate sequence options))
+(defun delete (item sequence &rest options)
+  (sfi-impl::keep-elements sequence (apply #'remove item sequence options)))
+(defun delete-if (predicate sequence &rest options)
+  (sfi-impl::keep-elements sequence (apply #'remove-if predicate sequence options)))
 (defun delete-if-not (predicate sequence &rest options)
-  (apply #'remove-if-not predicate sequence options))
+  (sfi-impl::keep-elements sequence (apply #'remove-if-not predicate sequence options)))
 
 (defun remove-duplicates (sequence &key key test test-not from-end (start 0) end)
   (let* ((items (sfi-impl::seq-list sequence))
@@ -246,7 +248,8 @@
             (push (car rest) kept))))
     (sfi-impl::like-sequence sequence (append head (nreverse kept) tail))))
 
-(defun delete-duplicates (sequence &rest options) (apply #'remove-duplicates sequence options))
+(defun delete-duplicates (sequence &rest options)
+  (sfi-impl::keep-elements sequence (apply #'remove-duplicates sequence options)))
 
 (defun substitute-if (new predicate sequence &key key count from-end (start 0) end)
   (declare (ignore from-end))
