@@ -149,7 +149,9 @@
 (mapcar #'upgraded-array-element-type
         '(t character standard-char base-char bit fixnum (integer 0 5) (unsigned-byte 8)
           (signed-byte 8) (signed-byte 32) (mod 300) single-float double-float symbol
-          (integer -1 1) (unsigned-byte 64) (integer 0 1)))
+          (integer -1 1) (unsigned-byte 64) (integer 0 1) (unsigned-byte 62) (unsigned-byte 63)
+          (integer 0 4611686018427387903) (signed-byte 62) (signed-byte 64) (unsigned-byte 65)
+          (integer -5 300) (signed-byte 9) (signed-byte *)))
 
 ;;; case: compound-array-types
 (list (typep "ab" '(simple-array character (2))) (typep "ab" '(string 3))
@@ -209,7 +211,22 @@
 
 ;;; case: equalp-of-a-non-simple-vector-and-a-simple-one
 (let ((v (make-array 2 :fill-pointer 2 :initial-contents '(1 2))))
-  (list (equalp v #(1 2)) (equal v v) (eql v v)))
+  (list (equalp v #(1 2)) (equal v v) (eql v v) (equal v #(1 2))
+        (equalp (list v) (list #(1 2))) (equal (list v) (list v))))
+
+;;; case: equal-compares-strings-with-fill-pointers-by-contents
+(let ((s (make-array 2 :element-type 'character :fill-pointer 2 :initial-contents "ab")))
+  (list (equal s "ab") (equal "ab" s) (equal (list s) (list "ab"))
+        (member s '("x" "ab") :test #'equal) (find "ab" (list s) :test #'string=)))
+
+;;; case: hash-tables-find-keys-that-are-strings-with-fill-pointers
+(let ((s (make-array 2 :element-type 'character :fill-pointer 2 :initial-contents "ab"))
+      (v (make-array 2 :fill-pointer 2 :initial-contents '(1 2)))
+      (equal-table (make-hash-table :test 'equal))
+      (equalp-table (make-hash-table :test 'equalp)))
+  (setf (gethash "ab" equal-table) 1)
+  (setf (gethash #(1 2) equalp-table) 2)
+  (list (gethash s equal-table) (gethash v equalp-table)))
 
 ;;; case: setf-functions-of-arrays
 (let ((v (make-array 2 :adjustable t :initial-element 0))
@@ -249,3 +266,12 @@
 (list (kind-of (make-array 2 :fill-pointer 0))
       (kind-of (make-array 2 :element-type 'character :adjustable t))
       (kind-of (make-array '(2 2))) (kind-of (make-array 2 :element-type 'bit)) (kind-of 1))
+
+;;; case: delete-from-a-vector-with-a-fill-pointer-keeps-it-extensible
+(let ((v (make-array 0 :adjustable t :fill-pointer 0)))
+  (dolist (x '(1 2 3 2 4)) (vector-push-extend x v))
+  (setf v (delete 2 v))
+  (vector-push-extend 5 v)
+  (setf v (delete-if #'oddp v :count 1))
+  (setf v (delete-duplicates (progn (vector-push-extend 4 v) v)))
+  (list v (length v) (array-has-fill-pointer-p v)))

@@ -156,3 +156,34 @@
   (setf (fdefinition 'defined-by-setf) (lambda (x) (* x 2)))
   (setf (symbol-function 'also-defined-by-setf) #'1+)
   (list (defined-by-setf 4) (also-defined-by-setf 1)))
+
+;;; case: setf-macro-function-defines-a-macro
+(setf (macro-function 'quote-rest) (lambda (form env) (declare (ignore env)) (list 'quote (cdr form))))
+(quote-rest 1 2)
+
+;;; case: setf-find-class-names-a-class
+(defclass named-twice () ())
+(setf (find-class 'also-named) (find-class 'named-twice))
+(list (eq (find-class 'also-named) (find-class 'named-twice))
+      (class-name (find-class 'also-named)))
+
+;;; case: setf-class-name-renames-a-class
+(defclass renamed-class () ())
+(let ((class (find-class 'renamed-class)))
+  (setf (class-name class) 'new-class-name)
+  (class-name class))
+
+;;; case: setf-subseq-replaces-part-of-a-sequence
+(let ((s (copy-seq "abcdef")) (l (list 1 2 3 4)) (v (make-array 4 :adjustable t :initial-element 0)))
+  (setf (subseq s 1 3) "XYZ")
+  (setf (subseq l 2) '(a b c))
+  (setf (subseq v 1) #(7 8))
+  (list s l v))
+
+;;; case: sxhash-of-a-string-with-a-fill-pointer-is-that-of-its-contents
+(= (sxhash (make-array 2 :element-type 'character :fill-pointer 2 :initial-contents "ab"))
+   (sxhash "ab"))
+
+;;; case: coerce-and-make-sequence-to-bit-vectors
+(list (coerce (coerce '(1 0 1) 'bit-vector) 'list) (bit-vector-p (coerce '(1 0) '(vector bit)))
+      (coerce (make-sequence 'bit-vector 3) 'list) (length (make-sequence '(vector bit) 2)))

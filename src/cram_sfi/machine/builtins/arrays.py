@@ -12,9 +12,10 @@ from __future__ import annotations
 
 import math
 import operator
-from collections.abc import Sequence
+from collections.abc import Callable, Sequence
 
 from cram_sfi.lisp.data import (
+    COMMON_LISP,
     NIL,
     BitVector,
     Char,
@@ -39,6 +40,7 @@ from cram_sfi.machine.builtins.heap_arrays import (
 )
 from cram_sfi.machine.builtins.registry import (
     BuiltinContext,
+    HeapArgument,
     LispError,
     Values,
     builtin,
@@ -46,13 +48,15 @@ from cram_sfi.machine.builtins.registry import (
     type_error,
 )
 from cram_sfi.machine.builtins.strings import index_error
+from cram_sfi.machine.values import IncompletePath
+from cram_sfi.solver.terms import Sym
 
-ARRAY_DIMENSION_LIMIT = 2 ** 62 - 1  # SBCL's ARRAY-DIMENSION-LIMIT on 64 bits
+ARRAY_DIMENSION_LIMIT = 4611686018427387901  # SBCL's on 64 bits
 
 
 # --- element types ------------------------------------------------------------------------------
 
-_UNSIGNED_WIDTHS = (1, 2, 4, 7, 8, 15, 16, 31, 32, 62, 64)
+_UNSIGNED_WIDTHS = (1, 2, 4, 7, 8, 15, 16, 31, 32, 62, 63, 64)
 _SIGNED_WIDTHS = (8, 16, 32, 64)
 _FIXNUM_BITS = 62
 
@@ -60,7 +64,7 @@ _FIXNUM_BITS = 62
 def upgraded_element_type(spec: object) -> object:
     """The element type SBCL makes arrays of for `spec` (UPGRADED-ARRAY-ELEMENT-TYPE)."""
     if isinstance(spec, Symbol):
-        name = spec.name if spec.package is cl_symbol("T").package else None
+        name = spec.name if spec.package is COMMON_LISP else None
         if name == "CHARACTER":
             return CHARACTER
         if name == "STANDARD-CHAR":
@@ -99,8 +103,6 @@ def _integer_range_type(low: int, high: int) -> object:
             if high < 2 ** width:
                 if width == 1:
                     return BIT
-                if width == _FIXNUM_BITS:
-                    return lisp_list([cl_symbol("UNSIGNED-BYTE"), 62])
                 return lisp_list([cl_symbol("UNSIGNED-BYTE"), width])
         return T
     for width in _SIGNED_WIDTHS:
@@ -169,7 +171,10 @@ def row_major_index(dimensions: tuple[int, ...], subscripts: Sequence[object]) -
 
 
 def check_element(element_type: object, value: object) -> None:
-    """A TYPE-ERROR unless an array of `element_type` can hold `value`."""
+    """A TYPE-ERROR unless an array of `element_type` can hold `value` (a symbolic value in a
+    string or bit array ends the path as incomplete)."""
+    if element_type is not T and type(value) is Sym:
+        raise IncompletePath(f"a symbolic value stored in an array of {element_type.name}")
     if _is_character_type(element_type) and type(value) is not Char:
         raise type_error(value, "CHARACTER")
     if element_type is BIT and value not in (0, 1):
@@ -250,6 +255,23 @@ def _flattened_contents(ctx: BuiltinContext, contents: object, sizes: tuple[int,
     for item in items:
         flat.extend(_flattened_contents(ctx, item, sizes[1:]))
     return flat
+
+
+def vector_length(ctx: BuiltinContext, vector: HeapArray) -> int:
+    """The length of a non-simple vector: its fill pointer, else its size."""
+    if vector.rank != 1:
+        raise type_error(vector, "SEQUENCE")
+    contents = _contents(ctx, vector)
+    fill = contents.fill_pointer
+    return contents.dimensions[0] if fill is None else fill
+
+
+def vector_element(ctx: BuiltinContext, vector: HeapArray, index: object) -> object:
+    """ELT of a non-simple vector: an element below its length."""
+    size = vector_length(ctx, vector)
+    if type(index) is not int or not 0 <= index < size:
+        raise index_error(index, size)
+    return _contents(ctx, vector).items[index]
 
 
 def sequence_elements(ctx: BuiltinContext, sequence: object) -> Sequence[object]:
@@ -683,22 +705,15 @@ def resolved(heap_get, value: object) -> object:
     """`value` with each non-simple array in it, at any depth of conses and simple vectors,
     replaced by a simple copy (for printing); `value` itself when it holds none. `heap_get`
     reads the heap (a machine's `heap_get`)."""
-    kind = type(value)
-    if kind is HeapArray:
-        return resolved(heap_get, snapshot(heap_get, value))
-    if kind is Cons:
-        cells, tail = [], value
-        while type(tail) is Cons:
-            cells.append(tail.car)
-            tail = tail.cdr
-        items = [resolved(heap_get, item) for item in cells]
-        new_tail = resolved(heap_get, tail)
-        unchanged = new_tail is tail and all(map(operator.is_, items, cells))
-        return value if unchanged else lisp_list(items, new_tail)
-    if kind is LispVector:
-        items = [resolved(heap_get, item) for item in value.items]
-        return value if all(map(operator.is_, items, value.items)) else LispVector(items)
-    return value
+    copies: dict[HeapArray, object] = {}
+
+    def copy_of(array: HeapArray) -> object:
+        if array not in copies:
+            copies[array] = snapshot(heap_get, array)  # what an array inside itself shows
+            copies[array] = with_copies(copies[array], copy_of)
+        return copies[array]
+
+    return with_copies(value, copy_of)
 
 
 def array_type_of(ctx: BuiltinContext, array: object) -> object:
@@ -733,3 +748,42 @@ def array_class_names(array: object) -> list[str]:
     if array.is_bit_vector:
         return ["BIT-VECTOR", "VECTOR", "ARRAY", "SEQUENCE"]
     return ["VECTOR", "ARRAY", "SEQUENCE"]
+
+
+def call_with_copies(heap_get, function, args: tuple, error: HeapArgument) -> object:
+    """Call `function` again with `args`, after it raised `error` for a non-simple array it
+    does not take: with a simple copy of that array wherever it is in the arguments (in
+    conses and simple vectors too), until it takes what it is given (each array is copied
+    once, so the copies of one array are one object)."""
+    copies: dict[HeapArray, object] = {}
+    while True:
+        datum = error.slots["DATUM"]
+        if datum in copies:
+            raise error
+        copies[datum] = snapshot(heap_get, datum)
+        try:
+            return function(*(with_copies(arg, lambda array: copies.get(array, array))
+                              for arg in args))
+        except HeapArgument as again:
+            error = again
+
+
+def with_copies(value: object, copy_of: Callable[[HeapArray], object]) -> object:
+    """`value` with each non-simple array in it, at any depth of conses and simple vectors,
+    replaced by `copy_of(array)`; `value` itself when that changes nothing."""
+    kind = type(value)
+    if kind is HeapArray:
+        return copy_of(value)
+    if kind is Cons:
+        cells, tail = [], value
+        while type(tail) is Cons:
+            cells.append(tail.car)
+            tail = tail.cdr
+        items = [with_copies(item, copy_of) for item in cells]
+        new_tail = with_copies(tail, copy_of)
+        unchanged = new_tail is tail and all(map(operator.is_, items, cells))
+        return value if unchanged else lisp_list(items, new_tail)
+    if kind is LispVector:
+        items = [with_copies(item, copy_of) for item in value.items]
+        return value if all(map(operator.is_, items, value.items)) else LispVector(items)
+    return value

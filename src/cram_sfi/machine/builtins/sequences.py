@@ -23,9 +23,16 @@ from cram_sfi.lisp.data import (
     Symbol,
     as_bool,
     cl_symbol,
+    keyword,
     lisp_list,
 )
-from cram_sfi.machine.builtins.arrays import sequence_elements, store_active_items
+from cram_sfi.machine.builtins.arrays import (
+    sequence_elements,
+    set_fill_pointer,
+    store_active_items,
+    vector_element,
+    vector_length,
+)
 from cram_sfi.machine.builtins.heap_arrays import HeapArray
 from cram_sfi.machine.builtins.numbers import REAL_TYPES, to_double, to_single
 from cram_sfi.machine.builtins.predicates import ATOMIC_TYPES, builtin_typep, test_function
@@ -95,8 +102,10 @@ def length(ctx: BuiltinContext, sequence: object) -> int:
         count += 1
         cell = cell.cdr
     if cell is not NIL:
-        if count == 0 and (type(sequence) is BitVector or type(sequence) is HeapArray):
-            return len(sequence_elements(ctx, sequence))
+        if type(sequence) is HeapArray:
+            return vector_length(ctx, sequence)
+        if type(sequence) is BitVector:
+            return len(sequence.items)
         raise type_error(sequence, "LIST" if count else "SEQUENCE")
     return count
 
@@ -104,8 +113,9 @@ def length(ctx: BuiltinContext, sequence: object) -> int:
 @builtin("ELT", context=True)
 def elt(ctx: BuiltinContext, sequence: object, index: object) -> object:
     """(elt sequence index): of a vector with a fill pointer, an active element."""
-    items = sequence_elements(ctx, sequence) if type(sequence) is HeapArray \
-        else sequence_items(sequence)
+    if type(sequence) is HeapArray:
+        return vector_element(ctx, sequence, index)
+    items = sequence_items(sequence)
     if type(index) is not int or not 0 <= index < len(items):
         raise index_error(index, len(items))
     return items[index]
@@ -170,17 +180,20 @@ _STRING_ELEMENT_TYPES = {"CHARACTER", "BASE-CHAR", "STANDARD-CHAR"}
 
 _SEQUENCE_KINDS = {"LIST": "list", "CONS": "list", "STRING": "string", "SIMPLE-STRING": "string",
                    "BASE-STRING": "string", "SIMPLE-BASE-STRING": "string", "VECTOR": "vector",
-                   "SIMPLE-VECTOR": "vector", "ARRAY": "vector", "SIMPLE-ARRAY": "vector"}
+                   "SIMPLE-VECTOR": "vector", "ARRAY": "vector", "SIMPLE-ARRAY": "vector",
+                   "BIT-VECTOR": "bits", "SIMPLE-BIT-VECTOR": "bits"}
 
 
 def _sequence_kind(type_spec: object) -> str | None:
-    """"list", "string" or "vector" for a sequence type specifier, else None."""
+    """"list", "string", "bits" or "vector" for a sequence type specifier, else None."""
     if isinstance(type_spec, Cons):
         head, arguments = type_spec.car, type_spec.cdr
         element = arguments.car if isinstance(arguments, Cons) else cl_symbol("*")
-        if isinstance(element, Symbol) and element.name in _STRING_ELEMENT_TYPES \
-                and head in (cl_symbol("VECTOR"), cl_symbol("SIMPLE-ARRAY"), cl_symbol("ARRAY")):
-            return "string"
+        if head in (cl_symbol("VECTOR"), cl_symbol("SIMPLE-ARRAY"), cl_symbol("ARRAY")):
+            if isinstance(element, Symbol) and element.name in _STRING_ELEMENT_TYPES:
+                return "string"
+            if element is cl_symbol("BIT"):
+                return "bits"
         type_spec = head
     if isinstance(type_spec, Symbol) and type_spec.package is COMMON_LISP:
         return _SEQUENCE_KINDS.get(type_spec.name)
@@ -192,6 +205,11 @@ def _as_kind(kind: str, items: Sequence[object]) -> object:
         return lisp_list(items)
     if kind == "string":
         return string_from_items(items)
+    if kind == "bits":
+        for item in items:
+            if type(item) is not int or item not in (0, 1):
+                raise type_error(item, "BIT")
+        return BitVector(items)
     return LispVector(items)
 
 
@@ -492,6 +510,14 @@ def replace(ctx: BuiltinContext, target: object, source: object, *keywords: obje
     return _store_items(ctx, target, items)
 
 
+@builtin("SFI-IMPL:WITH-SUBSEQ", context=True)
+def with_subseq(ctx: BuiltinContext, sequence: object, new: object, start: object,
+                end: object = NIL) -> object:
+    """(setf (subseq sequence start end) new): the sequence with [start, end) replaced by the
+    elements of `new`, as many as both have (see REPLACE)."""
+    return replace(ctx, sequence, new, keyword("START1"), start, keyword("END1"), end)
+
+
 @builtin("FILL", context=True)
 def fill(ctx: BuiltinContext, sequence: object, item: object, *keywords: object) -> object:
     """(fill sequence item &key start end)"""
@@ -509,6 +535,18 @@ def store_elements(ctx: BuiltinContext, sequence: object, items: object) -> obje
     return _store_items(ctx, sequence, list_items(items))
 
 
+@builtin("SFI-IMPL:KEEP-ELEMENTS", context=True)
+def keep_elements(ctx: BuiltinContext, sequence: object, kept: object) -> object:
+    """What DELETE returns: a vector with a fill pointer holding the elements kept (its fill
+    pointer set to their number), else `kept` (what REMOVE returned)."""
+    if type(sequence) is not HeapArray or not sequence.has_fill_pointer:
+        return kept
+    items = _elements(ctx, kept)
+    store_active_items(ctx, sequence, items)
+    set_fill_pointer(ctx, sequence, len(items))
+    return sequence
+
+
 @builtin("MAKE-SEQUENCE")
 def make_sequence(result_type: object, size: object, *keywords: object) -> object:
     """(make-sequence result-type size &key initial-element)"""
@@ -518,5 +556,5 @@ def make_sequence(result_type: object, size: object, *keywords: object) -> objec
         raise _unsupported_type("MAKE-SEQUENCE", result_type)
     if type(size) is not int or size < 0:
         raise type_error(size, "UNSIGNED-BYTE")
-    default = Char(0) if kind == "string" else 0 if kind == "vector" else NIL
+    default = Char(0) if kind == "string" else NIL if kind == "list" else 0
     return _as_kind(kind, [options.get("INITIAL-ELEMENT", default)] * size)
