@@ -21,8 +21,8 @@ FOR ... BEING THE HASH-KEYS/HASH-VALUES iterates `(sfi-impl::hash-table-pairs ta
 machine implements: a fresh list of the table's entries as (key . value) conses, in its iteration
 order, taken when the loop starts.
 
-Not supported: iteration clauses after main clauses (reported as errors), FOR ... BEING over
-packages' symbols (an error), and the LOOP-FINISH macro (left as a call).
+(LOOP-FINISH) in the body goes to the epilogue (a local macro around the loop's TAGBODY). Not
+supported: iteration clauses after main clauses (reported as errors).
 """
 
 from __future__ import annotations
@@ -222,6 +222,10 @@ class _LoopParser:
             call(self.whole, "RETURN-FROM", self.name, self.final_value)]
         tagbody = call(self.whole, "TAGBODY", *self.prologue, *iteration, self.end_tag,
                        *self.epilogue, *result)
+        # (loop-finish) in the body ends the iteration: the epilogue and result still run.
+        finish = lisp_list([cl_symbol("LOOP-FINISH"), NIL, lisp_list([
+            cl_symbol("QUOTE"), call(self.whole, "GO", self.end_tag)])])
+        tagbody = call(self.whole, "MACROLET", lisp_list([finish]), tagbody)
         accumulators = [(accumulator.variable, NIL if accumulator.category != "number" else 0)
                         for accumulator in self.accumulators.values()]
         return call(self.whole, "BLOCK", self.name,

@@ -96,3 +96,12 @@
 
 ;;; case: gethash-on-non-table-is-type-error
 (gethash 1 '(1 2))
+
+;;; case: hash-table-size-and-rehash-parameters-of-a-default-table
+(let ((h (make-hash-table))) (list (hash-table-size h) (hash-table-rehash-size h) (hash-table-rehash-threshold h)))
+
+;;; case: with-hash-table-iterator-gives-each-entry-then-nil
+(let ((h (make-hash-table)))
+  (setf (gethash :a h) 1)
+  (with-hash-table-iterator (next h)
+    (list (multiple-value-list (next)) (multiple-value-list (next)))))

@@ -193,3 +193,9 @@
 ;;; case: loop-being-each-present-symbol-in-a-package
 (defpackage :loop-present (:use) (:export #:shown) (:intern #:hidden))
 (sort (loop for s being each present-symbol in :loop-present collect (symbol-name s)) #'string<)
+
+;;; case: loop-finish-runs-the-epilogue
+(loop for i from 1 do (when (> i 2) (loop-finish)) finally (return i))
+
+;;; case: loop-finish-keeps-what-was-collected
+(loop for i in '(1 2 3) collect i do (when (= i 2) (loop-finish)))

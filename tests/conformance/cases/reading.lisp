@@ -290,3 +290,7 @@
 (let ((*readtable* (copy-readtable nil)))
   (set-syntax-from-char #\' #\")
   (read-from-string "('ab' 'c\\'d')"))
+
+;;; case: read-sequence-fills-an-adjustable-string
+(let ((s (make-array 3 :element-type 'character :adjustable t :initial-element #\x)))
+  (with-input-from-string (in "ab") (list (read-sequence s in) s)))

@@ -235,3 +235,25 @@ def hash_table_pairs(ctx: BuiltinContext, table: object) -> object:
     entries = sorted(_contents(ctx, _require_table(table)).entries.values(),
                      key=lambda entry: entry[0])
     return lisp_list(Cons(key, value) for _, key, value in entries)
+
+
+# SBCL's figures for a table made without :size, :rehash-size or :rehash-threshold (the machine's
+# tables have no capacity: the size is SBCL's default, never less than the count).
+_DEFAULT_SIZE = 7
+
+
+@builtin("HASH-TABLE-SIZE", context=True)
+def hash_table_size(ctx: BuiltinContext, table: object) -> int:
+    return max(_DEFAULT_SIZE, len(_contents(ctx, _require_table(table)).entries))
+
+
+@builtin("HASH-TABLE-REHASH-SIZE")
+def hash_table_rehash_size(table: object) -> float:
+    _require_table(table)
+    return SingleFloat(1.5)
+
+
+@builtin("HASH-TABLE-REHASH-THRESHOLD")
+def hash_table_rehash_threshold(table: object) -> float:
+    _require_table(table)
+    return SingleFloat(1.0)

@@ -363,3 +363,19 @@
 (defun maphash (function table)
   (dolist (pair (sfi-impl::hash-table-pairs table) nil)
     (funcall function (car pair) (cdr pair))))
+
+(defmacro with-hash-table-iterator ((name hash-table) &body body)
+  "(NAME) gives T, a key and its value, then NIL once every entry was given (the entries as
+they were when the form was entered)."
+  (let ((entries (gensym "ENTRIES")))
+    `(let ((,entries (sfi-impl::hash-table-pairs ,hash-table)))
+       (macrolet ((,name ()
+                    '(if ,entries
+                         (let ((entry (pop ,entries)))
+                           (values t (car entry) (cdr entry)))
+                         nil)))
+         ,@body))))
+
+(defmacro loop-finish ()
+  "Only LOOP bodies may use it: LOOP defines it there."
+  (error "LOOP-FINISH is only allowed inside LOOP"))

@@ -41,3 +41,19 @@
 (defun yes-or-no-p (&optional format-control &rest arguments)
   (when format-control (apply #'format nil format-control arguments))
   (if (sfi:sym-bool "YES-OR-NO-P") t nil))
+
+(defun read-sequence (sequence stream &key (start 0) end)
+  "Reads characters into SEQUENCE from START to END, in place: an adjustable array or one with
+a fill pointer (simple vectors, strings and lists are immutable in cram-sfi: an error)."
+  (unless (and (arrayp sequence)
+               (or (adjustable-array-p sequence) (array-has-fill-pointer-p sequence)))
+    (error "READ-SEQUENCE fills its sequence in place: cram-sfi supports it for adjustable ~
+            arrays and arrays with a fill pointer only (~S)" (type-of sequence)))
+  (let ((end (or end (length sequence)))
+        (index start))
+    (loop while (< index end)
+          do (let ((char (read-char stream nil nil)))
+               (unless char (return))
+               (setf (aref sequence index) char)
+               (incf index)))
+    index))
