@@ -111,13 +111,13 @@ def write_to_string(obj: object, *, escape: bool, package: Package | None = None
     The column decides where the pretty printer breaks lines; `base`, when given, is
     *print-base* with *print-radix* NIL (FORMAT's ~D, ~X and friends print through it).
     `pretty` is *print-pretty*: without it, lists print on one line and (quote x) is not
-    abbreviated. *print-length* and *print-level* are honoured without *print-pretty*.
+    abbreviated.
     """
     options = _Options(escape, package or DEFAULT_PACKAGE, variables, base)
     text = _atom_text(obj, options)
     if text is not None:
         return text
-    if not pretty or variables.length is not None or variables.level is not None:
+    if not pretty:
         return _plain_text(obj, options)
     return _pretty_text(obj, options, column)
 
@@ -801,32 +801,44 @@ def _is_block_list(obj: object) -> bool:
 
 
 class _Cursor:
-    """The elements of a list as a block printer consumes them (PPRINT-POP)."""
+    """The elements of a list as a block printer consumes them (PPRINT-POP); `left` is how
+    many more *print-length* allows (None: any number)."""
 
-    __slots__ = ("original", "rest")
+    __slots__ = ("original", "rest", "left")
 
-    def __init__(self, original: object):
+    def __init__(self, original: object, left: int | None = None):
         self.original = original
         self.rest = original
+        self.left = left
 
     def exhausted(self) -> bool:
         return self.rest is NIL
 
     def pop(self) -> object:
-        """The next element, or a `_DottedTail` when the list goes on as a non-list."""
+        """The next element, a `_DottedTail` when the list goes on as a non-list, or
+        `_ELLIPSIS` when *print-length* elements were popped."""
         rest = self.rest
         if type(rest) is Cons:
             head = rest.car
             if (head is not UNQUOTE and head is not UNQUOTE_SPLICING and head is not QUASIQUOTE
                     or not _singleton(rest.cdr)):  # _is_sugar_form, inlined: printing is hot
+                if self.left is not None:
+                    if not self.left:
+                        self.rest = NIL
+                        return _ELLIPSIS
+                    self.left -= 1
                 self.rest = rest.cdr
                 return head
         return NIL if rest is NIL else _DottedTail(rest)
 
 
+_ELLIPSIS = _Text("...")  # what PPRINT-POP writes past *print-length*, ending the block
+
+
 def _sub(body: Callable, popped: object) -> object:
-    """Request a block over a popped element (unless popping hit a dotted tail)."""
-    return popped if type(popped) is _DottedTail else _Sub(body, popped)
+    """Request a block over a popped element (unless popping hit a dotted tail or the
+    *print-length*)."""
+    return popped if type(popped) is _DottedTail or popped is _ELLIPSIS else _Sub(body, popped)
 
 
 Body = Callable[["_Sink", _Cursor], Iterator[object]]
@@ -1406,6 +1418,9 @@ def _vector_body(out: _Sink, items: _Cursor) -> Iterator[object]:
         if index:
             out.write(" ")  # FORMAT " ~:_": a string
             out.newline(FILL)
+        if items.left is not None and index >= items.left:
+            yield _ELLIPSIS
+            return
         yield item
 
 
@@ -1556,6 +1571,10 @@ class _Driver:
                 sink.write(". ")
                 frame.closing = True
                 request = request.tail
+            elif request is _ELLIPSIS:
+                sink.write(request.text)
+                frame.closing = True
+                continue
             self.start(request)
 
     def start(self, request: object) -> None:
@@ -1588,16 +1607,20 @@ class _Driver:
             request = _request_for(request, self.quote_sugar)  # a subclass of Cons
 
     def open_block(self, request: _Sub) -> None:
+        level = self.options.level
+        if level is not None and len(self.stack) >= level:
+            self.sink.write("#")
+            return
         restore = None
         if request.quote_sugar is not None:
             restore, self.quote_sugar = self.quote_sugar, request.quote_sugar
         self.sink.start_block(request.prefix)
-        body = request.body(self.sink, _Cursor(request.obj))
+        body = request.body(self.sink, _Cursor(request.obj, self.options.length))
         self.stack.append(_Frame(body, request.suffix, restore))
 
 
 def _pretty_text(obj: object, options: _Options, column: int) -> str:
-    if type(obj) is Cons:
+    if type(obj) is Cons and options.length is None and options.level is None:
         parts: list[str] = []
         if _plain_parts(obj, options, parts, 0):
             text = "".join(parts)
