@@ -184,7 +184,11 @@ class SynonymStream(LispStream):
     class_names = ("SYNONYM-STREAM", "STREAM")
 
     def target(self, ctx) -> LispStream:
-        return special(ctx, self.symbol)
+        stream = special(ctx, self.symbol)
+        if not isinstance(stream, LispStream):
+            raise LispError("TYPE-ERROR", f"The value of {self.symbol.name} is not a stream",
+                            DATUM=stream, EXPECTED_TYPE=cl_symbol("STREAM"))
+        return stream
 
     def write(self, ctx, text: str) -> None:
         self.check_open(ctx)

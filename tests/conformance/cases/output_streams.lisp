@@ -194,3 +194,10 @@
 (defvar *string-sink* (make-string-output-stream))
 (list (stream-element-type (make-synonym-stream '*string-sink*))
       (stream-external-format (make-synonym-stream '*string-sink*)))
+
+;;; case: standard-output-bound-to-a-non-stream-is-a-type-error
+(let ((*standard-output* 5)) (princ 1))
+
+;;; case: synonym-stream-to-a-non-stream-is-a-type-error
+(defvar *not-a-stream* 5)
+(write-char #\a (make-synonym-stream '*not-a-stream*))

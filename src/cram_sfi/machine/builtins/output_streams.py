@@ -72,7 +72,7 @@ def output_stream(ctx: BuiltinContext, designator: object) -> LispStream:
         read = getattr(ctx, "special_value", None)
         if read is None:
             return STDOUT
-        return read(STANDARD_OUTPUT if designator is NIL else TERMINAL_IO)
+        return require_stream(read(STANDARD_OUTPUT if designator is NIL else TERMINAL_IO))
     return require_stream(designator)
 
 

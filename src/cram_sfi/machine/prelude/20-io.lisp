@@ -117,3 +117,17 @@ standard printer's, and whether the standard table has an entry (conses)."
   "A function of (stream &rest arguments) that FORMATs CONTROL, returning the unused
 arguments; FORMAT takes it as its control."
   `(sfi-impl::%make-formatter ,control))
+
+(defmacro print-unreadable-object ((object stream &key type identity) &body body)
+  "#<, the object's type when TYPE, what BODY writes, an identity mark when IDENTITY (SBCL
+writes the object's address there: {0} stands for it), >."
+  (let ((value (gensym "OBJECT")) (out (gensym "STREAM")))
+    `(let ((,value ,object) (,out (sfi-impl::%output-stream ,stream)))
+       (when *print-readably*
+         (error 'print-not-readable :object ,value))
+       (write-string "#<" ,out)
+       ,@(when type `((prin1 (type-of ,value) ,out) (write-char #\Space ,out)))
+       ,@body
+       ,@(when identity `(,@(when body `((write-char #\Space ,out))) (write-string "{0}" ,out)))
+       (write-char #\> ,out)
+       nil)))
