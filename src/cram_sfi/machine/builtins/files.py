@@ -7,6 +7,7 @@ from __future__ import annotations
 
 from cram_sfi.lisp.data import NIL, Pathname, T, cl_symbol, keyword
 from cram_sfi.lisp.pathnames import parse_namestring
+from cram_sfi.lisp.printer import prin1_to_string
 from cram_sfi.machine.builtins.pathnames import any_namestring, to_pathname
 from cram_sfi.machine.builtins.registry import (
     BuiltinContext,
@@ -38,7 +39,8 @@ def open_file(ctx: BuiltinContext, filespec: object, *keywords: object) -> objec
     path = to_pathname(ctx, filespec)
     direction = options.get("DIRECTION", _INPUT)
     if direction not in (_INPUT, _OUTPUT, _IO, _PROBE):
-        raise LispError("TYPE-ERROR", f"OPEN: bad :direction {direction!r}", DATUM=direction,
+        shown = prin1_to_string(direction, pretty=False)
+        raise LispError("TYPE-ERROR", f"OPEN: bad :direction {shown}", DATUM=direction,
                         EXPECTED_TYPE=NIL)
     missing = options.get("IF-DOES-NOT-EXIST", _default_if_missing(direction, options))
     if missing is NIL:

@@ -18,6 +18,7 @@ from cram_sfi.lisp.data import (
     iter_list,
     lisp_list,
 )
+from cram_sfi.lisp.printer import prin1_to_string
 from cram_sfi.machine.builtins.predicates import ATOMIC_TYPES
 from cram_sfi.machine.builtins.registry import (
     BuiltinContext,
@@ -78,7 +79,8 @@ def output_stream(ctx: BuiltinContext, designator: object) -> LispStream:
 
 def _require_output_stream(value: object) -> LispStream:
     if not (isinstance(value, LispStream) and value.is_output):
-        raise LispError("TYPE-ERROR", f"The value {value!r} is not of type "
+        shown = prin1_to_string(value, pretty=False)
+        raise LispError("TYPE-ERROR", f"The value {shown} is not of type "
                                       "(SATISFIES OUTPUT-STREAM-P)",
                         DATUM=value, EXPECTED_TYPE=NIL)
     return value
@@ -86,7 +88,8 @@ def _require_output_stream(value: object) -> LispStream:
 
 def _require_input_stream(value: object) -> LispStream:
     if not (isinstance(value, LispStream) and value.is_input):
-        raise LispError("TYPE-ERROR", f"The value {value!r} is not of type "
+        shown = prin1_to_string(value, pretty=False)
+        raise LispError("TYPE-ERROR", f"The value {shown} is not of type "
                                       "(SATISFIES INPUT-STREAM-P)",
                         DATUM=value, EXPECTED_TYPE=NIL)
     return value

@@ -37,6 +37,7 @@ from cram_sfi.lisp.pathnames import (
     namestring,
     parse_namestring,
 )
+from cram_sfi.lisp.printer import prin1_to_string
 from cram_sfi.machine.builtins.predicates import ATOMIC_TYPES
 from cram_sfi.machine.builtins.registry import (
     BuiltinContext,
@@ -91,7 +92,8 @@ def to_pathname(ctx: BuiltinContext, designator: object) -> Pathname:
         return designator.pathname
     if type(designator) is SynonymStream:
         return to_pathname(ctx, designator.target(ctx))
-    raise LispError("SIMPLE-TYPE-ERROR", f"{designator!r} is not a pathname designator",
+    shown = prin1_to_string(designator, pretty=False)
+    raise LispError("SIMPLE-TYPE-ERROR", f"{shown} is not a pathname designator",
                     DATUM=designator, EXPECTED_TYPE=cl_symbol("PATHNAME"))
 
 
@@ -209,7 +211,8 @@ def _directory_argument(directory: object) -> object:
     parts = list(iter_list(directory)) if isinstance(directory, Cons) else None
     if not parts or parts[0] not in (ABSOLUTE, RELATIVE) \
             or not all(_is_directory_part(part) for part in parts[1:]):
-        raise LispError("SIMPLE-ERROR", f"{directory!r} is not a valid directory component")
+        shown = prin1_to_string(directory, pretty=False)
+        raise LispError("SIMPLE-ERROR", f"{shown} is not a valid directory component")
     return directory
 
 

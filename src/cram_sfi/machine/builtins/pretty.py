@@ -13,6 +13,7 @@ from dataclasses import dataclass
 import immutables
 
 from cram_sfi.lisp.data import NIL, Cons, Symbol, T, cl_symbol, lisp_list
+from cram_sfi.lisp.printer import prin1_to_string
 from cram_sfi.machine.builtins.format import print_pretty
 from cram_sfi.machine.builtins.output_streams import output_stream
 from cram_sfi.machine.builtins.printing import write_object
@@ -153,7 +154,8 @@ def pprint_tabular(ctx: BuiltinContext, stream: object, obj: object, colon: obje
 
 def _check_kind(kind: object, kinds: tuple[str, ...], type_name: str) -> None:
     if not (isinstance(kind, Symbol) and kind.is_keyword and kind.name in kinds):
-        raise LispError("SIMPLE-TYPE-ERROR", f"{kind!r} is not of type {type_name}",
+        shown = prin1_to_string(kind, pretty=False)
+        raise LispError("SIMPLE-TYPE-ERROR", f"{shown} is not of type {type_name}",
                         DATUM=kind, EXPECTED_TYPE=NIL)
 
 
