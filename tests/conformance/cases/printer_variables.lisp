@@ -163,3 +163,18 @@
         (let ((*print-level* 1)) (prin1-to-string ''(a (b))))
         (let ((*print-level* 2) (*print-length* 3))
           (prin1-to-string '(1 (2 (3 4 5 6)) 7 8)))))
+
+;;; case: format-logical-block-takes-a-list-argument
+(list (format nil "~<~A-~A~:>" '(1 2)) (format nil "~:<~A ~A~:>" '(1 2))
+      (format nil "~<[~;~A ~A~;]~:>" '(1 2)) (format nil "~<~A~:>x" 5)
+      (format nil "~<~@{~A~^, ~}~:>" '(1 2 3)))
+
+;;; case: format-logical-block-with-at-sign-takes-the-remaining-arguments
+(list (format nil "~@<~A ~:_~A~:>" 1 2) (format nil "Asserted~%  ~@<~A~:>~%not to return." 'x)
+      (format nil "~@<FLUENT ~A ~:_[~S]~:>" 'f 3) (format nil "~A~@<~A~:>~A" 1 2 3))
+
+;;; case: format-logical-block-ends-at-tilde-caret
+(format nil "~<~A~^ ~A~^ ~A~:>" '(1 2))
+
+;;; case: format-logical-block-fill-style-on-one-line
+(format nil "~@<aaa bbb ccc ~A~@:>" 1)

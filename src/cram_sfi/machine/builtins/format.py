@@ -5,7 +5,8 @@ interprets them over the arguments, writing to an output that knows its column (
 and for where the pretty printer breaks ~A and ~S output). Floats go through the digit
 generator of the printer, with SBCL's FLONUM-TO-STRING, ~F, ~E, ~G and ~$ rules on top.
 
-Not supported: ~<...~:> logical blocks and ~/function/ (they raise a SIMPLE-ERROR).
+~<...~:> logical blocks are written on one line (FORMAT's output is no pretty-printing
+stream). Not supported: ~/function/ (it raises a SIMPLE-ERROR).
 """
 
 from __future__ import annotations
@@ -1323,8 +1324,8 @@ def _format_justification(interp: _Interpreter, group: _Group, args: _Args) -> N
     # a first segment ended by ~:; is written before, on a new line, if the text overflows
     directive = group.directive
     if group.close.colon:
-        raise interp.error("~<...~:> logical blocks are not supported by cram-sfi",
-                           directive.end - 1)
+        _format_logical_block(interp, group, args)
+        return
     mincol, colinc, minpad, padchar = interp.params(directive, args, 0, 1, 0, " ")
     segments = list(group.clauses)
     prefix = None
@@ -1340,6 +1341,49 @@ def _format_justification(interp: _Interpreter, group: _Group, args: _Args) -> N
         pass
     _justify(interp, strings, prefix, extra_space, line_length, directive, mincol, colinc,
              minpad, padchar)
+
+
+def _format_logical_block(interp: _Interpreter, group: _Group, args: _Args) -> None:
+    # ~<prefix~;body~;suffix~:>: the pretty printer's logical block, written on one line (no
+    # stream is a pretty-printing stream, so its ~_ and ~I do nothing); ~:< has the prefix
+    # "(" and the suffix ")"; ~@< takes all the remaining arguments, else one list argument
+    directive, clauses = group.directive, group.clauses
+    if len(clauses) > 3:
+        raise interp.error("No more than three segments in a logical block",
+                           group.separators[2].start)
+    prefix, suffix = ("(", ")") if directive.colon else ("", "")
+    if len(clauses) > 1:
+        prefix = _literal_text(interp, clauses[0], group.separators[0])
+    if len(clauses) > 2:
+        suffix = _literal_text(interp, clauses[2], group.separators[1])
+    body = clauses[1] if len(clauses) > 1 else clauses[0]
+    if directive.atsign:
+        _logical_block_body(interp, prefix, body, suffix, args)
+        args.position = len(args.items)
+        return
+    argument = interp.next_arg(directive, args)
+    if argument is not NIL and not isinstance(argument, Cons):
+        interp.print_object(argument, True)
+        return
+    _logical_block_body(interp, prefix, body, suffix, _Args(list_items(argument)))
+
+
+def _logical_block_body(interp: _Interpreter, prefix: str, body: list[object], suffix: str,
+                        args: _Args) -> None:
+    interp.write(prefix)
+    try:
+        interp.run(body, args)
+    except _UpAndOut:
+        pass
+    interp.write(suffix)
+
+
+def _literal_text(interp: _Interpreter, clause: list[object], separator: _Directive) -> str:
+    """A logical block's prefix or suffix: text, without directives."""
+    if not all(isinstance(node, str) for node in clause):
+        raise interp.error("A logical block's prefix and suffix must be text",
+                           separator.start)
+    return "".join(clause)
 
 
 def _segment_text(interp: _Interpreter, segment: list[object], args: _Args) -> str:
