@@ -51,10 +51,11 @@ def test_inventory_json(capsys):
     assert json.loads(out)["summary"]["definitions"]["plan"] == 4
 
 
-def test_warnings_go_to_stderr_and_do_not_fail(capsys):
-    code, _out, err = run(capsys, "inventory", EXAMPLE)
+def test_warnings_go_to_stderr_and_do_not_fail(capsys, tmp_path):
+    (tmp_path / "plans.lisp").write_text("(defun locate () (btr:object-pose :cup))\n")
+    code, _out, err = run(capsys, "inventory", str(tmp_path / "plans.lisp"))
     assert code == 0
-    assert "warning: package CPL is not defined" in err
+    assert "warning: package BTR is not defined" in err
 
 
 def test_bad_file_gives_file_line_col_error_and_exit_2(capsys, tmp_path):

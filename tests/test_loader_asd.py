@@ -128,7 +128,6 @@ def test_asd_without_defsystem(tmp_path):
 @pytest.mark.parametrize(("asd_text", "expected"), [
     ('(defsystem "s" :components "a")', ":components must be a list"),
     ('(defsystem "s" :components ((:file "a") :oops))', "a component must be a list"),
-    ('(defsystem "s" :components ((:test-file "a")))', "unknown component type :test-file"),
     ('(defsystem "s" :components ((:file "missing")))', "missing.lisp does not exist"),
     ('(defsystem "s" :components ((:file 42)))', "needs a name"),
     ('(defsystem "s" :components)', "must be pairs"),
@@ -157,3 +156,33 @@ def test_asd_error_points_into_the_asd(tmp_path):
                                   [])
     [diagnostic] = result.diagnostics
     assert str(diagnostic).startswith(f"{tmp_path / 'system.asd'}:2:15: error: ")
+
+
+def test_a_component_of_an_extensions_type_is_a_warning_and_not_loaded(tmp_path):
+    names, result = loaded_names(
+        tmp_path, '(defsystem "s" :components ((:cffi-grovel-file "g") (:file "a")))',
+        ["a.lisp", "g.lisp"])
+    [diagnostic] = result.diagnostics
+    assert names == ["a.lisp"]
+    assert (diagnostic.severity, diagnostic.code) == ("warning", "unsupported-component")
+    assert "the component g is of type cffi-grovel-file" in diagnostic.message
+
+
+def test_a_read_time_value_in_the_asd_is_unknown_but_the_system_is_read(tmp_path):
+    names, result = loaded_names(
+        tmp_path, '(defsystem "s" :version #.(read-version) :components ((:file "a")))',
+        ["a.lisp"])
+    assert names == ["a.lisp"] and result.diagnostics == []
+
+
+def test_a_structure_cannot_be_read_in_the_asd(tmp_path):
+    [(code, message)] = asd_errors(tmp_path, '(defsystem "s" :version #S(v :n 1))')
+    assert code == "reader-error" and "#S cannot be read in an .asd file" in message
+
+
+def test_a_components_feature_dependency_counts_when_the_feature_holds(tmp_path):
+    names, _ = loaded_names(
+        tmp_path, '(defsystem "s" :components ((:file "plans" :depends-on '
+                  '((:feature :sbcl "package") (:feature :nope "extra"))) (:file "package") '
+                  '(:file "extra")))', ["plans.lisp", "package.lisp", "extra.lisp"])
+    assert names == ["package.lisp", "plans.lisp", "extra.lisp"]

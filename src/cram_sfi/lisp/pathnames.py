@@ -140,8 +140,8 @@ def file_namestring(pathname: Pathname) -> str:
     text = "" if pathname.name is NIL else _component_text(pathname.name)
     if pathname.type is NIL and "." in text[1:]:  # it would read back as a type
         text = text[0] + text[1:].replace(".", "\\.")
-    if pathname.type is not NIL:
-        text += "." + _component_text(pathname.type)
+    if pathname.type is not NIL:  # every dot of a type is escaped: it reads back as one type
+        text += "." + _component_text(pathname.type).replace(".", "\\.")
     return text
 
 

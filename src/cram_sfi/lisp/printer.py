@@ -36,14 +36,19 @@ from cram_sfi.lisp.data import (
     QUASIQUOTE,
     UNQUOTE,
     UNQUOTE_SPLICING,
+    BitVector,
     Char,
+    Complex,
     Cons,
+    LispArray,
     LispVector,
     Package,
+    Pathname,
     SingleFloat,
     Symbol,
     cl_symbol,
 )
+from cram_sfi.lisp.pathnames import namestring
 
 LINE_LENGTH = 80  # SBCL's default right margin for streams that know no line length
 
@@ -122,6 +127,29 @@ def write_to_string(obj: object, *, escape: bool, package: Package | None = None
     return _pretty_text(obj, options, column)
 
 
+def is_circular(obj: object) -> bool:
+    """Whether `obj` contains itself (read from `#1=(a . #1#)`): printing it with
+    *print-circle* NIL would not end."""
+    on_path: set[int] = set()
+    done: set[int] = set()
+    pending: list[tuple[object, bool]] = [(obj, False)]
+    while pending:
+        item, leaving = pending.pop()
+        if leaving:
+            on_path.discard(id(item))
+            done.add(id(item))
+            continue
+        if not isinstance(item, (Cons, LispVector, LispArray)) or id(item) in done:
+            continue
+        if id(item) in on_path:
+            return True
+        on_path.add(id(item))
+        pending.append((item, True))
+        children = (item.car, item.cdr) if isinstance(item, Cons) else item.items
+        pending.extend((child, False) for child in children)
+    return False
+
+
 def _plain_text(obj: object, options: _Options) -> str:
     """The printer with *print-pretty* NIL: one line, no reader abbreviations."""
     parts: list[str] = []
@@ -138,6 +166,9 @@ def _plain_text(obj: object, options: _Options) -> str:
             continue
         if level is not None and depth >= level:
             parts.append("#")
+            continue
+        if type(item) is LispArray:
+            parts.append(_array_text(item, options))
             continue
         elements, tail, opening = _plain_elements(item)
         closing: list[object] = [_Text(")")]
@@ -202,7 +233,7 @@ def _atom_text(obj: object, options: _Options) -> str | None:
     printer = _ATOM_PRINTERS.get(type(obj))
     if printer is not None:
         return printer(obj, options)
-    if isinstance(obj, (Cons, LispVector)):
+    if isinstance(obj, (Cons, LispVector, LispArray)):
         return None
     return _other_atom_text(obj, options)
 
@@ -669,6 +700,41 @@ def _reads_otherwise(name: str) -> bool:
     return True  # the empty name
 
 
+# --- complex numbers, arrays of rank other than 1, bit vectors, pathnames -----------------
+
+
+def _complex_text(z: Complex, options: _Options) -> str:
+    return f"#C({_atom_text(z.real, options)} {_atom_text(z.imag, options)})"
+
+
+def _bit_vector_text(bits: BitVector, options: _Options) -> str:
+    return "#*" + "".join("1" if bit else "0" for bit in bits.items)
+
+
+def _array_text(array: LispArray, options: _Options) -> str:
+    """`#2A((1 2) (3 4))`: the rank, then the contents nested by dimension, on one line."""
+    prefix = f"#{len(array.dimensions)}A"
+    if not array.dimensions:
+        return prefix + _plain_text(array.items[0], options)
+    return prefix + _nested_contents(array.dimensions, array.items, options)
+
+
+def _nested_contents(dimensions: tuple[int, ...], items: tuple, options: _Options) -> str:
+    """Row-major `items` as nested lists of `dimensions` (an empty one prints as ())."""
+    if len(dimensions) == 1:
+        return "(" + " ".join(_plain_text(item, options) for item in items) + ")"
+    first, rest = dimensions[0], dimensions[1:]
+    stride = math.prod(rest)
+    return "(" + " ".join(
+        _nested_contents(rest, items[index * stride:(index + 1) * stride], options)
+        for index in range(first)) + ")"
+
+
+def _pathname_text(pathname: Pathname, options: _Options) -> str:
+    text = namestring(pathname)
+    return "#P" + _string_text(text, options) if options.escape else text
+
+
 _ATOM_PRINTERS: dict[type, Callable[[object, _Options], str]] = {
     int: _integer_text,
     Fraction: _ratio_text,
@@ -677,6 +743,9 @@ _ATOM_PRINTERS: dict[type, Callable[[object, _Options], str]] = {
     str: _string_text,
     Char: _char_text,
     Symbol: _symbol_text,
+    Complex: _complex_text,
+    BitVector: _bit_vector_text,
+    Pathname: _pathname_text,
 }
 
 
@@ -1424,12 +1493,43 @@ def _vector_body(out: _Sink, items: _Cursor) -> Iterator[object]:
         yield item
 
 
+def _array_request(array: LispArray) -> object:
+    """`#2A((1 2) (3 4))`: rows break all together (linear), elements of a row fill lines."""
+    rank = len(array.dimensions)
+    if rank == 0:
+        return _Prefixed("#0A", array.items[0])
+    return _Sub(_array_level_body, (array.dimensions, array.items), f"#{rank}A(", ")",
+                over_list=False)
+
+
+def _array_level_body(out: _Sink, contents: _Cursor) -> Iterator[object]:
+    """One level of an array's contents: (dimensions, row-major items) in `contents`."""
+    dimensions, items = contents.original
+    if len(dimensions) == 1:
+        for index, item in enumerate(items):
+            if index:
+                out.write(" ")
+                out.newline(FILL)
+            yield item
+        return
+    rest = dimensions[1:]
+    stride = math.prod(rest)
+    for index in range(dimensions[0]):
+        if index:
+            out.write(" ")
+            out.newline(LINEAR)
+        yield _Sub(_array_level_body, (rest, items[index * stride:(index + 1) * stride]),
+                   over_list=False)
+
+
 # --- dispatch: which block printer prints a cons (SBCL's initial pprint-dispatch table) ----
 
 
-def _request_for(obj: Cons | LispVector, quote_sugar: bool) -> object:
+def _request_for(obj: Cons | LispVector | LispArray, quote_sugar: bool) -> object:
     if type(obj) is LispVector:
         return _Sub(_vector_body, obj, "#(", ")", over_list=False)
+    if type(obj) is LispArray:
+        return _array_request(obj)
     head = obj.car
     if type(head) is Symbol:
         printer = _CONS_PRINTERS.get(head)
@@ -1586,7 +1686,7 @@ class _Driver:
             if printer is not None:  # the common case first
                 sink.write_atom(request, printer(request, self.options), self.options)
                 return
-            if kind is Cons or kind is LispVector:
+            if kind is Cons or kind is LispVector or kind is LispArray:
                 request = _request_for(request, self.quote_sugar)
                 continue
             if kind is _Sub:

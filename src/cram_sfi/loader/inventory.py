@@ -6,8 +6,8 @@ import json
 
 from cram_sfi.diagnostics import Diagnostic
 from cram_sfi.lisp.data import COMMON_LISP, KEYWORD, SFI_IMPL, Package, list_items
-from cram_sfi.lisp.printer import prin1_to_string
-from cram_sfi.loader.model import Definition, LoadResult
+from cram_sfi.lisp.printer import is_circular, prin1_to_string
+from cram_sfi.loader.model import Definition, LoadResult, Resolution, ResolvedSystem
 from cram_sfi.reader.packages import operator_name
 
 # Kinds in the order the summary counts them: (singular, plural).
@@ -29,6 +29,7 @@ def inventory_report(result: LoadResult) -> dict:
     defined = {definition.name.name for definition in result.definitions
                if definition.kind == "package"}
     return {
+        "systems": [_system_entry(system) for system in result.systems],
         "files": [{"path": path, "definitions": entries} for path, entries in by_file.items()],
         "undefined_packages": sorted(
             package.name for package in result.registry.all()
@@ -75,8 +76,14 @@ def _argument_entry(argument, package: Package) -> dict:
     return entry
 
 
+def _system_entry(system: ResolvedSystem) -> dict:
+    return {"name": system.name, "resolution": system.resolution.value, "asd": system.asd,
+            "needed_by": list(system.needed_by)}
+
+
 def _standard(package: Package, result: LoadResult) -> bool:
-    return package in (COMMON_LISP, KEYWORD, SFI_IMPL, result.registry.cl_user)
+    return package in (COMMON_LISP, KEYWORD, SFI_IMPL, result.registry.cl_user) \
+        or package in result.preloaded_packages
 
 
 def _summary(result: LoadResult) -> dict:
@@ -115,7 +122,9 @@ def _entry(definition: Definition) -> dict:
         entry["rules"] = [{"head": prin1_to_string(head, package), "line": span.line}
                           for head, span in details["rules"]]
     if definition.kind == "other":
-        entry["form"] = _shortened(prin1_to_string(details["form"], package))
+        form = details["form"]
+        entry["form"] = ("#<a circular form>" if is_circular(form)
+                         else _shortened(prin1_to_string(form, package)))
     return entry
 
 
@@ -151,6 +160,7 @@ def render_text(report: dict) -> str:
             lines.append("        (no top-level forms)")
         lines.append("")
     lines.extend(_action_type_lines(report["action_types"]))
+    lines.extend(_system_lines(report["systems"]))
     if report["undefined_packages"]:
         lines.append("packages used but not defined in these files (created automatically): "
                      + ", ".join(report["undefined_packages"]))
@@ -187,6 +197,23 @@ def _action_type_lines(action_types: list[dict]) -> list[str]:
         arguments = ", ".join(_argument_text(argument) for argument in entry["arguments"])
         lines.append(f"  {entry['type']:<{width}} -> {entry['plan']} ({arguments})  "
                      f"{entry['file']}:{entry['line']}")
+    return [*lines, ""]
+
+
+def _system_lines(systems: list[dict]) -> list[str]:
+    """One line per system, in load order: name, how it was resolved, where from."""
+    if not systems:
+        return []
+    width = max(len(system["name"]) for system in systems)
+    counts = ", ".join(f"{sum(1 for system in systems if system['resolution'] == kind.value)} "
+                       f"{kind.value}" for kind in Resolution)
+    lines = [f"systems in load order ({counts}):"]
+    for system in systems:
+        if system["resolution"] == Resolution.MISSING.value:
+            where = f"needed by {', '.join(system['needed_by']) or '--system'}"
+        else:
+            where = system["asd"] or "(not found)"
+        lines.append(f"  {system['name']:<{width}}  {system['resolution']:<10}  {where}")
     return [*lines, ""]
 
 

@@ -32,6 +32,9 @@ _PACKAGE = cl_symbol("*PACKAGE*")
 class Image:
     def __init__(self, registry: PackageRegistry | None = None):
         import cram_sfi.machine.builtins  # noqa: F401  (fills BUILTINS)
+        import cram_sfi.machine.definitions  # noqa: F401  (fills PRIMITIVES with its own)
+        import cram_sfi.machine.host  # noqa: F401  (registers the host's primitives)
+        import cram_sfi.machine.reading  # noqa: F401  (its primitives)
         from cram_sfi.machine.primitives import PRIMITIVES, SETF_PRIMITIVES
 
         self.registry = registry or PackageRegistry()
@@ -56,10 +59,31 @@ class Image:
         self.model = None     # the worst-case model (cram_sfi.model), once installed
         self.classes: dict[Symbol, object] = {}     # defclass name -> clos.StandardClass
         self.generics: dict[object, object] = {}    # function name -> clos.GenericFunction
+        # defstruct :type list/vector name -> structures.StructureClass (no class, a type)
+        self.typed_structures: dict[Symbol, object] = {}
+        # accessor -> (template, variable): (accessor x) is the place `template` with x for
+        # `variable` (typed structures' slots)
+        self.place_aliases: dict[Symbol, tuple] = {}
+        # accessor -> function of (form env) returning the list of the five values of
+        # GET-SETF-EXPANSION (defsetf, define-setf-expander)
+        self.setf_expanders: dict[Symbol, object] = {}
+        self.symbol_macros: dict[Symbol, object] = {}    # define-symbol-macro
+        self.compiler_macros: dict[object, object] = {}  # define-compiler-macro (never run)
+        self.standard_macro_functions: dict[Symbol, object] = {}  # see language.macro_function
+        self.type_expanders: dict[Symbol, object] = {}   # deftype name -> expander function
+        self.type_expansions: dict[object, object] = {}  # type specifier -> what it stands for
+        self.documentation: dict[tuple, object] = {}     # (name, doc-type) -> string
+        from cram_sfi.machine.clos import define_standard_classes
+
+        define_standard_classes(self)
         # def-fact-group name -> (predicates, rules), as written (for action groundings)
         self.fact_groups: dict[Symbol, tuple] = {}
         # Calls of functions nobody defined, by name, over everything explored.
         self.unknown_calls: dict[object, int] = {}
+        # Global variables nobody defines, read unbound (each got an assumed value), by name.
+        self.assumed_globals: dict[Symbol, int] = {}
+        # cram-sfi's own packages (its substitutes of CRAM's systems), once the prelude is in.
+        self.builtin_packages: frozenset = frozenset()
         # Whether code has asked a designator for an older member of its chain (first-desig,
         # newest-effective-designator): until then the state cache need not tell apart what
         # only those could show (cram_sfi.model.designators.chain_view).
@@ -111,6 +135,13 @@ class Image:
         if isinstance(function, Closure) and function.info.name is None:
             function.info.name = name
         self.functions[name] = function
+
+    def assumable_global(self, symbol: Symbol) -> bool:
+        """Whether an unbound global variable belongs to code that is not loaded, so that its
+        value is assumed: its package was never defined (a system not found) or is one of
+        cram-sfi's substitutes. A variable of loaded code that is unbound is unbound."""
+        package = symbol.package
+        return package is not None and (package.placeholder or package in self.builtin_packages)
 
     def action_property_keys(self, action_type: str) -> list[Symbol]:
         """The properties the grounding rules of an action type read (model/groundings.py)."""
@@ -197,7 +228,11 @@ class Image:
                              if result.kind != "budget" else "step limit reached"))
 
     def on_unhandled_error(self, m, condition: ConditionObject) -> None:
-        """No handler took a non-local exit: the debugger. For us: the error escapes."""
+        """No handler took a non-local exit: the debugger (INVOKE-DEBUGGER when a
+        *debugger-hook* is set). For us: the error escapes."""
+        if m.special_is_bound(_DEBUGGER_HOOK) and m.special_value(_DEBUGGER_HOOK) is not NIL:
+            m.apply(self.functions[cl_symbol("INVOKE-DEBUGGER")], (condition,))
+            return
         m.stop_escaped(condition)
 
     # -- types ----------------------------------------------------------------------------------
@@ -207,15 +242,16 @@ class Image:
         cls = self.classes.get(spec)
         if cls is None:
             return None
-        from cram_sfi.machine.clos import Instance
+        from cram_sfi.machine.clos import class_typep
 
-        return isinstance(value, Instance) and cls in value.cls.precedence
+        return class_typep(self, value, cls)
 
     def typep(self, m, value: object, spec: object) -> bool:
         return typep(self, m, value, spec)
 
 
 EXPANSION_STEP_LIMIT = 10_000_000
+_DEBUGGER_HOOK = cl_symbol("*DEBUGGER-HOOK*")
 
 
 class ExpansionError(Exception):

@@ -20,9 +20,13 @@ from cram_sfi.lisp.data import (
     iter_list,
     lisp_list,
 )
+from cram_sfi.machine.builtins.numbers import number_type_of
 from cram_sfi.machine.builtins.registry import LispError
+from cram_sfi.machine.constant_forms import is_constant_form
 from cram_sfi.machine.streams import LispStream
+from cram_sfi.machine.symbolic import numeric_type_condition
 from cram_sfi.machine.values import Closure, ConditionObject, NativeFunction
+from cram_sfi.reader.readtable import Readtable
 from cram_sfi.solver.terms import Sym
 
 PRIMITIVES: dict[str, object] = {}
@@ -98,35 +102,37 @@ def signal(m, args, node) -> None:
     from cram_sfi.machine.conditions import coerce_to_condition
 
     coerce_to_condition(m, args[0], list(args[1:]), "SIMPLE-CONDITION",
-                        lambda m, c: m.signal(c, False))
+                        partial(_signal_condition, False))
 
 
 @primitive("ERROR", 1)
 def error(m, args, node) -> None:
     from cram_sfi.machine.conditions import coerce_to_condition
 
-    coerce_to_condition(m, args[0], list(args[1:]), "SIMPLE-ERROR", _signal_error)
+    coerce_to_condition(m, args[0], list(args[1:]), "SIMPLE-ERROR",
+                        partial(_signal_condition, True))
 
 
-def _signal_error(m, condition) -> None:
-    m.signal(condition, True)
+def _signal_condition(is_error: bool, m, condition) -> None:
+    """Signal, unless *break-on-signals* names a type of the condition: then the debugger."""
+    if m.special_is_bound(_BREAK_ON_SIGNALS):
+        break_type = m.special_value(_BREAK_ON_SIGNALS)
+        if break_type is not NIL and m.image.typep(m, condition, break_type):
+            m.apply(m.image.functions[cl_symbol("INVOKE-DEBUGGER")], (condition,))
+            return
+    m.signal(condition, is_error)
 
 
-@primitive("CERROR", 2)
-def cerror(m, args, node) -> None:
-    error(m, args[1:], node)
+_BREAK_ON_SIGNALS = cl_symbol("*BREAK-ON-SIGNALS*")
 
 
-@primitive("WARN", 1)
-def warn(m, args, node) -> None:
-    from cram_sfi.machine.conditions import coerce_to_condition
+# WARN, CERROR, INVOKE-DEBUGGER and BREAK are in the prelude (02-restarts.lisp): they offer
+# restarts.
 
-    coerce_to_condition(m, args[0], list(args[1:]), "SIMPLE-WARNING",
-                        lambda m, c: m.signal(c, False))
-
-
-@primitive("INVOKE-DEBUGGER", 1, 1)
-def invoke_debugger(m, args, node) -> None:
+@primitive("SFI-IMPL:%ENTER-DEBUGGER", 1, 1)
+def enter_debugger(m, args, node) -> None:
+    """The debugger (INVOKE-DEBUGGER, in the prelude, calls it after the hook): the condition
+    escapes."""
     m.stop_escaped(args[0])
 
 
@@ -145,6 +151,11 @@ def typep(m, args, node) -> None:
             and not _assumed_designator(m, value):
         _return(m, _symbolic_typep(m, value, type_spec))
         return
+    if type(value) is Sym and value.sort in ("int", "real"):
+        answer = numeric_type_condition(value, type_spec)
+        if answer is not None:
+            _return(m, answer)
+            return
     _return(m, T if m.image.typep(m, value, type_spec) else NIL)
 
 
@@ -180,12 +191,15 @@ def check_type(m, args, node) -> None:
 
 @primitive("TYPE-OF", 1, 1)
 def type_of(m, args, node) -> None:
+    from cram_sfi.machine.builtins.arrays import array_type_of, is_other_array
     from cram_sfi.machine.clos import Instance
     from cram_sfi.machine.values import ConditionObject
 
     value = args[0]
     if isinstance(value, ConditionObject | Instance):
         _return(m, value.cls.name)
+    elif is_other_array(value):
+        _return(m, array_type_of(m, value))
     else:
         _return(m, _type_of_builtin(value))
 
@@ -240,26 +254,28 @@ def _integer_type(value: int) -> object:
 def _other_type_name(value: object) -> object:
     if isinstance(value, Closure | NativeFunction):
         return cl_symbol("COMPILED-FUNCTION")
+    number_type = number_type_of(value)
+    if number_type is not None:
+        return number_type
     if isinstance(value, LispStream):
         return cl_symbol(value.class_names[0])
     if isinstance(value, Pathname):
         return cl_symbol("LOGICAL-PATHNAME" if isinstance(value.host, str) else "PATHNAME")
     if isinstance(value, Package):
         return cl_symbol("PACKAGE")
+    if isinstance(value, Readtable):
+        return cl_symbol("READTABLE")
     name = type(value).__name__
     return cl_symbol("HASH-TABLE") if name == "HashTable" else cl_symbol("T")
 
 
 @primitive("SUBTYPEP", 2, 3)
 def subtypep(m, args, node) -> None:
-    classes = m.image.condition_classes
-    sub, sup = classes.get(args[0]), classes.get(args[1])
-    if sub is not None and sup is not None:
-        m.value = T if sub.is_subclass_of(sup) else NIL
-        m.mv = (m.value, T)
-    else:
-        m.value = T if args[0] is args[1] else NIL
-        m.mv = (m.value, m.value)
+    from cram_sfi.machine.types import subtypep as answer
+
+    result, certain = answer(m.image, m, args[0], args[1])
+    m.value = T if result else NIL
+    m.mv = (m.value, T if certain else NIL)
 
 
 # -- symbols and global definitions ------------------------------------------------------------
@@ -283,6 +299,12 @@ def boundp(m, args, node) -> None:
     _return(m, T if bound else NIL)
 
 
+@primitive("CONSTANTP", 1, 2)
+def constantp(m, args, node) -> None:
+    """(constantp form [environment])"""
+    _return(m, T if is_constant_form(m.image, args[0]) else NIL)
+
+
 @primitive("MAKUNBOUND", 1, 1)
 def makunbound(m, args, node) -> None:
     symbol = _symbol(args[0])
@@ -293,9 +315,9 @@ def makunbound(m, args, node) -> None:
 @primitive("FBOUNDP", 1, 1)
 def fboundp(m, args, node) -> None:
     from cram_sfi.machine.compiler import function_key
+    from cram_sfi.machine.language import is_fbound
 
-    key = function_key(args[0])
-    _return(m, T if key in m.image.functions or key in m.image.macros else NIL)
+    _return(m, T if is_fbound(m.image, function_key(args[0])) else NIL)
 
 
 @primitive("FDEFINITION", 1, 1)
@@ -326,7 +348,9 @@ def functionp(m, args, node) -> None:
 
 @primitive("MACRO-FUNCTION", 1, 2)
 def macro_function(m, args, node) -> None:
-    _return(m, m.image.macros.get(args[0], NIL))
+    from cram_sfi.machine.language import macro_function as lookup
+
+    _return(m, lookup(m.image, args[0]))
 
 
 @primitive("MACROEXPAND-1", 1, 2)
@@ -584,10 +608,27 @@ def unknown_function_primitive(name: object):
     return Primitive(label, call, 0, None)
 
 
+def _set_symbol_plist(m, args, node) -> None:
+    value, symbol = args[0], _symbol(args[1])
+    m.globals = m.globals.set(("plist", symbol), value)
+    _return(m, value)
+
+
+def _set_fdefinition(m, args, node) -> None:
+    """(setf (fdefinition name) function): defines the function, as DEFUN does."""
+    from cram_sfi.machine.compiler import function_key
+
+    m.image.define_function(function_key(args[1]), args[0])
+    _return(m, args[0])
+
+
 def _setf_primitives() -> dict[str, object]:
     from cram_sfi.machine.machine import Primitive
 
-    return {"GET": Primitive("(SETF GET)", _set_get, 3, 4)}
+    return {"GET": Primitive("(SETF GET)", _set_get, 3, 4),
+            "SYMBOL-PLIST": Primitive("(SETF SYMBOL-PLIST)", _set_symbol_plist, 2, 2),
+            "FDEFINITION": Primitive("(SETF FDEFINITION)", _set_fdefinition, 2, 2),
+            "SYMBOL-FUNCTION": Primitive("(SETF SYMBOL-FUNCTION)", _set_fdefinition, 2, 2)}
 
 
 # Functions named (setf NAME), by NAME in COMMON-LISP.
@@ -626,24 +667,26 @@ def define_class(m, args, node) -> None:
     _return(m, define(m.image, args[0], tuple(args[1:])))
 
 
-@primitive("SFI-IMPL:%DEFGENERIC", 1, 1)
+@primitive("SFI-IMPL:%DEFGENERIC", 1, 2)
 def define_generic(m, args, node) -> None:
+    """(%defgeneric 'name ['(combination-name option...)])"""
     from cram_sfi.machine.clos import generic_function
     from cram_sfi.machine.compiler import function_key
 
-    generic_function(m.image, function_key(args[0]))
-    _return(m, args[0])
+    generic = generic_function(m.image, function_key(args[0]))
+    generic.combination = (args[1].car, args[1].cdr) if len(args) > 1 else None
+    _return(m, m.image.functions[function_key(args[0])])
 
 
-@primitive("SFI-IMPL:%DEFMETHOD", 4, 4)
+@primitive("SFI-IMPL:%DEFMETHOD", 4, 5)
 def define_method(m, args, node) -> None:
+    """(%defmethod 'name 'qualifiers specializers function ['lambda-list])"""
     from cram_sfi.machine.clos import add_method
     from cram_sfi.machine.compiler import function_key
 
-    name, qualifiers, specializers, function = args
-    add_method(m.image, function_key(name), list(iter_list(qualifiers)),
-               list(iter_list(specializers)), function)
-    _return(m, name)
+    name, qualifiers, specializers, function = args[:4]
+    _return(m, add_method(m.image, function_key(name), list(iter_list(qualifiers)),
+                          list(iter_list(specializers)), function, *args[4:]))
 
 
 @primitive("MAKE-INSTANCE", 1)
@@ -659,12 +702,12 @@ def make_instance(m, args, node) -> None:
         m.call_unknown(("CLASS", name), args)
         return
     cls = find_class(m.image, name)
-    make(m, cls, list(args[1:]), _initialize)
+    make(m, cls, list(args[1:]), partial(_initialize, tuple(args[1:])))
 
 
-def _initialize(m, instance) -> None:
+def _initialize(initargs: tuple, m, instance) -> None:
     initialize = m.image.functions[cl_symbol("INITIALIZE-INSTANCE")]
-    m.call_function(initialize, (instance,), partial(_deliver_instance, instance))
+    m.call_function(initialize, (instance, *initargs), partial(_deliver_instance, instance))
 
 
 def _deliver_instance(instance, m, value) -> None:

@@ -12,7 +12,7 @@ from functools import reduce
 
 import z3
 
-from cram_sfi.lisp.data import NIL, Char, Symbol, T
+from cram_sfi.lisp.data import NIL, Char, Cons, Symbol, T, cl_symbol
 from cram_sfi.machine.builtins.registry import Builtin, LispError
 from cram_sfi.machine.values import IncompletePath
 from cram_sfi.solver.terms import TRUTHY, Atom, Sym, literal, type_predicate
@@ -255,6 +255,147 @@ def _extremum(pick_first):
     return apply
 
 
+def _symbolic_integer(value: object, function_name: str) -> tuple[z3.ExprRef, frozenset[str]]:
+    term, variables, sort = _numeric(value)
+    if sort != "int":
+        raise IncompletePath(f"{function_name} of a symbolic real")
+    return term, variables
+
+
+def _concrete_index(value: object, function_name: str) -> int:
+    if type(value) is Sym:
+        raise IncompletePath(f"{function_name} with a symbolic shift, position or size")
+    if type(value) is not int:
+        raise LispError("TYPE-ERROR", f"{function_name}: not an integer", DATUM=value)
+    return value
+
+
+def _ash(integer: object, count: object) -> Sym:
+    """x * 2^k, or x div 2^-k (z3's div rounds down for a positive divisor, as ASH does)."""
+    term, variables = _symbolic_integer(integer, "ASH")
+    shift = _concrete_index(count, "ASH")
+    return Sym(term * (1 << shift) if shift >= 0 else term / (1 << -shift), "int", variables)
+
+
+def _ldb(bytespec: object, integer: object) -> Sym:
+    """(x div 2^position) mod 2^size: z3's mod is never negative, as LDB of a negative x."""
+    if type(bytespec) is Sym or not isinstance(bytespec, Cons):
+        raise IncompletePath("LDB of a byte specifier that is not concrete")
+    size, position = (_concrete_index(part, "LDB") for part in (bytespec.car, bytespec.cdr))
+    term, variables = _symbolic_integer(integer, "LDB")
+    return Sym((term / (1 << position)) % (1 << size), "int", variables)
+
+
+def _logbitp(index: object, integer: object) -> Sym:
+    term, variables = _symbolic_integer(integer, "LOGBITP")
+    bit = _concrete_index(index, "LOGBITP")
+    return Sym((term / (1 << bit)) % 2 == 1, "bool", variables)
+
+
+def _logand(*integers: object) -> Sym:
+    """Of one symbolic integer and low-bit masks 2^k - 1 only: x mod 2^k."""
+    symbolic = [value for value in integers if type(value) is Sym]
+    masks = [_concrete_index(value, "LOGAND") for value in integers if type(value) is not Sym]
+    mask = reduce(lambda a, b: a & b, masks, -1)
+    if len(symbolic) != 1 or mask < 0 or mask & (mask + 1):
+        raise IncompletePath("LOGAND of symbolic integers other than with a mask of low bits")
+    term, variables = _symbolic_integer(symbolic[0], "LOGAND")
+    return Sym(term % (mask + 1), "int", variables)
+
+
+def _parity(remainder: int, function_name: str):
+    def apply(integer: object) -> Sym:
+        term, variables = _symbolic_integer(integer, function_name)
+        return Sym(term % 2 == remainder, "bool", variables)
+    return apply
+
+
+def _mod(number: object, divisor: object) -> Sym:
+    """Of a symbolic integer by a positive integer (z3's mod is then MOD)."""
+    if type(divisor) is Sym or type(divisor) is not int or divisor <= 0:
+        raise IncompletePath("MOD of a symbolic value other than an integer by a positive one")
+    term, variables = _symbolic_integer(number, "MOD")
+    return Sym(term % divisor, "int", variables)
+
+
+_STAR = cl_symbol("*")
+_ANY_NUMBER = frozenset({"NUMBER", "REAL", "ATOM", "T"})
+_NOT_INTEGERS = frozenset({"FLOAT", "SINGLE-FLOAT", "DOUBLE-FLOAT", "SHORT-FLOAT", "LONG-FLOAT",
+                           "RATIO", "COMPLEX"})
+_FIXNUM_RANGE = (-(1 << 62), (1 << 62) - 1)
+
+
+def numeric_type_condition(value: Sym, spec: object) -> object | None:
+    """TYPEP of a symbolic integer or real and a number type: T, NIL or a symbolic boolean
+    (`(integer 0 10)` is 0 <= x <= 10); None when `spec` names no number type."""
+    head, arguments = _type_parts(spec)
+    if head in _ANY_NUMBER and not arguments:
+        return T
+    if value.sort == "int":
+        return _integer_type_condition(value, head, arguments)
+    if head == "REAL":
+        return _within(value, *_bounds(arguments))
+    if head in _NUMBER_TYPES:
+        raise IncompletePath(f"a type test ({head}) of a symbolic real here")
+    return None
+
+
+def _type_parts(spec: object) -> tuple[str | None, list[object]]:
+    """The name of a COMMON-LISP type specifier's head and its arguments (`*` as None)."""
+    from cram_sfi.lisp.data import COMMON_LISP, iter_list
+
+    head, arguments = (spec.car, list(iter_list(spec.cdr))) if isinstance(spec, Cons) \
+        else (spec, [])
+    if not isinstance(head, Symbol) or head.package is not COMMON_LISP:
+        return None, []
+    return head.name, [None if argument is _STAR else argument for argument in arguments]
+
+
+def _integer_type_condition(value: Sym, head: str | None, arguments: list[object]) -> object:
+    if head in ("INTEGER", "RATIONAL", "REAL"):
+        return _within(value, *_bounds(arguments))
+    size = arguments[0] if arguments else None
+    if head in ("SIGNED-BYTE", "UNSIGNED-BYTE", "MOD") and isinstance(size, int):
+        return _within(value, *{"MOD": (0, size - 1), "UNSIGNED-BYTE": (0, (1 << size) - 1),
+                                "SIGNED-BYTE": (-(1 << (size - 1)),
+                                                (1 << (size - 1)) - 1)}[head])
+    ranges = {"SIGNED-BYTE": (None, None), "UNSIGNED-BYTE": (0, None), "BIT": (0, 1),
+              "FIXNUM": _FIXNUM_RANGE}
+    if head in ranges:
+        return _within(value, *ranges[head])
+    if head == "BIGNUM":
+        return _not(_within(value, *_FIXNUM_RANGE))
+    if head in _NOT_INTEGERS:
+        return NIL
+    return None
+
+
+_NUMBER_TYPES = frozenset({"INTEGER", "RATIONAL", "MOD", "SIGNED-BYTE", "UNSIGNED-BYTE", "BIT",
+                           "FIXNUM", "BIGNUM", *_NOT_INTEGERS})
+
+
+def _bounds(arguments: list[object]) -> tuple[object, object]:
+    """(low, high) of a range type: None for none, a number, or (number) for an open bound."""
+    low, high = (arguments + [None, None])[:2]
+    return low, high
+
+
+def _within(value: Sym, low: object, high: object) -> object:
+    clauses = []
+    for bound, inclusive, exclusive in ((low, ">=", ">"), (high, "<=", "<")):
+        if bound is None:
+            continue
+        if isinstance(bound, Cons):
+            clauses.append(_comparison(exclusive)(value, bound.car))
+        else:
+            clauses.append(_comparison(inclusive)(value, bound))
+    if not clauses:
+        return T
+    if len(clauses) == 1:
+        return clauses[0]
+    return Sym(z3.And(*(clause.term for clause in clauses)), "bool", value.variables)
+
+
 SYMBOLIC = {
     "+": _arithmetic(lambda a, b: a + b),
     "*": _arithmetic(lambda a, b: a * b),
@@ -276,6 +417,13 @@ SYMBOLIC = {
     "NUMBERP": lambda x: T if type(x) is Sym and x.sort in ("int", "real") else NIL,
     "INTEGERP": lambda x: T if type(x) is Sym and x.sort == "int" else NIL,
     "REALP": lambda x: T if type(x) is Sym and x.sort in ("int", "real") else NIL,
+    "ASH": _ash,
+    "LDB": _ldb,
+    "LOGBITP": _logbitp,
+    "LOGAND": _logand,
+    "EVENP": _parity(0, "EVENP"),
+    "ODDP": _parity(1, "ODDP"),
+    "MOD": _mod,
 }
 
 _TYPE_TESTS = _type_tests()

@@ -4,8 +4,11 @@ import importlib
 import importlib.util
 
 from cram_sfi.machine.builtins import (
+    arrays,
+    bits,
     environment,
     files,
+    floats,
     hash_tables,
     lists,
     numbers,
@@ -15,9 +18,11 @@ from cram_sfi.machine.builtins import (
     places,
     predicates,
     pretty,
+    random_states,
     sequences,
     strings,
     symbols,
+    times,
 )
 
 # Registered when present (the format engine is being written alongside).
@@ -27,6 +32,6 @@ for _module in OPTIONAL_MODULES:
     if importlib.util.find_spec(f"{__name__}.{_module}") is not None:
         importlib.import_module(f"{__name__}.{_module}")
 
-__all__ = ["environment", "files", "hash_tables", "lists", "numbers", "output_streams",
-           "packages", "pathnames", "places", "predicates", "pretty", "sequences", "strings",
-           "symbols"]
+__all__ = ["arrays", "bits", "environment", "files", "floats", "hash_tables", "lists",
+           "numbers", "output_streams", "packages", "pathnames", "places", "predicates",
+           "pretty", "random_states", "sequences", "strings", "symbols", "times"]

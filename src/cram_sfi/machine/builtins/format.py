@@ -44,6 +44,8 @@ from cram_sfi.lisp.printer import (
     integer_digits,
     write_to_string,
 )
+from cram_sfi.machine.builtins.arrays import extend_string
+from cram_sfi.machine.builtins.heap_arrays import HeapArray
 from cram_sfi.machine.builtins.output_streams import output_stream
 from cram_sfi.machine.builtins.registry import (
     Builtin,
@@ -75,14 +77,21 @@ def check_format(control: str, args: list, package: Package | None = None) -> No
 @builtin("FORMAT", context=True)
 def lisp_format(ctx: BuiltinContext, destination: object, control: object, *args: object):
     """(format destination control &rest args): destination NIL returns the string; T is
-    *standard-output*; else it is the stream to write to. The control is a string, or a
+    *standard-output*; a string with a fill pointer is appended to; else it is the stream to
+    write to. The control is a string, or a
     function FORMATTER made."""
+    from cram_sfi.machine.structures import printable
+
     if not isinstance(control, str):
         control = formatter_control(control)
-    if destination is NIL:
+    args = tuple(printable(ctx.heap_get, arg, ctx.current_package()) for arg in args)
+    if destination is NIL or type(destination) is HeapArray:
         output = _Output(0)
         _interpret(ctx, output, control, _Args(list(args)))
-        return output.text()
+        if destination is NIL:
+            return output.text()
+        extend_string(ctx, destination, output.text())  # a string with a fill pointer
+        return NIL
     format_to_stream(ctx, output_stream(ctx, NIL if destination is T else destination),
                      control, list(args))
     return NIL

@@ -14,8 +14,11 @@ from fractions import Fraction
 from cram_sfi.lisp.data import (
     COMMON_LISP,
     NIL,
+    BitVector,
     Char,
+    Complex,
     Cons,
+    LispArray,
     LispVector,
     Package,
     Pathname,
@@ -24,16 +27,27 @@ from cram_sfi.lisp.data import (
     T,
     cl_symbol,
     iter_list,
+    lisp_list,
 )
+from cram_sfi.machine.builtins.arrays import is_array, is_vector, upgraded_element_type
 from cram_sfi.machine.builtins.hash_tables import HashTable
-from cram_sfi.machine.builtins.numbers import FIXNUM_LIMIT, REAL_TYPES, require_number
-from cram_sfi.machine.builtins.registry import LispError, builtin
+from cram_sfi.machine.builtins.heap_arrays import HeapArray
+from cram_sfi.machine.builtins.numbers import (
+    FIXNUM_LIMIT,
+    NUMBER_TYPES_PYTHON,
+    REAL_TYPES,
+    number_equal,
+    require_number,
+)
+from cram_sfi.machine.builtins.random_states import RandomState
+from cram_sfi.machine.builtins.registry import LispError, builtin, type_error
 from cram_sfi.machine.builtins.strings import (
     char_equal_fold,
     downcase,
     require_char,
     string_designator,
 )
+from cram_sfi.reader.readtable import Readtable
 
 # --- equality -----------------------------------------------------------------------------------
 
@@ -45,7 +59,8 @@ def is_eql(a: object, b: object) -> bool:
         return False
     if kind is float or kind is SingleFloat:
         return a == b and math.copysign(1.0, a) == math.copysign(1.0, b)
-    return (kind is int or kind is Fraction) and a == b
+    return (kind is int or kind is Fraction) and a == b \
+        or kind is Complex and is_eql(a.real, b.real) and is_eql(a.imag, b.imag)
 
 
 is_eq = is_eql
@@ -82,12 +97,15 @@ def is_equalp(a: object, b: object) -> bool:
                 return False
             a, b = a.cdr, b.cdr
             continue
-        if isinstance(a, REAL_TYPES):
-            return isinstance(b, REAL_TYPES) and a == b
+        if isinstance(a, NUMBER_TYPES_PYTHON):
+            return isinstance(b, NUMBER_TYPES_PYTHON) and number_equal(a, b)
         if type(a) is Char:
             return type(b) is Char and char_equal_fold(a) == char_equal_fold(b)
         if type(a) is str and type(b) is str:
             return len(a) == len(b) and _fold(a) == _fold(b)
+        if type(a) is HeapArray or type(b) is HeapArray:
+            # compared by contents: the machine calls EQUALP again with simple copies
+            raise type_error(a if type(a) is HeapArray else b, "SIMPLE-ARRAY")
         if _is_vector(a):
             return _is_vector(b) and _vectors_equalp(a, b)
         return is_eql(a, b)
@@ -127,9 +145,16 @@ def lisp_equal(a: object, b: object) -> object:
     return T if is_equal(a, b) else NIL
 
 
-@builtin("EQUALP")
-def lisp_equalp(a: object, b: object) -> object:
-    return T if is_equalp(a, b) else NIL
+@builtin("EQUALP", context=True)
+def lisp_equalp(ctx, a: object, b: object) -> object:
+    """Structures are EQUALP when of the same class with EQUALP slots (which live in the heap:
+    see structures.comparable)."""
+    from cram_sfi.machine.structures import comparable
+
+    def heap_get(location: int) -> object:
+        return ctx.heap_get(location)
+
+    return T if is_equalp(comparable(heap_get, a), comparable(heap_get, b)) else NIL
 
 
 @builtin("NOT")
@@ -210,20 +235,16 @@ def _is_standard_char(value: object) -> bool:
     return type(value) is Char and (31 < value.code < 127 or value.code == 10)
 
 
-ATOMIC_TYPES: dict[str, Callable[[object], bool]] = {
-    "T": lambda value: True,
-    "NIL": lambda value: False,
-    "ATOM": lambda value: not isinstance(value, Cons),
-    "LIST": _is_list,
-    "CONS": lambda value: isinstance(value, Cons),
-    "NULL": lambda value: value is NIL,
-    "SYMBOL": lambda value: type(value) is Symbol,
-    "KEYWORD": lambda value: type(value) is Symbol and value.is_keyword,
-    "BOOLEAN": lambda value: value is T or value is NIL,
-    "NUMBER": lambda value: isinstance(value, REAL_TYPES),
+def _is_string(value: object) -> bool:
+    return type(value) is str or (type(value) is HeapArray and value.is_string)
+
+
+NUMBER_TYPES: dict[str, Callable[[object], bool]] = {
+    "NUMBER": lambda value: isinstance(value, NUMBER_TYPES_PYTHON),
     "REAL": lambda value: isinstance(value, REAL_TYPES),
     "RATIONAL": lambda value: isinstance(value, (int, Fraction)),
     "INTEGER": lambda value: type(value) is int,
+    "SIGNED-BYTE": lambda value: type(value) is int,
     "FIXNUM": lambda value: type(value) is int and -FIXNUM_LIMIT <= value < FIXNUM_LIMIT,
     "BIGNUM": lambda value: type(value) is int and not -FIXNUM_LIMIT <= value < FIXNUM_LIMIT,
     "UNSIGNED-BYTE": lambda value: type(value) is int and value >= 0,
@@ -234,18 +255,43 @@ ATOMIC_TYPES: dict[str, Callable[[object], bool]] = {
     "SHORT-FLOAT": lambda value: type(value) is SingleFloat,
     "DOUBLE-FLOAT": lambda value: type(value) is float,
     "LONG-FLOAT": lambda value: type(value) is float,
+    "COMPLEX": lambda value: type(value) is Complex,
+    "RANDOM-STATE": lambda value: type(value) is RandomState,
+    # SBCL's own integer types named by CL symbols
+    "FLOAT-DIGITS": lambda value: type(value) is int and 0 <= value < 54,
+    "FLOAT-RADIX": lambda value: value == 2 and type(value) is int,
+    "ARRAY-RANK": lambda value: type(value) is int and 0 <= value < 129,
+    "ARRAY-TOTAL-SIZE": lambda value: type(value) is int and 0 <= value < FIXNUM_LIMIT - 3,
+    "CHAR-CODE": lambda value: type(value) is int and 0 <= value < 1114112,
+}
+
+ATOMIC_TYPES: dict[str, Callable[[object], bool]] = {
+    "T": lambda value: True,
+    "NIL": lambda value: False,
+    "ATOM": lambda value: not isinstance(value, Cons),
+    "LIST": _is_list,
+    "CONS": lambda value: isinstance(value, Cons),
+    "NULL": lambda value: value is NIL,
+    "SYMBOL": lambda value: type(value) is Symbol,
+    "KEYWORD": lambda value: type(value) is Symbol and value.is_keyword,
+    "BOOLEAN": lambda value: value is T or value is NIL,
+    **NUMBER_TYPES,
     "CHARACTER": lambda value: type(value) is Char,
     "BASE-CHAR": lambda value: type(value) is Char and value.code < 128,
     "STANDARD-CHAR": _is_standard_char,
-    "STRING": lambda value: type(value) is str,
+    "STRING": _is_string,
     "SIMPLE-STRING": lambda value: type(value) is str,
-    "VECTOR": _is_vector,
-    "ARRAY": _is_vector,
-    "SIMPLE-ARRAY": _is_vector,
+    "VECTOR": is_vector,
+    "ARRAY": is_array,
+    "SIMPLE-ARRAY": lambda value: is_array(value) and type(value) is not HeapArray,
     "SIMPLE-VECTOR": lambda value: type(value) is LispVector,
-    "SEQUENCE": lambda value: _is_list(value) or _is_vector(value),
+    "BIT-VECTOR": lambda value: type(value) is BitVector or (type(value) is HeapArray
+                                                             and value.is_bit_vector),
+    "SIMPLE-BIT-VECTOR": lambda value: type(value) is BitVector,
+    "SEQUENCE": lambda value: _is_list(value) or is_vector(value),
     "HASH-TABLE": lambda value: type(value) is HashTable,
     "PACKAGE": lambda value: type(value) is Package,
+    "READTABLE": lambda value: type(value) is Readtable,
 }
 
 NUMERIC_RANGE_TYPES = ("INTEGER", "RATIONAL", "REAL", "FLOAT", "SINGLE-FLOAT", "DOUBLE-FLOAT",
@@ -280,11 +326,64 @@ def _compound_typep(value: object, head: str, arguments: list[object]) -> bool |
         return is_eql(value, arguments[0])
     if head == "CONS":
         return _cons_typep(value, arguments)
-    if head == "MOD" and len(arguments) == 1:
-        return type(value) is int and 0 <= value < arguments[0]
-    if head in NUMERIC_RANGE_TYPES:
-        return _range_typep(value, head, arguments)
+    if head in NUMBER_TYPE_HEADS:
+        return _number_typep(value, head, arguments)
+    if head in _ARRAY_TYPE_PARAMETERS:
+        return _array_typep(value, head, arguments)
     return None
+
+
+# (head element-type dimensions), (head size) or (head element-type size)
+_ARRAY_TYPE_PARAMETERS = {"ARRAY": "element dimensions", "SIMPLE-ARRAY": "element dimensions",
+                          "VECTOR": "element size", "SIMPLE-VECTOR": "size", "STRING": "size",
+                          "SIMPLE-STRING": "size", "BIT-VECTOR": "size",
+                          "SIMPLE-BIT-VECTOR": "size"}
+
+
+def _array_typep(value: object, head: str, arguments: list[object]) -> bool | None:
+    """Compound array types: (array element-type dimensions), (vector element-type size),
+    (string size), ...; None for the size of an array that is not simple (it is in the heap)."""
+    if not ATOMIC_TYPES[head](value):
+        return False
+    star = cl_symbol("*")
+    parameters = _ARRAY_TYPE_PARAMETERS[head].split()
+    given = dict(zip(parameters, arguments, strict=False))
+    element = given.get("element", star)
+    if element is not star and upgraded_element_type(element) != _element_type_of(value):
+        return False
+    shape = given.get("dimensions", star)
+    if "size" in given and given["size"] is not star:
+        shape = lisp_list([given["size"]])
+    if shape is star:
+        return True
+    rank = value.rank if type(value) is HeapArray else len(_simple_dimensions(value))
+    wanted = shape if type(shape) is int else len(list(iter_list(shape)))
+    if rank != wanted:
+        return False
+    if type(shape) is int:
+        return True
+    if type(value) is HeapArray:
+        return None
+    return all(size is star or size == actual
+               for size, actual in zip(iter_list(shape), _simple_dimensions(value), strict=True))
+
+
+def _element_type_of(array: object) -> object:
+    if type(array) is str:
+        return cl_symbol("CHARACTER")
+    if type(array) is BitVector:
+        return cl_symbol("BIT")
+    if type(array) is LispVector:
+        return T
+    return array.element_type
+
+
+def _simple_dimensions(array: object) -> tuple[int, ...]:
+    if type(array) is str:
+        return (len(array),)
+    if type(array) is LispArray:
+        return array.dimensions
+    return (len(array.items),)
 
 
 def _any_of(answers) -> bool | None:
@@ -312,6 +411,31 @@ def _cons_typep(value: object, arguments: list[object]) -> bool | None:
     parts = [builtin_typep(part, spec) if spec is not star else True
              for part, spec in zip((value.car, value.cdr), arguments, strict=False)]
     return _all_of(parts)
+
+
+NUMBER_TYPE_HEADS = frozenset({*NUMERIC_RANGE_TYPES, "MOD", "SIGNED-BYTE", "UNSIGNED-BYTE",
+                               "COMPLEX"})
+
+
+def _number_typep(value: object, head: str, arguments: list[object]) -> bool | None:
+    """(mod n), (signed-byte s), (unsigned-byte s), (complex part-type) and the ranges
+    (integer low high), (float low high), ... with `*` or missing for no limit."""
+    star = cl_symbol("*")
+    size = arguments[0] if arguments else star
+    if head == "MOD":
+        return type(value) is int and 0 <= value < size
+    if head == "SIGNED-BYTE":
+        if type(value) is not int:
+            return False
+        return size is star or -(1 << (size - 1)) <= value < 1 << (size - 1)
+    if head == "UNSIGNED-BYTE":
+        return type(value) is int and 0 <= value and (size is star or value < 1 << size)
+    if head == "COMPLEX":
+        if type(value) is not Complex:
+            return False
+        return True if size is star else _all_of(builtin_typep(part, size)
+                                                 for part in (value.real, value.imag))
+    return _range_typep(value, head, arguments)
 
 
 def _range_typep(value: object, head: str, bounds: list[object]) -> bool | None:

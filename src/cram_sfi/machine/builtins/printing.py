@@ -39,7 +39,11 @@ _WRITE_KEYWORDS = (*_VARIABLE_KEYWORDS, "ESCAPE", "PRETTY", "ARRAY", "CIRCLE", "
 
 def object_text(ctx: BuiltinContext, obj: object, escape: bool, *, pretty: bool,
                 variables: PrintVariables, column: int = 0) -> str:
-    """`obj` printed; *print-readably* makes an unreadable object a PRINT-NOT-READABLE."""
+    """`obj` printed; *print-readably* makes an unreadable object a PRINT-NOT-READABLE.
+    Structures and arrays that live in the heap print what the heap holds of them."""
+    from cram_sfi.machine.structures import printable
+
+    obj = printable(ctx.heap_get, obj, ctx.current_package())
     try:
         return write_to_string(obj, escape=escape, package=ctx.current_package(),
                                column=column, pretty=pretty, variables=variables)

@@ -22,21 +22,13 @@ from dataclasses import dataclass
 from typing import Protocol
 
 from cram_sfi.lisp.data import COMMON_LISP, NIL, Symbol
+from cram_sfi.lisp.errors import LispError
+from cram_sfi.machine.builtins.heap_arrays import HeapArray
 
 
-class LispError(Exception):
-    """A Lisp condition to signal at the builtin's call site.
-
-    `condition_type` names a condition class (a standard one such as "TYPE-ERROR" is looked up in
-    COMMON-LISP; "PKG:NAME" elsewhere); `message` is the report text; `slots` maps initarg names
-    (without the colon, upper case, e.g. "DATUM", "EXPECTED-TYPE") to Lisp values.
-    """
-
-    def __init__(self, condition_type: str, message: str, **slots: object):
-        super().__init__(message)
-        self.condition_type = condition_type
-        self.message = message
-        self.slots = slots
+class HeapArgument(LispError):
+    """A TYPE-ERROR for a non-simple array (`heap_arrays.HeapArray`) given to a builtin that
+    does not take one: the machine calls the builtin again with a simple copy of the array."""
 
 
 def type_error(datum: object, expected_type: str) -> LispError:
@@ -44,7 +36,8 @@ def type_error(datum: object, expected_type: str) -> LispError:
     from cram_sfi.lisp.data import cl_symbol
     from cram_sfi.lisp.printer import prin1_to_string
 
-    return LispError(
+    error_class = HeapArgument if type(datum) is HeapArray else LispError
+    return error_class(
         "TYPE-ERROR",
         f"The value {prin1_to_string(datum, pretty=False)} is not of type {expected_type}",
         DATUM=datum,
