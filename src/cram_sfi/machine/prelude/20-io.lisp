@@ -119,8 +119,8 @@ arguments; FORMAT takes it as its control."
   `(sfi-impl::%make-formatter ,control))
 
 (defmacro print-unreadable-object ((object stream &key type identity) &body body)
-  "#<, the object's type when TYPE, what BODY writes, an identity mark when IDENTITY (SBCL
-writes the object's address there: {0} stands for it), >."
+  "#<, the object's type when TYPE, what BODY writes, its identity when IDENTITY (a number of
+the machine's where SBCL writes an address), >; as SBCL spaces them."
   (let ((value (gensym "OBJECT")) (out (gensym "STREAM")))
     `(let ((,value ,object) (,out (sfi-impl::%output-stream ,stream)))
        (when *print-readably*
@@ -128,6 +128,8 @@ writes the object's address there: {0} stands for it), >."
        (write-string "#<" ,out)
        ,@(when type `((prin1 (type-of ,value) ,out) (write-char #\Space ,out)))
        ,@body
-       ,@(when identity `(,@(when body `((write-char #\Space ,out))) (write-string "{0}" ,out)))
+       ,@(when identity
+           `(,@(when body `((write-char #\Space ,out)))
+             (format ,out "{~X}" (sfi-impl::%identity ,value))))
        (write-char #\> ,out)
        nil)))
