@@ -15,7 +15,8 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
-from cram_sfi.lisp.data import NIL, Char, Symbol, T, keyword, lisp_list
+from cram_sfi.lisp.data import NIL, Char, Symbol, T, cl_symbol, keyword, lisp_list
+from cram_sfi.lisp.errors import LispError
 from cram_sfi.lisp.streams import CLOSED, LispStream
 
 __all__ = ["CLOSED", "LispStream"]
@@ -148,7 +149,11 @@ class SynonymStream(LispStream):
     class_names = ("SYNONYM-STREAM", "STREAM")
 
     def target(self, ctx) -> LispStream:
-        return special(ctx, self.symbol)
+        stream = special(ctx, self.symbol)
+        if not isinstance(stream, LispStream):
+            raise LispError("TYPE-ERROR", f"The value of {self.symbol.name} is not a stream",
+                            DATUM=stream, EXPECTED_TYPE=cl_symbol("STREAM"))
+        return stream
 
     def write(self, ctx, text: str) -> None:
         self.check_open(ctx)

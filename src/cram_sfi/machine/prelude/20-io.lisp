@@ -117,3 +117,19 @@ standard printer's, and whether the standard table has an entry (conses)."
   "A function of (stream &rest arguments) that FORMATs CONTROL, returning the unused
 arguments; FORMAT takes it as its control."
   `(sfi-impl::%make-formatter ,control))
+
+(defmacro print-unreadable-object ((object stream &key type identity) &body body)
+  "#<, the object's type when TYPE, what BODY writes, its identity when IDENTITY (a number of
+the machine's where SBCL writes an address), >; as SBCL spaces them."
+  (let ((value (gensym "OBJECT")) (out (gensym "STREAM")))
+    `(let ((,value ,object) (,out (sfi-impl::%output-stream ,stream)))
+       (when *print-readably*
+         (error 'print-not-readable :object ,value))
+       (write-string "#<" ,out)
+       ,@(when type `((prin1 (type-of ,value) ,out) (write-char #\Space ,out)))
+       ,@body
+       ,@(when identity
+           `(,@(when body `((write-char #\Space ,out)))
+             (format ,out "{~X}" (sfi-impl::%identity ,value))))
+       (write-char #\> ,out)
+       nil)))
