@@ -102,27 +102,6 @@ for itself, anything else for a fresh temporary), and the temporaries with their
   `(sfi-impl::%define-compiler-macro
     ',name (sfi-impl::%macro-lambda ,(if (consp name) (second name) name) ,lambda-list ,@body)))
 
-;;; PRINT-UNREADABLE-OBJECT
-
-(defmacro print-unreadable-object ((object stream &key type identity) &body body)
-  `(sfi-impl::print-unreadable ,object ,stream ,type ,identity
-                               ,(when body `(lambda () ,@body))))
-
-(defun sfi-impl::print-unreadable (object stream type identity body)
-  "#<, the type of OBJECT if TYPE, what BODY prints, its identity if IDENTITY, >, as SBCL
-prints them (the identity is a number of the machine's, not an address)."
-  (let ((stream (if (null stream) t stream)))
-    (write-string "#<" stream)
-    (when type
-      (format stream "~S" (class-name (class-of object)))
-      (when (or body identity) (write-string " " stream)))
-    (when body (funcall body))
-    (when identity
-      (when body (write-string " " stream))
-      (format stream "{~X}" (sfi-impl::%identity object)))
-    (write-string ">" stream)
-    nil))
-
 (defmacro with-compilation-unit ((&rest options) &body body)
   "Compiling defers no warnings here: the body runs as it is."
   (declare (ignore options))
