@@ -19,5 +19,11 @@ def test_optional_modules_of_other_owners_are_named():
     assert builtins_package.OPTIONAL_MODULES == ("format", "printing", "places")
 
 
-def test_only_context_builtins_are_impure():
-    assert all(builtin.pure == (not builtin.context) for builtin in BUILTINS.values())
+def test_context_builtins_are_impure_but_those_that_read_only_heap_arrays():
+    pure_with_context = {b.symbol_name for b in BUILTINS.values() if b.pure and b.context}
+    assert pure_with_context == {"LENGTH", "ELT", "AREF", "CHAR", "EQUALP"}
+
+
+def test_builtins_without_context_are_pure_but_those_that_make_fresh_state():
+    impure = {b.symbol_name for b in BUILTINS.values() if not b.pure and not b.context}
+    assert impure == {"MAKE-RANDOM-STATE"}

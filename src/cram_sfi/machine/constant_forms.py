@@ -58,7 +58,8 @@ def _folded_call(function: object, values: list[object]) -> object:
             or (builtin.max_args is not None and len(values) > builtin.max_args):
         return NOT_CONSTANT
     try:
-        result = builtin.function(*values)
+        result = builtin.function(_LITERALS, *values) if builtin.context \
+            else builtin.function(*values)
     except LispError:
         return NOT_CONSTANT
     if isinstance(result, Values):
@@ -66,3 +67,13 @@ def _folded_call(function: object, values: list[object]) -> object:
     if isinstance(result, Cons | str | LispVector) and builtin.symbol_name != "BYTE":
         return NOT_CONSTANT
     return result
+
+
+class _LiteralsOnly:
+    """The context a pure builtin is folded with: literal arguments have no heap."""
+
+    def heap_get(self, location: int) -> object:
+        raise LispError("SIMPLE-ERROR", "no heap while folding constants")
+
+
+_LITERALS = _LiteralsOnly()

@@ -312,7 +312,7 @@ def _displaced_items(ctx: BuiltinContext, target: object, offset: object, size: 
 
 # --- access -------------------------------------------------------------------------------------
 
-@builtin("AREF", context=True)
+@builtin("AREF", context=True, pure=True)
 def aref(ctx: BuiltinContext, array: object, *subscripts: object) -> object:
     """(aref array subscript...): a vector's element by index (a fill pointer is ignored)."""
     kind = type(array)

@@ -149,7 +149,7 @@ def lisp_equal(a: object, b: object) -> object:
     return T if is_equal(a, b) else NIL
 
 
-@builtin("EQUALP", context=True)
+@builtin("EQUALP", context=True, pure=True)
 def lisp_equalp(ctx, a: object, b: object) -> object:
     """Structures are EQUALP when of the same class with EQUALP slots (which live in the heap:
     see structures.comparable)."""

@@ -22,7 +22,7 @@ def require_random_state(value: object) -> RandomState:
     return value
 
 
-@builtin("MAKE-RANDOM-STATE")
+@builtin("MAKE-RANDOM-STATE", pure=False)
 def make_random_state(state: object = NIL) -> RandomState:
     """(make-random-state [state]): a copy of `state` (NIL: of *random-state*), or a fresh
     state (T)."""

@@ -73,7 +73,10 @@ class Builtin:
     min_args: int
     max_args: int | None      # None: any number (a *args parameter)
     context: bool
-    pure: bool                # no context, no side effect: may be constant-folded
+    # Its result depends on its arguments alone (no side effect): it may be constant-folded. A
+    # pure builtin with a context uses it only to read arrays that live in the heap, which
+    # literal arguments never are.
+    pure: bool
 
     def lisp_name(self) -> str:
         return self.symbol_name

@@ -90,7 +90,7 @@ def like(sequence: object, items: Sequence[object]) -> object:
     return lisp_list(items)
 
 
-@builtin("LENGTH", context=True)
+@builtin("LENGTH", context=True, pure=True)
 def length(ctx: BuiltinContext, sequence: object) -> int:
     if type(sequence) is str:
         return len(sequence)
@@ -110,7 +110,7 @@ def length(ctx: BuiltinContext, sequence: object) -> int:
     return count
 
 
-@builtin("ELT", context=True)
+@builtin("ELT", context=True, pure=True)
 def elt(ctx: BuiltinContext, sequence: object, index: object) -> object:
     """(elt sequence index): of a vector with a fill pointer, an active element."""
     if type(sequence) is HeapArray:

@@ -314,7 +314,7 @@ def _string_index(string: object, index: object) -> Char:
     return Char(ord(text[index]))
 
 
-@builtin("CHAR", context=True)
+@builtin("CHAR", context=True, pure=True)
 def lisp_char(ctx: BuiltinContext, string: object, index: object) -> Char:
     """(char string index): of a string with a fill pointer, any character (as AREF)."""
     if type(string) is HeapArray and string.is_string:
