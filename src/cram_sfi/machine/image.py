@@ -35,6 +35,7 @@ class Image:
         import cram_sfi.machine.definitions  # noqa: F401  (fills PRIMITIVES with its own)
         import cram_sfi.machine.host  # noqa: F401  (registers the host's primitives)
         import cram_sfi.machine.reading  # noqa: F401  (its primitives)
+        import cram_sfi.machine.sbcl  # noqa: F401  (what SBCL's packages do not model)
         from cram_sfi.machine.primitives import PRIMITIVES, SETF_PRIMITIVES
 
         self.registry = registry or PackageRegistry()

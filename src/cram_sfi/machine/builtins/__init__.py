@@ -19,6 +19,7 @@ from cram_sfi.machine.builtins import (
     predicates,
     pretty,
     random_states,
+    sbcl,
     sequences,
     strings,
     symbols,
@@ -34,4 +35,4 @@ for _module in OPTIONAL_MODULES:
 
 __all__ = ["arrays", "bits", "environment", "files", "floats", "hash_tables", "lists",
            "numbers", "output_streams", "packages", "pathnames", "places", "predicates",
-           "pretty", "random_states", "sequences", "strings", "symbols", "times"]
+           "pretty", "random_states", "sbcl", "sequences", "strings", "symbols", "times"]
