@@ -5,7 +5,7 @@ search.py, the state cache in cache.py.
 
 from __future__ import annotations
 
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from pathlib import Path
 
 from cram_sfi.explorer.search import DEFAULT_LIMITS, Exploration, Explorer, Limits
@@ -154,7 +154,10 @@ class Session:
     def load_forms(self, forms: list[tuple[object, object]]) -> None:
         """Run top-level forms one by one, on one concrete path each."""
         for form, package in forms:
-            exploration = self.run(TopLevelForms(((form, package),)))
+            # Loading follows one concrete path: the state cache has nothing to find there,
+            # and its fingerprints would cost a walk over every global at each form.
+            exploration = self.run(TopLevelForms(((form, package),)),
+                                   replace(self.limits, cache=False))
             results = exploration.results
             if len(results) != 1 or results[0].kind != "value":
                 raise LoadError(describe_failure(exploration), form)
@@ -174,9 +177,9 @@ class Session:
             options["readtable"] = readtable
         return options
 
-    def run(self, node) -> Exploration:
+    def run(self, node, limits: Limits | None = None) -> Exploration:
         initial = self.state.with_changes(node=node, env=())
-        return Explorer(self.image, self.solver, self.limits).explore(initial)
+        return Explorer(self.image, self.solver, limits or self.limits).explore(initial)
 
     def outcomes(self, exploration: Exploration) -> list[Outcome]:
         """Distinct outcomes in the order first reached."""
