@@ -462,8 +462,7 @@ the body ends: TIMEOUT is signalled (as SBCL's timer does, by CERROR) as the bod
   object)
 
 (defun cancel-finalization (object)
-  (declare (ignore object))
-  nil)
+  object)
 
 (defstruct (weak-pointer (:constructor make-weak-pointer (%value)) (:copier nil))
   (%value nil :read-only t))
