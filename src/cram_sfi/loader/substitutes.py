@@ -54,10 +54,17 @@ SUBSTITUTES: dict[str, Substitution] = {
     # Foreign code, outside the corpus.
     "cffi": ALWAYS, "cffi-grovel": ALWAYS, "cl-opengl": ALWAYS, "cl-glu": ALWAYS,
     "cl-glut": ALWAYS, "gsll": ALWAYS,
-    # The host Lisp: ASDF itself and SBCL's contrib modules.
-    "asdf": ALWAYS, "uiop": ALWAYS, "sb-cltl2": ALWAYS, "sb-concurrency": ALWAYS,
-    "sb-posix": ALWAYS, "sb-rt": ALWAYS, "sb-rotate-byte": ALWAYS, "sb-introspect": ALWAYS,
-    "sb-queue": ALWAYS,
+    # The host Lisp: ASDF itself and SBCL's contrib modules. Prelude 06-sbcl provides the
+    # packages of those marked so (SBCL's own SB-EXT, SB-THREAD, ... need no system).
+    "asdf": ALWAYS, "uiop": ALWAYS,  # the build tool: cram-sfi's loader does its work
+    "sb-concurrency": ALWAYS,        # prelude 06-sbcl: queues and mailboxes of one thread
+    "sb-queue": ALWAYS,              # prelude 06-sbcl: SB-CONCURRENCY's queues, as SBCL has
+    "sb-introspect": ALWAYS,         # prelude 06-sbcl: function-lambda-list
+    "sb-rotate-byte": ALWAYS,        # prelude 06-sbcl: rotate-byte
+    "sb-posix": ALWAYS,              # prelude 06-sbcl: the package; its calls are refused
+                                     # (the host's system calls are not modelled)
+    "sb-cltl2": ALWAYS,              # not provided: environments of SBCL's compiler
+    "sb-rt": ALWAYS,                 # not provided: the regression tester of test systems
 }
 
 # roslisp generates a system per ROS package's messages (geometry_msgs-msg) and services
