@@ -236,3 +236,24 @@
       (sb-rotate-byte:rotate-byte -1 (byte 8 0) 1)
       (sb-rotate-byte:rotate-byte 4 (byte 8 4) #xABCD)
       (sb-rotate-byte:rotate-byte 1 (byte 32 0) #x80000000))
+
+;;; case: character-macro-array-holds-the-macro-characters-by-code
+(let ((array (sb-impl::character-macro-array (copy-readtable nil))))
+  (list (length array) (not (null (svref array (char-code #\())))
+        (svref array (char-code #\a))))
+
+;;; case: character-macro-hash-table-of-the-standard-readtable-is-empty
+(hash-table-count (sb-impl::character-macro-hash-table (copy-readtable nil)))
+
+;;; case: dispatch-tables-of-the-standard-readtable
+(let ((tables (sb-impl::dispatch-tables (copy-readtable nil))))
+  (list (mapcar #'car tables)
+        (not (null (gethash #\' (cdr (assoc #\# tables)))))))
+
+;;; case: setf-dispatch-tables-changes-nothing
+(let ((readtable (copy-readtable nil)))
+  (list (setf (sb-impl::dispatch-tables readtable) nil)
+        (mapcar #'car (sb-impl::dispatch-tables readtable))))
+
+;;; case: fun-name-of-the-dispatching-macro-function
+(funcall (lambda () (sb-impl::%fun-name (get-macro-character #\#))))

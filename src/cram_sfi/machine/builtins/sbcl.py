@@ -1,13 +1,24 @@
 """What the Lisp of SBCL's own packages (prelude/06-sbcl.lisp) cannot write itself: floats'
-infinities, and what a function or a class knows of itself. The operations the machine does
+infinities, what a function or a class knows of itself, and the views of a readtable that
+SBCL's internals give (named-readtables reads them). The operations the machine does
 not model are in machine/sbcl.py.
 """
 
 from __future__ import annotations
 
-from cram_sfi.lisp.data import NIL, Cons, SingleFloat, Symbol, T, cl_symbol, lisp_list
+from cram_sfi.lisp.data import (
+    NIL,
+    Char,
+    Cons,
+    SingleFloat,
+    Symbol,
+    T,
+    cl_symbol,
+    lisp_list,
+)
 from cram_sfi.machine.builtins.registry import builtin, type_error
 from cram_sfi.machine.values import Closure, ConditionClass, NativeFunction
+from cram_sfi.reader.readtable import Readtable, StandardMacro
 
 
 @builtin("SFI-IMPL:%INFINITY")
@@ -35,10 +46,12 @@ def float_nan_p(value: object) -> Symbol:
     return T if number != number else NIL
 
 
-@builtin("SB-IMPL:%FUN-NAME")
+@builtin("SFI-IMPL:%FUN-NAME")
 def fun_name(function: object) -> object:
-    """(sb-impl::%fun-name function): its name, (SETF name) for a setf function, NIL for an
-    anonymous one."""
+    """A function's name, (SETF name) for a setf function, NIL for an anonymous one; for one
+    of the reader's own macro functions, the name of its reader method as a string."""
+    if isinstance(function, StandardMacro):
+        return function.name.upper().replace("_", "-")
     if not isinstance(function, Closure | NativeFunction):
         raise type_error(function, "FUNCTION")
     name = function.lisp_function_name
@@ -85,3 +98,29 @@ def class_slots_and_initargs(cls: object) -> object:
 @builtin("SFI-IMPL:%CONDITION-CLASS-P")
 def condition_class_p(value: object) -> Symbol:
     return T if isinstance(value, ConditionClass) else NIL
+
+
+
+def _require_readtable(readtable: object) -> Readtable:
+    if not isinstance(readtable, Readtable):
+        raise type_error(readtable, "READTABLE")
+    return readtable
+
+
+@builtin("SFI-IMPL:%READTABLE-MACROS")
+def readtable_macros(readtable: object) -> object:
+    """The macro characters of a readtable and their functions: a list of (char . function)."""
+    table = _require_readtable(readtable)
+    return lisp_list([Cons(Char(ord(char)), function)
+                      for char, function in sorted(table.macros.items())])
+
+
+@builtin("SFI-IMPL:%READTABLE-DISPATCH-TABLES")
+def readtable_dispatch_tables(readtable: object) -> object:
+    """The dispatch tables of a readtable: a list of (char (sub-char . function)...)."""
+    table = _require_readtable(readtable)
+    return lisp_list([Cons(Char(ord(char)),
+                           lisp_list([Cons(Char(ord(sub)), function)
+                                      for sub, function in sorted(subs.items())]))
+                      for char, subs in sorted(table.dispatch.items())])
+

@@ -541,6 +541,49 @@ the body ends: TIMEOUT is signalled (as SBCL's timer does, by CERROR) as the bod
   '(satisfies sfi-impl::%condition-class-p))
 
 ;;; ------------------------------------------------------------------------------------------
+;;; What SBCL's internals tell of functions and readtables (named-readtables reads them)
+
+(in-package :sb-impl)
+
+(defun %fun-name (function)
+  "(%fun-name function): its name; the reader's dispatching macro function is named as
+SBCL names the closures it makes for one."
+  (let ((name (sfi-impl::%fun-name function)))
+    (cond ((equal name "READ-DISPATCH") '(lambda (stream char) :in %make-dispatch-macro-char))
+          ((stringp name) (intern name :sb-impl))
+          (t name))))
+
+(defun character-macro-array (readtable)
+  "The macro functions of the characters below base-char-code-limit, by code (NIL: none)."
+  (let ((array (make-array base-char-code-limit :initial-element nil)))
+    (loop for (char . function) in (sfi-impl::%readtable-macros readtable)
+          when (< (char-code char) base-char-code-limit)
+            do (setf (svref array (char-code char)) function))
+    array))
+
+(defun character-macro-hash-table (readtable)
+  "The macro functions of the other characters, by character."
+  (let ((table (make-hash-table)))
+    (loop for (char . function) in (sfi-impl::%readtable-macros readtable)
+          unless (< (char-code char) base-char-code-limit)
+            do (setf (gethash char table) function))
+    table))
+
+(defun dispatch-tables (readtable)
+  "An alist from each dispatching macro character to a hash table of its sub-characters."
+  (loop for (char . entries) in (sfi-impl::%readtable-dispatch-tables readtable)
+        collect (let ((table (make-hash-table)))
+                  (loop for (sub-char . function) in entries
+                        do (setf (gethash sub-char table) function))
+                  (cons char table))))
+
+(defun (setf dispatch-tables) (tables readtable)
+  "Changes nothing, as in SBCL 2.2.9, where a dispatching character's table belongs to its
+macro function (SET-SYNTAX-FROM-CHAR removes both)."
+  (declare (ignore readtable))
+  tables)
+
+;;; ------------------------------------------------------------------------------------------
 ;;; SB-CONCURRENCY: queues and mailboxes
 
 (in-package :sb-concurrency)
