@@ -257,3 +257,8 @@
 
 ;;; case: fun-name-of-the-dispatching-macro-function
 (funcall (lambda () (sb-impl::%fun-name (get-macro-character #\#))))
+
+;;; case: define-hash-table-test-returns-its-name
+(defun same-parity-p (a b) (eq (evenp a) (evenp b)))
+(defun parity-hash (a) (if (evenp a) 0 1))
+(sb-ext:define-hash-table-test same-parity-p parity-hash)

@@ -470,6 +470,14 @@ the body ends: TIMEOUT is signalled (as SBCL's timer does, by CERROR) as the bod
 (defun weak-pointer-value (weak-pointer)
   (values (weak-pointer-%value weak-pointer) t))
 
+(defmacro define-hash-table-test (name hash-function)
+  "(define-hash-table-test name hash-function): records NAME's test function and
+HASH-FUNCTION under NAME (its SB-IMPL::HASH-TABLE-TEST property)."
+  `(progn
+     (setf (get ',name 'sb-impl::hash-table-test)
+           (cons #',name ,(if (symbolp hash-function) `#',hash-function hash-function)))
+     ',name))
+
 (defmacro with-locked-hash-table ((hash-table) &body body)
   `(progn ,hash-table ,@body))
 
