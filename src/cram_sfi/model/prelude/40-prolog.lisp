@@ -5,12 +5,13 @@
   (:nicknames :prolog)
   (:use :common-lisp)
   (:export #:def-fact-group #:<- #:prolog #:fail #:lisp-fun #:lisp-pred #:lisp-type #:once
-           #:true #:-> #:bound #:ground #:findall #:forall #:==))
+           #:true #:-> #:bound #:ground #:findall #:forall #:== #:def-prolog-handler))
 
 (defpackage :cram-utilities
   (:nicknames :cut)
   (:use :common-lisp)
-  (:export #:var-value #:lazy-car #:lazy-cdr #:force-ll #:lazy-mapcar #:lazy-elt #:is-var))
+  (:export #:var-value #:lazy-car #:lazy-cdr #:force-ll #:lazy-mapcar #:lazy-elt #:is-var
+           #:add-bdg))
 
 (defpackage :cram-designator-specification
   (:nicknames :spec)

@@ -188,13 +188,15 @@ The predicates a fact group declares are defined from then on, even with no rule
          (goal (if (and (plain-symbolp goal) goal) (list goal) goal)))
     (unless (and (plain-consp goal) (plain-symbolp (car goal)))
       (error "PROLOG: ~s is not a goal (predicate argument...)" goal))
-    (let ((rules (sfi-impl::%assoc (car goal) (sfi-impl::rule-index))))
-      (if rules
-          (prove-with-rules goal (cdr rules) bindings success)
-          (let ((handler (builtin-handler (car goal))))
-            (if handler
-                (funcall handler (cdr goal) bindings success)
-                (prove-unknown goal bindings success)))))))
+    (let ((rules (sfi-impl::%assoc (car goal) (sfi-impl::rule-index)))
+          (lisp-handler (sfi-impl::%assoc (car goal) (sfi-impl::prolog-handlers))))
+      (cond (lisp-handler (prove-with-lisp-handler goal (cdr lisp-handler) (cdr rules)
+                                                   bindings success))
+            (rules (prove-with-rules goal (cdr rules) bindings success))
+            (t (let ((handler (builtin-handler (car goal))))
+                 (if handler
+                     (funcall handler (cdr goal) bindings success)
+                     (prove-unknown goal bindings success))))))))
 
 (defun prove-with-rules (goal rules bindings success)
   "Each rule in order whose head unifies with GOAL, renamed apart; a goal of its body is
@@ -241,6 +243,36 @@ none of whose properties can unify with the (:type TYPE) the rule's first goal a
   (let ((unified (unify x y bindings)))
     (unless (eq unified :no-match)
       (funcall success unified))))
+
+;;; Predicates written in Lisp (def-prolog-handler). Their table is a function's value, as
+;;; the rule table is.
+
+(defun sfi-impl::prolog-handlers ()
+  "((predicate . handler) ...), newest first."
+  '())
+
+(defun sfi-impl::register-prolog-handler (name handler)
+  (let ((others (remove name (sfi-impl::prolog-handlers) :key #'car)))
+    (sfi-impl::%defun 'sfi-impl::prolog-handlers
+                      (let ((table (acons name handler others))) (lambda () table)))
+    name))
+
+(defmacro def-prolog-handler (name (bindings &rest arguments) &body body)
+  "(def-prolog-handler name (bindings argument...) body...): the predicate NAME answered by
+Lisp. BODY sees the bindings of the goal and its arguments as written (variables
+unsubstituted: CUT:VAR-VALUE reads them) and returns the binding sets of its solutions, a
+list or a lazy list, each BINDINGS extended (CUT:ADD-BDG)."
+  `(sfi-impl::register-prolog-handler ',name (lambda (,bindings ,@arguments) ,@body)))
+
+(defun prove-with-lisp-handler (goal handler rules bindings success)
+  "Each binding set HANDLER returns for GOAL; when it returns none, GOAL's rules (as CRAM's
+engine does)."
+  (let ((solutions (apply handler bindings (cdr goal))))
+    (if solutions
+        (loop for rest = solutions then (cut:lazy-cdr rest)
+              while rest
+              do (funcall success (cut:lazy-car rest)))
+        (prove-with-rules goal rules bindings success))))
 
 ;;; The worst case for a predicate nobody defines
 
@@ -483,6 +515,15 @@ is not compared)."
 
 (defun cut:is-var (term)
   (variable-p term))
+
+(defun cut:add-bdg (variable value bindings)
+  "BINDINGS with VARIABLE bound to VALUE, and T; a VARIABLE bound to another value: NIL and
+NIL."
+  (let ((old (and (not (anonymous-p variable)) (assoc variable bindings))))
+    (cond ((anonymous-p variable) (values bindings t))
+          ((not old) (values (acons variable value bindings) t))
+          ((equal (instantiate (cdr old) bindings) value) (values bindings t))
+          (t (values nil nil)))))
 
 (defun cut:lazy-car (list) (car list))
 
