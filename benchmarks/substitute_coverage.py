@@ -26,7 +26,7 @@ from cram_sfi.explorer import Session
 from cram_sfi.lisp.data import NIL, Cons, Symbol, list_items
 from cram_sfi.loader.asd import system_files
 from cram_sfi.loader.substitutes import ALWAYS, SUBSTITUTES
-from cram_sfi.loader.systems import SearchDirectory, SystemRegistry, asd_files_below
+from cram_sfi.loader.systems import SearchDirectory, SystemRegistry
 from cram_sfi.machine.machine import Machine
 from cram_sfi.machine.reading import state_hooks
 from cram_sfi.reader import DEFAULT_FEATURES, Reader, ReaderError
@@ -41,7 +41,8 @@ DEFINERS = {
     "define-condition": "condition", "defclass": "class", "defstruct": "struct",
     "deftype": "type", "def-fact-group": "fact-group", "define-symbol-macro": "symbol-macro",
 }
-DEFINITION = re.compile(r"^\s*\((%s)\s+\(?([^\s()]+)" % "|".join(map(re.escape, DEFINERS)),
+DEFINERS_PATTERN = "|".join(map(re.escape, DEFINERS))
+DEFINITION = re.compile(rf"^\s*\(({DEFINERS_PATTERN})\s+\(?([^\s()]+)",
                         re.IGNORECASE | re.MULTILINE)
 IN_PACKAGE = re.compile(r"\(in-package\s+[#:'\"]*([^\s()\"]+)", re.IGNORECASE)
 TOKEN = re.compile(r"[^\s()'`,\"]+")
