@@ -9,7 +9,11 @@
            #:copy-designator #:equate #:current-desig #:newest-effective-designator
            #:reference #:next-solution #:designator-error #:designator #:designator-p
            #:desig-equal #:action-grounding #:motion-grounding #:desig-prop
-           #:current-designator #:first-desig #:effective))
+           #:current-designator #:first-desig #:effective
+           #:register-location-generator #:register-location-validation-function
+           #:list-location-generators #:list-location-validation-functions
+           #:with-designator-solution-filter #:register-designator-class
+           #:with-desig-props))
 
 (defpackage :cram-executive
   (:nicknames :exe)
@@ -87,3 +91,78 @@
   (let ((designator (sfi-impl::%make-designator kind properties :a)))
     (when parent (equate parent designator))
     designator))
+
+;;; Registries. A table is the value of a function, as the Prolog engine's rule table is:
+;;; functions live in the image, not in any state, and registrations happen while loading.
+
+(defun sfi-impl::register-entry (table key entry)
+  "Make the function TABLE return its alist with ENTRY under KEY (first, replacing an
+older entry of KEY); KEY."
+  (let ((entries (acons key entry (remove key (funcall table) :key #'car))))
+    (sfi-impl::%defun table (lambda () entries))
+    key))
+
+;;; Resolving location designators. CRAM runs the registered generators and validation
+;;; functions of a location designator; here resolving any designator is desig:reference, a
+;;; reasoning subroutine of the worst case (default.toml): registrations are kept, not run.
+
+(defun sfi-impl::location-generators ()
+  "((function priority documentation) ...), newest first."
+  '())
+
+(defun sfi-impl::location-validation-functions ()
+  "((function priority documentation) ...), newest first."
+  '())
+
+(defun sfi-impl::by-priority (table)
+  (mapcar #'car (stable-sort (reverse (funcall table)) #'< :key #'second)))
+
+(defmacro register-location-generator (priority function &optional documentation)
+  "(register-location-generator priority function [documentation]): FUNCTION (a symbol)
+generates the solutions of location designators, smaller priorities first."
+  `(sfi-impl::register-entry 'sfi-impl::location-generators ',function
+                             (list ,priority ,documentation)))
+
+(defmacro register-location-validation-function (priority function &optional documentation)
+  "(register-location-validation-function priority function [documentation]): FUNCTION (a
+symbol) accepts or rejects the solutions of location designators."
+  `(sfi-impl::register-entry 'sfi-impl::location-validation-functions ',function
+                             (list ,priority ,documentation)))
+
+(defun list-location-generators ()
+  (sfi-impl::by-priority 'sfi-impl::location-generators))
+
+(defun list-location-validation-functions ()
+  (sfi-impl::by-priority 'sfi-impl::location-validation-functions))
+
+(defvar *filter-functions* '()
+  "The solution filters of WITH-DESIGNATOR-SOLUTION-FILTER, innermost first.")
+
+(defmacro with-designator-solution-filter (filter &body body)
+  "(with-designator-solution-filter filter body...): BODY with FILTER (a function of a
+solution) among the filters of location solutions."
+  `(let ((*filter-functions* (cons ,filter *filter-functions*)))
+     ,@body))
+
+;;; Designator classes and properties
+
+(defun sfi-impl::designator-classes ()
+  "((type . class-name) ...): the classes registered for designator types, newest first."
+  '())
+
+(defmacro register-designator-class (type class-name)
+  "(register-designator-class type class-name): designators of TYPE are of class
+CLASS-NAME in CRAM; here every designator is the model's own."
+  `(sfi-impl::register-entry 'sfi-impl::designator-classes ',type ',class-name))
+
+(defmacro with-desig-props ((&rest properties) designator &body body)
+  "(with-desig-props (property...) designator body...): BODY with each PROPERTY bound to
+the designator's value of the property of that name (a keyword), or NIL."
+  (let ((value (gensym "DESIGNATOR")))
+    `(let* ((,value ,designator)
+            ,@(mapcar (lambda (property)
+                        `(,property (desig-prop-value ,value
+                                                      ,(intern (symbol-name property)
+                                                               "KEYWORD"))))
+                      properties))
+       ,@body)))

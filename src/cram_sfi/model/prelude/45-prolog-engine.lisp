@@ -251,18 +251,13 @@ none of whose properties can unify with the (:type TYPE) the rule's first goal a
   "((predicate . handler) ...), newest first."
   '())
 
-(defun sfi-impl::register-prolog-handler (name handler)
-  (let ((others (remove name (sfi-impl::prolog-handlers) :key #'car)))
-    (sfi-impl::%defun 'sfi-impl::prolog-handlers
-                      (let ((table (acons name handler others))) (lambda () table)))
-    name))
-
 (defmacro def-prolog-handler (name (bindings &rest arguments) &body body)
   "(def-prolog-handler name (bindings argument...) body...): the predicate NAME answered by
 Lisp. BODY sees the bindings of the goal and its arguments as written (variables
 unsubstituted: CUT:VAR-VALUE reads them) and returns the binding sets of its solutions, a
 list or a lazy list, each BINDINGS extended (CUT:ADD-BDG)."
-  `(sfi-impl::register-prolog-handler ',name (lambda (,bindings ,@arguments) ,@body)))
+  `(sfi-impl::register-entry 'sfi-impl::prolog-handlers ',name
+                             (lambda (,bindings ,@arguments) ,@body)))
 
 (defun prove-with-lisp-handler (goal handler rules bindings success)
   "Each binding set HANDLER returns for GOAL; when it returns none, GOAL's rules (as CRAM's
