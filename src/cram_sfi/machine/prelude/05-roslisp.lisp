@@ -22,3 +22,35 @@
 
 (defmacro ros-fatal (logger control &rest arguments)
   `(sfi-impl::log-message "FATAL" ',logger ,control ,@arguments))
+
+;;;; roslisp-utilities: CRAM's systems register what to do when the ROS node starts and
+;;;; stops (advertising topics, making action clients). No node ever starts here, so the
+;;;; functions are registered (ROS-INIT-FUNCTIONS lists them) and never called.
+
+(defpackage :roslisp-utilities
+  (:use :common-lisp)
+  (:export #:register-ros-init-function #:register-ros-cleanup-function
+           #:ros-init-functions #:ros-cleanup-functions))
+
+(in-package :roslisp-utilities)
+
+(defun ros-init-functions ()
+  "The registered init functions, in order of registration."
+  '())
+
+(defun ros-cleanup-functions ()
+  "The registered cleanup functions, in order of registration."
+  '())
+
+(defun sfi-impl::register-ros-function (table name)
+  (let ((names (append (remove name (funcall table)) (list name))))
+    (sfi-impl::%defun table (lambda () names))
+    name))
+
+(defmacro register-ros-init-function (name)
+  "(register-ros-init-function name): call the function NAME when the ROS node starts."
+  `(sfi-impl::register-ros-function 'ros-init-functions ',name))
+
+(defmacro register-ros-cleanup-function (name)
+  "(register-ros-cleanup-function name): call the function NAME when the ROS node stops."
+  `(sfi-impl::register-ros-function 'ros-cleanup-functions ',name))
