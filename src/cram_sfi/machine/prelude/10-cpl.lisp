@@ -10,7 +10,12 @@
            #:fail #:with-failure-handling #:retry #:with-retry-counters #:do-retry
            #:reset-counter #:get-counter #:def-cram-function #:def-top-level-cram-function
            #:top-level #:named-top-level #:seq #:par #:pursue #:try-in-order #:try-all
-           #:with-tags #:sleep #:*debug-on-lisp-errors* #:def-plan #:def-top-level-plan))
+           #:with-tags #:sleep #:*debug-on-lisp-errors* #:def-plan #:def-top-level-plan
+           #:def-plan-macro #:define-task-variable #:def-cpl-parameter #:without-scheduling
+           #:with-scheduling #:retry-after-suspension #:on-suspension #:with-task-suspended
+           #:with-task-tree-node #:try-each-in-order #:par-loop #:partial-order
+           #:fluent #:make-fluent #:value #:peek-value #:pulse #:wait-for #:whenever
+           #:fl-funcall #:fl-apply #:pulsed #:fl-pulsed #:fl-value-changed))
 
 (in-package :cram-language)
 
@@ -283,3 +288,132 @@ the one deliberate abstraction of concurrency (which child fails first is timing
 (defun sleep (seconds)
   (declare (ignore seconds))
   nil)
+
+;;; The rest of CPL's API. Tasks run one at a time here and nothing suspends them: what
+;;; only another task or a suspension could do does not happen, and a wait ends (worst case:
+;;; whatever a plan waits for may come at any time).
+
+(defmacro def-plan-macro (name lambda-list &body body)
+  "(def-plan-macro name lambda-list body...): a macro of plan code (CRAM records it in the
+task tree; there is none here)."
+  `(defmacro ,name ,lambda-list ,@body))
+
+(defmacro define-task-variable (name &optional (global-value nil global-value-p)
+                                       (documentation nil) &key type init-function
+                                                                ignore-package-locks)
+  "(define-task-variable name [global-value [documentation]] &key ...): a special variable
+(CRAM binds it afresh in every task; here assignments are seen by the caller too)."
+  (declare (ignore type init-function ignore-package-locks))
+  (if global-value-p
+      `(defvar ,name ,global-value ,@(when documentation (list documentation)))
+      `(defvar ,name)))
+
+(defmacro def-cpl-parameter (name &optional value documentation)
+  "(def-cpl-parameter name [value [documentation]]): a global variable (a fluent in CRAM,
+read and set as a variable)."
+  `(defparameter ,name ,value ,@(when documentation (list documentation))))
+
+(defmacro without-scheduling (&body body)
+  `(progn ,@body))
+
+(defmacro with-scheduling (&body body)
+  `(progn ,@body))
+
+(defmacro retry-after-suspension (&body body)
+  "(retry-after-suspension body...): BODY, run again after a suspension; nothing suspends."
+  `(progn ,@body))
+
+(defmacro on-suspension (when-suspended &body body)
+  "(on-suspension when-suspended body...): BODY; WHEN-SUSPENDED would run at a suspension."
+  (declare (ignore when-suspended))
+  `(progn ,@body))
+
+(defmacro with-task-suspended ((task &key reason) &body body)
+  "(with-task-suspended (task &key reason) body...): BODY while TASK waits."
+  `(progn ,task ,reason ,@body))
+
+(defmacro with-task-tree-node ((&key path-part name sexp lambda-list parameters
+                                     log-parameters log-pattern)
+                               &body body)
+  "(with-task-tree-node (&key path-part ...) body...): BODY under a node of the task tree,
+which is not kept here."
+  (declare (ignore name sexp lambda-list log-parameters log-pattern))
+  `(progn ,path-part ,parameters ,@body))
+
+(defun sfi-impl::try-each-in-order (function list)
+  (let ((failures '()))
+    (dolist (element list)
+      (handler-case (return-from sfi-impl::try-each-in-order (funcall function element))
+        (plan-failure (failure) (push failure failures))))
+    (error 'composite-failure :failures (nreverse failures))))
+
+(defmacro try-each-in-order ((variable list) &body body)
+  "(try-each-in-order (variable list) body...): BODY for each element of LIST in turn until
+it returns; a composite failure of all their failures when every one fails."
+  `(sfi-impl::try-each-in-order (lambda (,variable) ,@body) ,list))
+
+(defmacro par-loop ((variable list) &body body)
+  "(par-loop (variable list) body...): BODY for each element of LIST, in parallel (PAR)."
+  `(sfi-impl::par (mapcar (lambda (,variable) (lambda () ,@body)) ,list)))
+
+(defmacro partial-order ((&body steps) &body orderings)
+  "(partial-order (step...) (:order before after)...): the steps in PAR, which already
+lets any child fail; the orderings are not enforced."
+  (declare (ignore orderings))
+  `(par ,@steps))
+
+;;; Fluents: a fluent holds a value that other tasks may change. Here no other task runs,
+;;; so a fluent is a cell; a fluent network is computed once, from the values it is made of.
+
+(defstruct (fluent (:constructor %make-fluent (name value)))
+  name value)
+
+(defun make-fluent (&key name value allow-tracing max-tracing-freq)
+  (declare (ignore allow-tracing max-tracing-freq))
+  (%make-fluent name value))
+
+(defun value (object)
+  "The value of a fluent; any other object is its own value."
+  (if (fluent-p object) (fluent-value object) object))
+
+(defun (setf value) (new-value fluent)
+  (setf (fluent-value fluent) new-value))
+
+(defun peek-value (object)
+  (value object))
+
+(defun pulse (fluent)
+  (declare (ignore fluent))
+  nil)
+
+(defun wait-for (fluent &key timeout wait-status)
+  "The wait ends: with a TIMEOUT, by the fluent becoming true (T) or by the timeout (NIL),
+either; without, by the fluent becoming true."
+  (declare (ignore fluent wait-status))
+  (if timeout (sfi-impl::%choose '(t nil)) t))
+
+(defmacro whenever ((fluent &key (wait-status :waiting)) &body body)
+  "(whenever (fluent &key wait-status) body...): BODY each time FLUENT is true or pulsed,
+until BODY returns from the implicit block NIL."
+  `(block nil
+     (let ((fluent ,fluent))
+       (loop (wait-for fluent :wait-status ,wait-status)
+             ,@body))))
+
+(defun fl-funcall (function &rest arguments)
+  "A fluent whose value is FUNCTION of the values of ARGUMENTS."
+  (%make-fluent nil (apply function (mapcar #'value arguments))))
+
+(defun fl-apply (function argument &rest arguments)
+  (apply #'fl-funcall function (apply #'list* argument arguments)))
+
+(defun pulsed (fluent &key handle-missed-pulses)
+  (declare (ignore handle-missed-pulses))
+  (fl-funcall #'identity fluent))
+
+(defun fl-pulsed (fluent &key handle-missed-pulses)
+  (pulsed fluent :handle-missed-pulses handle-missed-pulses))
+
+(defun fl-value-changed (fluent &key test key)
+  (declare (ignore test key))
+  (fl-funcall #'identity fluent))
