@@ -26,3 +26,8 @@ keeps them as written (for the static view of groundings, cram_sfi/model/groundi
 engine's table as rules to run."
   `(progn (sfi-impl::%def-fact-group ',name ',predicates ',rules)
           (sfi-impl::register-fact-group ',name ',predicates ',rules)))
+
+(defmacro <- (head &body goals)
+  "(<- head goal...): a rule, only inside DEF-FACT-GROUP (as in CRAM)."
+  (declare (ignore head goals))
+  `(error "Facts cannot be declared outside fact-groups."))
