@@ -35,8 +35,9 @@ LIBRARIES = "cram_3rdparty"
 CL_NAMES = frozenset((Path(__file__).resolve().parent.parent / "src" / "cram_sfi" / "lisp"
                       / "cl_symbols.txt").read_text().split())
 DEFINERS = {
-    "defmacro": "macro", "def-plan-macro": "macro", "define-hook": "generic", "defgeneric": "generic",
-    "defmethod": "method", "defun": "function", "def-fluent-operator": "function", "def-prolog-handler": "predicate",
+    "defmacro": "macro", "def-plan-macro": "macro", "define-hook": "generic",
+    "defgeneric": "generic", "defmethod": "method", "defun": "function",
+    "def-fluent-operator": "function", "def-prolog-handler": "predicate",
     "defvar": "variable", "defparameter": "variable", "defconstant": "constant",
     "define-condition": "condition", "defclass": "class", "defstruct": "struct",
     "deftype": "type", "def-fact-group": "fact-group", "define-symbol-macro": "symbol-macro",
