@@ -123,14 +123,15 @@ def engine_predicate_p(session: Session, symbol: Symbol) -> bool:
     return image.run_concretely(m, handler, (symbol,), "coverage") is not NIL
 
 
-def substitute_kind(session: Session, package_name: str, name: str) -> str:
-    """What the session's image defines NAME of package PACKAGE_NAME as, or '-'."""
-    package = session.registry.find(package_name)
+def substitute_kind(session: Session, package_names: list[str], name: str) -> str:
+    """What the session's image defines NAME of the package of PACKAGE_NAMES (its name and
+    nicknames: the substitute may have one package where CRAM has two) as, or '-'."""
+    package = next(filter(None, map(session.registry.find, package_names)), None)
     symbol = package.find_symbol(name) if package else None
     image = session.image
     if symbol is None:
         return "-"
-    if package_name == "CRAM-PROLOG" and engine_predicate_p(session, symbol):
+    if package.name == "CRAM-PROLOG" and engine_predicate_p(session, symbol):
         return "predicate"
     checks = (("macro", image.macros), ("generic", image.generics),
               ("function", image.functions), ("variable", image.specials),
@@ -207,8 +208,10 @@ def coverage(root: Path) -> list[tuple[SubstitutedSystem, dict]]:
     results = []
     for system in systems:
         exporters = {}
+        names_of = {}
         for spec in system.packages:
             exports = {name for name in spec.exports if name not in CL_NAMES}
+            names_of[spec.name] = spec.names()
             for name in spec.names():
                 exporters[name.upper()] = {"package": spec.name, "exports": exports}
         users: dict[tuple[str, str], set[Path]] = defaultdict(set)
@@ -219,7 +222,7 @@ def coverage(root: Path) -> list[tuple[SubstitutedSystem, dict]]:
                 users[use].add(path)
         kinds = real_kinds(system.files)
         results.append((system, {use: (kinds.get(use[1], "?"), paths,
-                                       substitute_kind(session, *use))
+                                       substitute_kind(session, names_of[use[0]], use[1]))
                                  for use, paths in sorted(users.items())}))
     return results
 
