@@ -162,6 +162,15 @@ def test_a_ros_init_function_is_registered_and_not_called():
     assert only(source) == "(NIL (START))"
 
 
+def test_a_message_keeps_the_fields_it_was_made_with():
+    assert only('(roslisp:with-fields ((px (x position)) y) (roslisp:make-message '
+                '"geometry_msgs/Pose" (x position) 1 y 2) (list px y))') == "(1 2)"
+
+
+def test_a_field_nobody_set_is_any_value():
+    assert only("(roslisp:with-fields (data) (sfi:sym-value) (sfi:symbolic-p data))") == "T"
+
+
 # -- the real tree --------------------------------------------------------------------------------
 
 LOCATION_COSTMAP = "cram_common/cram_location_costmap/cram-location-costmap.asd"
