@@ -46,7 +46,7 @@
 
 (defun msg-slot-value (message field)
   "The value of FIELD of MESSAGE (any value when the plan did not set it)."
-  (let ((entry (and (message-p message)
+  (let ((entry (and (not (sfi:symbolic-p message)) (message-p message)
                     (assoc (sfi-impl::field-path field) (message-fields message)
                            :test #'equal))))
     (if entry (cdr entry) (sfi:sym-value (format nil "~{~a~^.~}" (sfi-impl::field-path field))))))
