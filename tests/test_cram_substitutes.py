@@ -65,6 +65,20 @@ def test_a_rule_outside_a_fact_group_is_an_error():
     assert printed("(prolog:<- (foo))") == ["COMMON-LISP:SIMPLE-ERROR"]
 
 
+def test_bagof_collects_every_instance_and_fails_without_one():
+    assert only("(list (prolog:prolog '(bagof ?x (member ?x (1 2 1)) ?all)) "
+                "(prolog:prolog '(bagof ?x (member ?x ()) ?all)))") == "((((?ALL 1 2 1))) NIL)"
+
+
+def test_setof_collects_each_instance_once():
+    assert only("(prolog:prolog '(setof ?x (member ?x (1 2 1 3)) ?set))") == "(((?SET 1 2 3)))"
+
+
+def test_call_proves_the_goal_a_variable_is_bound_to():
+    assert only("(prolog:prolog '(and (equal ?goal (member ?y (a))) (call ?goal)))") == \
+        "(((?GOAL MEMBER A (A)) (?Y . A)))"
+
+
 # -- cram-designators -----------------------------------------------------------------------------
 
 def test_location_generators_are_listed_by_priority():

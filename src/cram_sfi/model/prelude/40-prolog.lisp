@@ -5,7 +5,8 @@
   (:nicknames :prolog)
   (:use :common-lisp)
   (:export #:def-fact-group #:<- #:prolog #:fail #:lisp-fun #:lisp-pred #:lisp-type #:once
-           #:true #:-> #:bound #:ground #:findall #:forall #:== #:def-prolog-handler))
+           #:true #:-> #:bound #:ground #:findall #:forall #:== #:def-prolog-handler
+           #:bagof #:setof #:call))
 
 (defpackage :cram-utilities
   (:nicknames :cut)

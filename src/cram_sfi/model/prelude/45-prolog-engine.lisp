@@ -311,7 +311,8 @@ injected outcome."
                     ("MEMBER" . prove-member) ("LISP-FUN" . prove-lisp-fun)
                     ("LISP-PRED" . prove-lisp-pred) ("LISP-TYPE" . prove-lisp-type)
                     ("BOUND" . prove-bound) ("GROUND" . prove-ground)
-                    ("FINDALL" . prove-findall) ("FORALL" . prove-forall))
+                    ("FINDALL" . prove-findall) ("FORALL" . prove-forall)
+                    ("BAGOF" . prove-bagof) ("SETOF" . prove-setof) ("CALL" . prove-call))
                   'string=))))
 
 (defun prove-or (goals bindings success)
@@ -405,6 +406,31 @@ fail)."
     (let ((found '()))
       (prove goal bindings (lambda (solution) (push (instantiate template solution) found)))
       (succeed-if-unified result (reverse found) bindings success))))
+
+(defun template-instances (template goal bindings)
+  "TEMPLATE instantiated by every solution of GOAL, in order."
+  (let ((found '()))
+    (prove goal bindings (lambda (solution) (push (instantiate template solution) found)))
+    (reverse found)))
+
+(defun prove-bagof (arguments bindings success)
+  "(bagof template goal ?result): findall, failing when GOAL has no solution."
+  (destructuring-bind (template goal result) arguments
+    (let ((found (template-instances template goal bindings)))
+      (when found
+        (succeed-if-unified result found bindings success)))))
+
+(defun prove-setof (arguments bindings success)
+  "(setof template goal ?result): bagof without repeated (EQUAL) instances."
+  (destructuring-bind (template goal result) arguments
+    (let ((found (remove-duplicates (template-instances template goal bindings)
+                                    :test #'equal :from-end t)))
+      (when found
+        (succeed-if-unified result found bindings success)))))
+
+(defun prove-call (arguments bindings success)
+  "(call goal): the solutions of GOAL (a term, typically a variable bound to one)."
+  (prove (instantiate (first arguments) bindings) bindings success))
 
 (defun prove-forall (arguments bindings success)
   "(forall condition action): ACTION holds for every solution of CONDITION."
