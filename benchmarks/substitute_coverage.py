@@ -115,12 +115,16 @@ def real_kinds(files: list[Path]) -> dict[str, str]:
 
 
 def engine_predicate_p(session: Session, symbol: Symbol) -> bool:
-    """The model's Prolog engine answers goals of predicate SYMBOL by itself."""
+    """The model's Prolog engine answers goals of predicate SYMBOL by itself (a builtin, or
+    rules of the prelude)."""
     image = session.image
-    handler = image.functions[session.registry.find("CRAM-PROLOG").find_symbol(
-        "BUILTIN-HANDLER")]
+    prolog = session.registry.find("CRAM-PROLOG")
     m = Machine(image, session.solver, session.state)
-    return image.run_concretely(m, handler, (symbol,), "coverage") is not NIL
+    builtin = image.run_concretely(m, image.functions[prolog.find_symbol("BUILTIN-HANDLER")],
+                                   (symbol,), "coverage")
+    rules = image.run_concretely(m, image.functions[image.symbol_for("SFI-IMPL:RULE-INDEX")],
+                                 (), "coverage")
+    return builtin is not NIL or any(entry.car is symbol for entry in list_items(rules))
 
 
 def substitute_kind(session: Session, package_names: list[str], name: str) -> str:
@@ -131,7 +135,7 @@ def substitute_kind(session: Session, package_names: list[str], name: str) -> st
     image = session.image
     if symbol is None:
         return "-"
-    if package.name == "CRAM-PROLOG" and engine_predicate_p(session, symbol):
+    if engine_predicate_p(session, symbol):
         return "predicate"
     checks = (("macro", image.macros), ("generic", image.generics),
               ("function", image.functions), ("variable", image.specials),
