@@ -107,6 +107,22 @@ def test_a_solution_filter_is_among_the_filters_inside_its_body():
                 "(length desig::*filter-functions*))") == "1"
 
 
+def test_a_method_on_a_designator_class_applies_to_designators_of_its_kind():
+    source = """
+(defmethod kind-of ((d desig:location-designator)) :location)
+(defmethod kind-of ((d desig:designator)) :other)
+(defmethod kind-of (d) :no-designator)
+(list (kind-of (desig:a location)) (kind-of (desig:an action)) (kind-of 1))"""
+    assert only(source) == "(:LOCATION :OTHER :NO-DESIGNATOR)"
+
+
+def test_designator_classes_are_types():
+    assert only("(list (typep (desig:a location) 'desig:designator) "
+                "(typep (desig:a location) 'desig:action-designator) "
+                "(class-name (class-of (desig:an object))))") == \
+        "(T NIL CRAM-DESIGNATORS:OBJECT-DESIGNATOR)"
+
+
 # -- cram-language --------------------------------------------------------------------------------
 
 def test_try_each_in_order_returns_the_first_element_whose_body_succeeds():

@@ -403,7 +403,10 @@ def _specificity(image, method: Method, args: tuple) -> tuple | None:
 def class_precedence_names(image, value: object) -> list[Symbol]:
     if isinstance(value, Instance | ConditionObject):
         return [cls.name for cls in value.cls.precedence] + [T]
-    return [cl_symbol(name) for name in _builtin_precedence(value)] + [T]
+    names = _builtin_precedence(value)
+    if not names:
+        return [*image.foreign_class_names(value), T]
+    return [cl_symbol(name) for name in names] + [T]
 
 
 def _builtin_precedence(value: object) -> list[str]:

@@ -7,6 +7,8 @@ here: they live in each state's `globals` map, keyed by their symbol.
 
 from __future__ import annotations
 
+from collections.abc import Callable
+
 from cram_sfi.lisp.data import (
     COMMON_LISP,
     NIL,
@@ -88,6 +90,9 @@ class Image:
         # newest-effective-designator): until then the state cache need not tell apart what
         # only those could show (cram_sfi.model.designators.chain_view).
         self.chain_history_observed = False
+        # The names of the classes of a value of the model's own (a designator), most
+        # specific first, for method dispatch and TYPEP: the model sets it (install_runtime).
+        self.foreign_class_names: Callable[[object], list[Symbol]] = lambda value: []
 
     # -- names ----------------------------------------------------------------------------------
 

@@ -62,6 +62,29 @@ def install_runtime(image) -> None:
     perform_symbol = image.registry.find("CRAM-EXECUTIVE").intern("PERFORM")
     image.functions[perform_symbol] = NativeFunction(perform_symbol,
                                                      Primitive("PERFORM", perform, 1, 1))
+    install_designator_classes(image, desig)
+
+
+# CRAM's designator classes, one per kind, all subclasses of DESIGNATOR: methods specialised on
+# them apply to the model's designators of that kind, and TYPEP knows them.
+_DESIGNATOR_KINDS = ("ACTION", "MOTION", "LOCATION", "OBJECT", "HUMAN")
+
+
+def install_designator_classes(image, desig) -> None:
+    from cram_sfi.machine.clos import BuiltInClass
+
+    general = desig.intern("DESIGNATOR")
+    by_kind = {keyword(kind): desig.intern(f"{kind}-DESIGNATOR") for kind in _DESIGNATOR_KINDS}
+    for name in (general, *by_kind.values()):
+        image.classes[name] = BuiltInClass(name, "STANDARD-CLASS")
+
+    def class_names(value: object) -> list[Symbol]:
+        if not isinstance(value, Designator):
+            return []
+        specific = by_kind.get(value.kind)
+        return [specific, general] if specific else [general]
+
+    image.foreign_class_names = class_names
 
 
 def install_model(image, model: Model) -> None:
