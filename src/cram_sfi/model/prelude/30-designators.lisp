@@ -13,7 +13,8 @@
            #:register-location-generator #:register-location-validation-function
            #:list-location-generators #:list-location-validation-functions
            #:with-designator-solution-filter #:register-designator-class
-           #:with-desig-props))
+           #:with-desig-props #:action-designator #:motion-designator #:location-designator
+           #:object-designator #:human-designator))
 
 (defpackage :cram-executive
   (:nicknames :exe)
