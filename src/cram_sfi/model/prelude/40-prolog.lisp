@@ -5,12 +5,14 @@
   (:nicknames :prolog)
   (:use :common-lisp)
   (:export #:def-fact-group #:<- #:prolog #:fail #:lisp-fun #:lisp-pred #:lisp-type #:once
-           #:true #:-> #:bound #:ground #:findall #:forall #:==))
+           #:true #:-> #:bound #:ground #:findall #:forall #:== #:def-prolog-handler
+           #:bagof #:setof #:call))
 
 (defpackage :cram-utilities
   (:nicknames :cut)
   (:use :common-lisp)
-  (:export #:var-value #:lazy-car #:lazy-cdr #:force-ll #:lazy-mapcar #:lazy-elt #:is-var))
+  (:export #:var-value #:lazy-car #:lazy-cdr #:force-ll #:lazy-mapcar #:lazy-elt #:is-var
+           #:add-bdg))
 
 (defpackage :cram-designator-specification
   (:nicknames :spec)
@@ -25,3 +27,8 @@ keeps them as written (for the static view of groundings, cram_sfi/model/groundi
 engine's table as rules to run."
   `(progn (sfi-impl::%def-fact-group ',name ',predicates ',rules)
           (sfi-impl::register-fact-group ',name ',predicates ',rules)))
+
+(defmacro <- (head &body goals)
+  "(<- head goal...): a rule, only inside DEF-FACT-GROUP (as in CRAM)."
+  (declare (ignore head goals))
+  `(error "Facts cannot be declared outside fact-groups."))

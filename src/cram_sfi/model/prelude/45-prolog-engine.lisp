@@ -188,13 +188,15 @@ The predicates a fact group declares are defined from then on, even with no rule
          (goal (if (and (plain-symbolp goal) goal) (list goal) goal)))
     (unless (and (plain-consp goal) (plain-symbolp (car goal)))
       (error "PROLOG: ~s is not a goal (predicate argument...)" goal))
-    (let ((rules (sfi-impl::%assoc (car goal) (sfi-impl::rule-index))))
-      (if rules
-          (prove-with-rules goal (cdr rules) bindings success)
-          (let ((handler (builtin-handler (car goal))))
-            (if handler
-                (funcall handler (cdr goal) bindings success)
-                (prove-unknown goal bindings success)))))))
+    (let ((rules (sfi-impl::%assoc (car goal) (sfi-impl::rule-index)))
+          (lisp-handler (sfi-impl::%assoc (car goal) (sfi-impl::prolog-handlers))))
+      (cond (lisp-handler (prove-with-lisp-handler goal (cdr lisp-handler) (cdr rules)
+                                                   bindings success))
+            (rules (prove-with-rules goal (cdr rules) bindings success))
+            (t (let ((handler (builtin-handler (car goal))))
+                 (if handler
+                     (funcall handler (cdr goal) bindings success)
+                     (prove-unknown goal bindings success))))))))
 
 (defun prove-with-rules (goal rules bindings success)
   "Each rule in order whose head unifies with GOAL, renamed apart; a goal of its body is
@@ -242,6 +244,31 @@ none of whose properties can unify with the (:type TYPE) the rule's first goal a
     (unless (eq unified :no-match)
       (funcall success unified))))
 
+;;; Predicates written in Lisp (def-prolog-handler). Their table is a function's value, as
+;;; the rule table is.
+
+(defun sfi-impl::prolog-handlers ()
+  "((predicate . handler) ...), newest first."
+  '())
+
+(defmacro def-prolog-handler (name (bindings &rest arguments) &body body)
+  "(def-prolog-handler name (bindings argument...) body...): the predicate NAME answered by
+Lisp. BODY sees the bindings of the goal and its arguments as written (variables
+unsubstituted: CUT:VAR-VALUE reads them) and returns the binding sets of its solutions, a
+list or a lazy list, each BINDINGS extended (CUT:ADD-BDG)."
+  `(sfi-impl::register-entry 'sfi-impl::prolog-handlers ',name
+                             (lambda (,bindings ,@arguments) ,@body)))
+
+(defun prove-with-lisp-handler (goal handler rules bindings success)
+  "Each binding set HANDLER returns for GOAL; when it returns none, GOAL's rules (as CRAM's
+engine does)."
+  (let ((solutions (apply handler bindings (cdr goal))))
+    (if solutions
+        (loop for rest = solutions then (cut:lazy-cdr rest)
+              while rest
+              do (funcall success (cut:lazy-car rest)))
+        (prove-with-rules goal rules bindings success))))
+
 ;;; The worst case for a predicate nobody defines
 
 (defvar sfi-impl::*assumed-predicates* '()
@@ -284,7 +311,8 @@ injected outcome."
                     ("MEMBER" . prove-member) ("LISP-FUN" . prove-lisp-fun)
                     ("LISP-PRED" . prove-lisp-pred) ("LISP-TYPE" . prove-lisp-type)
                     ("BOUND" . prove-bound) ("GROUND" . prove-ground)
-                    ("FINDALL" . prove-findall) ("FORALL" . prove-forall))
+                    ("FINDALL" . prove-findall) ("FORALL" . prove-forall)
+                    ("BAGOF" . prove-bagof) ("SETOF" . prove-setof) ("CALL" . prove-call))
                   'string=))))
 
 (defun prove-or (goals bindings success)
@@ -378,6 +406,31 @@ fail)."
     (let ((found '()))
       (prove goal bindings (lambda (solution) (push (instantiate template solution) found)))
       (succeed-if-unified result (reverse found) bindings success))))
+
+(defun template-instances (template goal bindings)
+  "TEMPLATE instantiated by every solution of GOAL, in order."
+  (let ((found '()))
+    (prove goal bindings (lambda (solution) (push (instantiate template solution) found)))
+    (reverse found)))
+
+(defun prove-bagof (arguments bindings success)
+  "(bagof template goal ?result): findall, failing when GOAL has no solution."
+  (destructuring-bind (template goal result) arguments
+    (let ((found (template-instances template goal bindings)))
+      (when found
+        (succeed-if-unified result found bindings success)))))
+
+(defun prove-setof (arguments bindings success)
+  "(setof template goal ?result): bagof without repeated (EQUAL) instances."
+  (destructuring-bind (template goal result) arguments
+    (let ((found (remove-duplicates (template-instances template goal bindings)
+                                    :test #'equal :from-end t)))
+      (when found
+        (succeed-if-unified result found bindings success)))))
+
+(defun prove-call (arguments bindings success)
+  "(call goal): the solutions of GOAL (a term, typically a variable bound to one)."
+  (prove (instantiate (first arguments) bindings) bindings success))
 
 (defun prove-forall (arguments bindings success)
   "(forall condition action): ACTION holds for every solution of CONDITION."
@@ -483,6 +536,15 @@ is not compared)."
 
 (defun cut:is-var (term)
   (variable-p term))
+
+(defun cut:add-bdg (variable value bindings)
+  "BINDINGS with VARIABLE bound to VALUE, and T; a VARIABLE bound to another value: NIL and
+NIL."
+  (let ((old (and (not (anonymous-p variable)) (assoc variable bindings))))
+    (cond ((anonymous-p variable) (values bindings t))
+          ((not old) (values (acons variable value bindings) t))
+          ((equal (instantiate (cdr old) bindings) value) (values bindings t))
+          (t (values nil nil)))))
 
 (defun cut:lazy-car (list) (car list))
 
