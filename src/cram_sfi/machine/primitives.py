@@ -789,9 +789,6 @@ def find_class_(m, args, node) -> None:
     from cram_sfi.machine.clos import find_class
 
     name = args[0]
-    if name in NUMBER_CLASS_NAMES:  # built-in classes stand for themselves, as in CLASS-OF
-        _return(m, name)
-        return
     if len(args) > 1 and args[1] is NIL and name not in m.image.classes \
             and name not in m.image.condition_classes:
         _return(m, NIL)
@@ -799,6 +796,3 @@ def find_class_(m, args, node) -> None:
     _return(m, find_class(m.image, name))
 
 
-NUMBER_CLASS_NAMES = frozenset(cl_symbol(name) for name in (
-    "NUMBER", "REAL", "RATIONAL", "INTEGER", "FIXNUM", "BIGNUM", "RATIO", "FLOAT",
-    "SINGLE-FLOAT", "DOUBLE-FLOAT", "COMPLEX", "RANDOM-STATE"))
