@@ -15,6 +15,7 @@ from cram_sfi.lisp.data import (
     UNQUOTE_SPLICING,
     Cons,
     LispVector,
+    Symbol,
     cl_symbol,
     lisp_list,
 )
@@ -95,6 +96,8 @@ def _list_template(origin: Cons, template: Cons, depth: int) -> object:
         element = cell.car
         if isinstance(element, Cons) and element.car is UNQUOTE_SPLICING and depth == 1:
             segments.append((True, _marker_argument(element)))
+        elif depth == 2 and _is_comma_of_splice(element):
+            segments.append((True, _commas_around_each(origin, element)))
         else:
             segments.append((False, _template(origin, element, depth)))
         cell = cell.cdr
@@ -105,6 +108,22 @@ def _list_template(origin: Cons, template: Cons, depth: int) -> object:
         built = _append_onto(origin, segment, built) if spliced else _cons_onto(origin, segment,
                                                                                   built)
     return built
+
+
+def _is_comma_of_splice(element: object) -> bool:
+    """`,,@form` or `,@,@form` in an inner backquote's list: (UNQUOTE (UNQUOTE-SPLICING x))."""
+    return isinstance(element, Cons) and element.car in (UNQUOTE, UNQUOTE_SPLICING) \
+        and isinstance(element.cdr, Cons) and isinstance(element.cdr.car, Cons) \
+        and element.cdr.car.car is UNQUOTE_SPLICING
+
+
+def _commas_around_each(origin: Cons, element: Cons) -> object:
+    """For `,,@form` in an inner template: the list form's items, each under the inner comma
+    (`(,,@(list a b))` builds `(,a ,b)`, as CLHS 2.4.6 has it)."""
+    item = Symbol("ITEM")
+    comma = call(origin, "LIST", quoted(origin, element.car), item)
+    function = call(origin, "FUNCTION", call(origin, "LAMBDA", lisp_list([item]), comma))
+    return call(origin, "MAPCAR", function, _marker_argument(element.cdr.car))
 
 
 def _cons_onto(origin: Cons, item: object, rest: object | None) -> object:

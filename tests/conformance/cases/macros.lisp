@@ -184,3 +184,19 @@
   (defun build-sum (xs) (cons '+ xs)))
 (defmacro sum-of (&rest xs) (build-sum xs))
 (sum-of 1 2 3 4)
+
+;;; case: nested-backquote-comma-of-a-splice-puts-a-comma-around-each-item
+(defvar *nb-a* 1)
+(defvar *nb-b* 2)
+(let ((x '(*nb-a* *nb-b*)))
+  (eval ``(list ,,@x)))
+
+;;; case: once-only-style-macro-with-nested-backquotes
+(defmacro nb-once-only ((&rest names) &body body)
+  (let ((gensyms (mapcar (lambda (n) (declare (ignore n)) (gensym)) names)))
+    `(let ,(mapcar (lambda (g) `(,g (gensym))) gensyms)
+       `(let (,,@(mapcar (lambda (g n) ``(,,g ,,n)) gensyms names))
+          ,(let ,(mapcar (lambda (n g) (list n g)) names gensyms)
+             ,@body)))))
+(defmacro nb-square (x) (nb-once-only (x) `(* ,x ,x)))
+(let ((n 2)) (list (nb-square (incf n)) n))
