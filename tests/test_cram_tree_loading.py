@@ -14,8 +14,7 @@ FETCH_DELIVER = "cram_pr2/cram_pr2_fetch_deliver_plans/cram-pr2-fetch-deliver-pl
 
 # The pure Common Lisp libraries of cram_3rdparty that CRAM's systems depend on, by system.
 LIBRARIES = ["alexandria", "split-sequence", "cl-utilities", "metabang-bind", "iterate",
-             "lisp-unit", "cl-ppcre", "yason", "fiveam", "float-features", "named-readtables",
-             "trivial-features"]
+             "lisp-unit", "cl-ppcre", "yason", "fiveam", "float-features", "named-readtables"]
 
 
 def load_errors(paths: list[str], names: list[str] = ()) -> list[str]:

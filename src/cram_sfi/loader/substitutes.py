@@ -47,6 +47,7 @@ SUBSTITUTES: dict[str, Substitution] = {
     "cl-glx": ALWAYS,                # CFFI bindings to GLX
     "synchronization-tools": ALWAYS,  # wrappers of sb-thread
     "trivial-garbage": ALWAYS,       # weak pointers and finalizers of the host (sb-ext)
+    "trivial-features": ALWAYS,      # probes the host (sb-alien); *features* are --feature's
     # ROS, outside the corpus (message systems are matched by suffix: substitution_of).
     "roslisp": ALWAYS,               # the ROS client; prelude 05-roslisp has its logging
     "roslisp-utilities": ALWAYS, "roslisp-msg-protocol": ALWAYS, "actionlib": ALWAYS,
