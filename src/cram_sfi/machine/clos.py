@@ -203,7 +203,7 @@ def define_class(image, form: Cons, thunks: tuple) -> Symbol:
     for option in parts[3:]:
         if isinstance(option, Cons) and option.car is keyword("DEFAULT-INITARGS"):
             default_initargs = tuple(_pairs(list(iter_list(option.cdr))))
-    parents = tuple(find_class(image, p) for p in parent_names)
+    parents = tuple(_superclass(image, p) for p in parent_names)
     cls = StandardClass(name, parents or (_standard_object(image),), tuple(slots),
                         default_initargs=default_initargs)
     cls.precedence = _precedence(cls)
@@ -228,6 +228,17 @@ def _precedence(cls: StandardClass) -> tuple:
     from cram_sfi.machine.image import class_precedence_list
 
     return class_precedence_list(cls)
+
+
+def _superclass(image, name: object):
+    """A superclass named in a defclass: a class nobody has defined yet is forward-referenced,
+    as in SBCL (a library not loaded, say): an empty class until a defclass defines it."""
+    if isinstance(name, Symbol) and name not in image.classes \
+            and name not in image.condition_classes:
+        forward = StandardClass(name, (_standard_object(image),), ())
+        forward.precedence = _precedence(forward)
+        image.classes[name] = forward
+    return find_class(image, name)
 
 
 def find_class(image, name: object):

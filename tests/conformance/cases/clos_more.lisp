@@ -197,3 +197,7 @@
 (defgeneric generic-thing (x))
 (list (class-name (class-of #'generic-thing)) (typep #'generic-thing 'generic-function)
       (typep #'generic-thing 'function) (typep #'car 'generic-function))
+
+;;; case: a-superclass-nobody-defined-yet-is-forward-referenced
+(defclass fr-sub (fr-not-yet-defined) ())
+(not (null (find-class 'fr-not-yet-defined nil)))
