@@ -120,3 +120,10 @@ def test_the_check_report_lists_assumed_globals(tmp_path, capsys):
     (plan,) = json.loads(capsys.readouterr().out)["plans"]
     assert plan["assumed_globals"] == ["BTR:*WORLD*"]
     assert plan["verdict"] == "escapes"
+
+
+def test_an_instance_of_a_class_over_a_library_not_loaded_is_any_value():
+    result = evaluate_source("(defclass world (bullet:bt-world) ()) (make-instance 'world)")
+    assert [o.kind for o in result.outcomes] == ["value"]
+    assert result.incomplete_reasons == [
+        "unknown functions assumed to return any value: class BULLET:BT-WORLD"]

@@ -207,7 +207,10 @@ def define_class(image, form: Cons, thunks: tuple) -> Symbol:
     cls = StandardClass(name, parents or (_standard_object(image),), tuple(slots),
                         default_initargs=default_initargs)
     cls.precedence = _precedence(cls)
+    forward = image.classes.get(name)
     image.classes[name] = cls
+    if forward in image.forward_classes:
+        _replace_forward_class(image, forward, cls)
     for spec in slots:
         for reader in spec.readers:
             generic_function(image, reader).add(
@@ -232,13 +235,26 @@ def _precedence(cls: StandardClass) -> tuple:
 
 def _superclass(image, name: object):
     """A superclass named in a defclass: a class nobody has defined yet is forward-referenced,
-    as in SBCL (a library not loaded, say): an empty class until a defclass defines it."""
+    as in SBCL (a library not loaded, say): an empty class until a defclass defines it (then
+    the defclass replaces it, and `image.forward_classes` keeps only what is still forward)."""
     if isinstance(name, Symbol) and name not in image.classes \
             and name not in image.condition_classes:
         forward = StandardClass(name, (_standard_object(image),), ())
         forward.precedence = _precedence(forward)
         image.classes[name] = forward
+        image.forward_classes.add(forward)
     return find_class(image, name)
+
+
+def _replace_forward_class(image, forward: StandardClass, cls: StandardClass) -> None:
+    """A forward-referenced class is defined at last: its subclasses now inherit from it."""
+    image.forward_classes.discard(forward)
+    changed = [other for other in image.classes.values()
+               if isinstance(other, StandardClass) and forward in other.precedence]
+    for other in changed:
+        other.parents = tuple(cls if parent is forward else parent for parent in other.parents)
+    for other in changed:
+        other.precedence = _precedence(other)
 
 
 def find_class(image, name: object):

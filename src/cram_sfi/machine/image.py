@@ -62,6 +62,8 @@ class Image:
         self.compiler = None  # made on first use (get_compiler)
         self.model = None     # the worst-case model (cram_sfi.model), once installed
         self.classes: dict[Symbol, object] = {}     # defclass name -> clos.StandardClass
+        # Superclasses named before any defclass defined them (clos._superclass).
+        self.forward_classes: set = set()
         self.generics: dict[object, object] = {}    # function name -> clos.GenericFunction
         # defstruct :type list/vector name -> structures.StructureClass (no class, a type)
         self.typed_structures: dict[Symbol, object] = {}

@@ -720,7 +720,8 @@ def define_method(m, args, node) -> None:
 @primitive("MAKE-INSTANCE", 1)
 def make_instance(m, args, node) -> None:
     """A class nobody defined (from a library not loaded) gives any value, like an unknown
-    function."""
+    function; so does one with a superclass nobody defined (forward-referenced), which SBCL
+    could not make an instance of."""
     from cram_sfi.machine.clos import find_class
     from cram_sfi.machine.clos import make_instance as make
 
@@ -730,6 +731,11 @@ def make_instance(m, args, node) -> None:
         m.call_unknown(("CLASS", name), args)
         return
     cls = find_class(m.image, name)
+    forward = next((c for c in getattr(cls, "precedence", ()) if c in m.image.forward_classes),
+                   None)
+    if forward is not None:
+        m.call_unknown(("CLASS", forward.name), args)
+        return
     make(m, cls, list(args[1:]), partial(_initialize, tuple(args[1:])))
 
 

@@ -201,3 +201,8 @@
 ;;; case: a-superclass-nobody-defined-yet-is-forward-referenced
 (defclass fr-sub (fr-not-yet-defined) ())
 (not (null (find-class 'fr-not-yet-defined nil)))
+
+;;; case: a-forward-referenced-superclass-defined-later-is-inherited
+(defclass fr-late-sub (fr-late) ())
+(defclass fr-late () ((y :initform 4 :reader fr-late-y)))
+(fr-late-y (make-instance 'fr-late-sub))
