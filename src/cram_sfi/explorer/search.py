@@ -126,7 +126,10 @@ class _Search:
     def run(self, initial: State) -> None:
         from cram_sfi.explorer.cache import Fingerprinter
 
-        fingerprint = Fingerprinter(initial.globals, self.explorer.image).fingerprint
+        # Without the cache nothing is fingerprinted (but an unbounded retry needs the cache):
+        # making a Fingerprinter walks every global variable.
+        fingerprint = Fingerprinter(initial.globals, self.explorer.image).fingerprint \
+            if self.limits.cache else None
         # (state, graph node, fork successors since the last lookup on this path)
         worklist: deque[tuple[State, int, int]] = deque([(initial, self.add_node(None), 0)])
         depth_first = self.limits.search == "dfs"
