@@ -61,8 +61,8 @@ MALFORMED = [
                                              "or THEREIS"),
     ("(loop named)", "LOOP: expected a block name after NAMED"),
     ("(loop named (x))", "LOOP: expected a block name after NAMED"),
-    ("(loop for k being the keys of h)", "LOOP: expected HASH-KEYS or HASH-VALUES after BEING "
-                                         "THE"),
+    ("(loop for k being the keys of h)", "LOOP: expected HASH-KEYS, HASH-VALUES, SYMBOLS, "
+                                         "PRESENT-SYMBOLS or EXTERNAL-SYMBOLS after BEING THE"),
     ("(loop with)", "LOOP: expected a variable after WITH"),
     ("(loop initially)", "LOOP: expected a compound form after INITIALLY"),
     ("(loop repeat)", "LOOP: expected a form after REPEAT"),

@@ -14,7 +14,7 @@ def test_y_or_n_p_may_be_answered_either_way():
 
 
 def test_yes_or_no_p_may_be_answered_either_way():
-    assert outcomes("(list (yes-or-no-p))") == ["value: (NIL)", "value: (T)"]
+    assert sorted(outcomes("(if (yes-or-no-p) :yes :no)")) == ["value: :NO", "value: :YES"]
 
 
 def test_the_question_is_checked_as_format_reads_it():

@@ -86,3 +86,11 @@ def test_error_in_read_eval_is_a_reader_error_at_its_position(session):
 def test_read_eval_that_forks_is_a_reader_error(session):
     with pytest.raises(ReaderError, match="one path"):
         load_and_print_last(session, "#.(if (sfi:sym-bool) 1 2)")
+
+
+def test_read_eval_of_a_value_known_only_at_run_time_is_a_reader_error(tmp_path):
+    from cram_sfi.explorer import Session
+
+    (tmp_path / "a.lisp").write_text("(defparameter *x* '#.(get-universal-time))\n")
+    loaded = Session().load([str(tmp_path / "a.lisp")])
+    assert [(d.code, d.span.line) for d in loaded.diagnostics] == [("reader-error", 1)]

@@ -222,10 +222,11 @@ class _LoopParser:
             call(self.whole, "RETURN-FROM", self.name, self.final_value)]
         tagbody = call(self.whole, "TAGBODY", *self.prologue, *iteration, self.end_tag,
                        *self.epilogue, *result)
-        # (loop-finish) in the body ends the iteration: the epilogue and result still run.
-        finish = lisp_list([cl_symbol("LOOP-FINISH"), NIL, lisp_list([
-            cl_symbol("QUOTE"), call(self.whole, "GO", self.end_tag)])])
-        tagbody = call(self.whole, "MACROLET", lisp_list([finish]), tagbody)
+        if _mentions(self.whole, _LOOP_FINISH):
+            # (loop-finish) in the body ends the iteration: the epilogue and result still run.
+            finish = lisp_list([_LOOP_FINISH, NIL, lisp_list([
+                cl_symbol("QUOTE"), call(self.whole, "GO", self.end_tag)])])
+            tagbody = call(self.whole, "MACROLET", lisp_list([finish]), tagbody)
         accumulators = [(accumulator.variable, NIL if accumulator.category != "number" else 0)
                         for accumulator in self.accumulators.values()]
         return call(self.whole, "BLOCK", self.name,
@@ -679,3 +680,17 @@ _FOR_DRIVERS: dict[str, Callable[[_LoopParser, Symbol, object, Symbol], None]] =
 _PACKAGE_SYMBOL_KINDS = {"SYMBOL": ("INTERNAL", "EXTERNAL", "INHERITED"),
                          "PRESENT-SYMBOL": ("INTERNAL", "EXTERNAL"),
                          "EXTERNAL-SYMBOL": ("EXTERNAL",)}
+
+_LOOP_FINISH = cl_symbol("LOOP-FINISH")
+
+
+def _mentions(tree: object, symbol: object) -> bool:
+    """Whether `symbol` occurs anywhere in `tree` (conses only)."""
+    pending = [tree]
+    while pending:
+        item = pending.pop()
+        if item is symbol:
+            return True
+        if isinstance(item, Cons):
+            pending.extend((item.car, item.cdr))
+    return False

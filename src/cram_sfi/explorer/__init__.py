@@ -171,9 +171,9 @@ class Session:
         """Run top-level forms one by one, on one concrete path each."""
         for form, package in forms:
             # Loading follows one concrete path: the state cache has nothing to find there,
-            # and its fingerprints would cost a walk over every global at each form.
-            exploration = self.run(TopLevelForms(((form, package),)),
-                                   replace(self.limits, cache=False))
+            # and its fingerprints would cost a walk over every global at each form. The
+            # analysis's limits are the analysis's: loading has the default ones.
+            exploration = self.run(TopLevelForms(((form, package),)), _LOADING_LIMITS)
             results = exploration.results
             if len(results) != 1 or results[0].kind != "value":
                 raise LoadError(describe_failure(exploration), form)
@@ -202,6 +202,7 @@ class Session:
         return list(seen.values())
 
 
+_LOADING_LIMITS = replace(DEFAULT_LIMITS, cache=False)
 _LOAD_BINDINGS = tuple(cl_symbol(name) for name in (
     "*PACKAGE*", "*READTABLE*", "*LOAD-PATHNAME*", "*LOAD-TRUENAME*"))
 

@@ -15,6 +15,8 @@ from dataclasses import dataclass
 from cram_sfi.lisp.data import (
     NIL,
     Char,
+    Cons,
+    LispVector,
     Package,
     Span,
     Symbol,
@@ -40,6 +42,7 @@ from cram_sfi.reader.readtable import (
     Syntax,
 )
 from cram_sfi.reader.stream import ReaderStream
+from cram_sfi.solver.terms import Sym
 
 _COLLECT_VALUES = impl_symbol("CALL-COLLECTING-VALUES")
 _CALL_SUPPRESSED = impl_symbol("CALL-WITH-READ-SUPPRESS")
@@ -77,8 +80,14 @@ class MachineReaderHooks:
         self.run = run
 
     def read_eval(self, form: object, span: Span) -> object:
+        """The value of `#.form`; refused when it is known only at run time (a symbolic
+        value: an unknown function's result, the host's clock, ...): source code holds data."""
         values = self._call(self.image.functions[_EVAL], (form,), span, "#.")
-        return values[0] if values else NIL
+        value = values[0] if values else NIL
+        if _holds_symbolic(value):
+            raise ReaderError("#. needs a value known only at run time (a function nobody "
+                              "defines, or the host, gave it): cram-sfi cannot read it", span)
+        return value
 
     def call_reader_macro(self, function: object, stream: object, arguments: tuple,
                           span: Span) -> tuple:
@@ -114,6 +123,20 @@ class MachineReaderHooks:
         except IncompletePath as incomplete:
             raise ReaderIncomplete(f"{what} could not be run to its end on one path while "
                                    f"reading: {incomplete}", span, incomplete) from None
+
+
+def _holds_symbolic(value: object) -> bool:
+    """Whether a symbolic value is in `value` (through conses and simple vectors)."""
+    pending = [value]
+    while pending:
+        item = pending.pop()
+        if type(item) is Sym:
+            return True
+        if isinstance(item, Cons):
+            pending.extend((item.car, item.cdr))
+        elif isinstance(item, LispVector):
+            pending.extend(item.items)
+    return False
 
 
 def state_hooks(image, solver, owner) -> MachineReaderHooks:

@@ -26,7 +26,7 @@ def render_text(document: dict, colour: bool = False, width: int = 100) -> str:
             console.print(f"note: {plan['plan']}: unknown function {unknown['name']} "
                           f"({_plural(unknown['calls'], 'call')}) was assumed to return "
                           f"any value")
-        for name in plan["assumed_globals"]:
+        for name in plan.get("assumed_globals", ()):
             console.print(f"note: {plan['plan']}: unknown global variable {name} was assumed "
                           f"to have any value")
         for assumed in plan.get("assumed_designators", ()):
