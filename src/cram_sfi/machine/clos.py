@@ -219,11 +219,17 @@ def define_class(image, form: Cons, thunks: tuple) -> Symbol:
 
 
 def _standard_object(image) -> StandardClass:
-    cls = image.classes.get(STANDARD_OBJECT)
+    return root_class(image, STANDARD_OBJECT, StandardClass)
+
+
+def root_class(image, name: Symbol, make):
+    """The class `name` at the root of a hierarchy (STANDARD-OBJECT, STRUCTURE-OBJECT), made
+    with `make` on first use."""
+    cls = image.classes.get(name)
     if cls is None:
-        cls = StandardClass(STANDARD_OBJECT)
+        cls = make(name)
         cls.precedence = (cls,)
-        image.classes[STANDARD_OBJECT] = cls
+        image.classes[name] = cls
     return cls
 
 

@@ -30,7 +30,7 @@ from cram_sfi.lisp.data import (
 )
 from cram_sfi.machine.builtins.arrays import resolved
 from cram_sfi.machine.builtins.registry import LispError
-from cram_sfi.machine.clos import Instance
+from cram_sfi.machine.clos import Instance, root_class
 from cram_sfi.machine.primitives import primitive
 from cram_sfi.machine.values import SlotSpec
 
@@ -89,12 +89,7 @@ class StructureInstance(Instance):
 
 
 def structure_object_class(image) -> StructureClass:
-    cls = image.classes.get(STRUCTURE_OBJECT)
-    if cls is None:
-        cls = StructureClass(STRUCTURE_OBJECT)
-        cls.precedence = (cls,)
-        image.classes[STRUCTURE_OBJECT] = cls
-    return cls
+    return root_class(image, STRUCTURE_OBJECT, StructureClass)
 
 
 # -- expanding a definition -----------------------------------------------------------------
