@@ -204,6 +204,11 @@ def define_class(image, form: Cons, thunks: tuple) -> Symbol:
         if isinstance(option, Cons) and option.car is keyword("DEFAULT-INITARGS"):
             default_initargs = tuple(_pairs(list(iter_list(option.cdr))))
     parents = tuple(_superclass(image, p) for p in parent_names)
+    for parent in parents:
+        if isinstance(parent, BuiltInClass):
+            raise LispError("SIMPLE-ERROR", f"The class {_label(parent.name)} was specified as "
+                            f"a superclass of the class {_label(name)}, but the metaclass "
+                            f"{parent.metaclass} is not compatible with STANDARD-CLASS.")
     cls = StandardClass(name, parents or (_standard_object(image),), tuple(slots),
                         default_initargs=default_initargs)
     cls.precedence = _precedence(cls)

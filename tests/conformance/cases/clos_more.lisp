@@ -206,3 +206,6 @@
 (defclass fr-late-sub (fr-late) ())
 (defclass fr-late () ((y :initform 4 :reader fr-late-y)))
 (fr-late-y (make-instance 'fr-late-sub))
+
+;;; case: a-built-in-class-is-no-superclass-of-a-standard-class
+(handler-case (progn (defclass bic-table (hash-table) ()) :made) (error () :error))
