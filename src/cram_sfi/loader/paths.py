@@ -38,12 +38,6 @@ class Sources:
     systems: list[ResolvedSystem]
 
 
-def source_files(paths: list[str], features: frozenset[str],
-                 diagnostics: list[Diagnostic]) -> list[str]:
-    """The .lisp files the paths stand for, each once (first occurrence), in load order."""
-    return sources(paths, features, diagnostics).files
-
-
 def sources(paths: list[str], features: frozenset[str], diagnostics: list[Diagnostic],
             search: SystemSearch = NO_SEARCH) -> Sources:
     """The files of the systems `search` names (first), then those the paths stand for, each

@@ -69,19 +69,6 @@ class SignalError(n.Node):
         raise self.error
 
 
-class Unsupported(n.Node):
-    """A construct the machine does not execute: the path stops, marked incomplete."""
-
-    __slots__ = ("reason",)
-
-    def __init__(self, reason: str, form: object = None):
-        self.reason = reason
-        self.form = form
-
-    def eval(self, m) -> None:
-        m.stop_incomplete(self.reason)
-
-
 class Apply(n.Node):
     """Apply a function value to argument values (used to run macro expanders)."""
 
@@ -848,9 +835,6 @@ class Compiler:
     def form_defpackage(self, form: Cons, scope) -> n.Node:
         """(defpackage name option...)"""
         return n.Call(impl_symbol("%DEFPACKAGE"), (n.Const(form),), form)
-
-    def form_unsupported(self, form: Cons, scope) -> n.Node:
-        return Unsupported(f"unsupported construct {form.car.name}{_where(form)}", form)
 
     # -- helpers --------------------------------------------------------------------------------
 
