@@ -12,7 +12,7 @@ from cram_sfi.machine.builtins.hash_tables import (
     make_hash_table,
     puthash,
 )
-from cram_sfi.machine.builtins.registry import LispError
+from cram_sfi.machine.builtins.registry import DeferToLisp, LispError
 from test_builtins_support import FakeContext, FakeFunction, check_case, recorded_cases
 
 
@@ -46,10 +46,10 @@ def test_make_hash_table_accepts_a_function_object_as_test():
     assert table.test is cl_symbol("EQUALP")
 
 
-def test_make_hash_table_refuses_other_tests():
-    with pytest.raises(LispError) as raised:
+def test_make_hash_table_leaves_other_tests_to_lisp():
+    with pytest.raises(DeferToLisp) as raised:
         make_hash_table(FakeContext(), keyword("TEST"), cl_symbol("STRING="))
-    assert raised.value.condition_type == "SIMPLE-ERROR"
+    assert raised.value.function_name == "SFI-IMPL:MAKE-CUSTOM-HASH-TABLE"
 
 
 def test_hash_table_prints_its_test():

@@ -38,8 +38,5 @@ def test_a_library_system_loads_from_its_source(library):
     assert load_errors([], [library]) == []
 
 
-@pytest.mark.xfail(strict=True, reason="cram-bullet-reasoning (timeline.lisp:95) dispatches a "
-                   "method on the Bullet world at load time, an unknown value with no shape "
-                   "yet (the Bullet library is a substitute)")
 def test_the_fetch_and_deliver_plans_load_with_everything_they_depend_on():
     assert load_errors([str(cram_root() / FETCH_DELIVER)]) == []

@@ -175,12 +175,32 @@ class Session:
             # analysis's limits are the analysis's: loading has the default ones.
             exploration = self.run(TopLevelForms(((form, package),)), _LOADING_LIMITS)
             results = exploration.results
+            if len(results) > 1 and exploration.complete:
+                raise LoadForked(len(results), form)
             if len(results) != 1 or results[0].kind != "value":
                 raise LoadError(describe_failure(exploration), form)
             # What loading did is no part of any execution analysed afterwards: no call site,
             # no witness steps.
             self.state = results[0].state.with_changes(node=None, kont=self.state.kont,
                                                        env=(), mv=None, site=None, trace=None)
+
+    def leave_out(self, forked: LoadForked, span):
+        """A top-level form whose outcome depends on code that is not loaded (it forked over
+        values of unknown shape): its effects are left out, and a variable it defines
+        (defvar, defparameter) has an unknown value. The warning says so."""
+        from cram_sfi.diagnostics import warning
+
+        form = forked.form
+        defined = ""
+        if isinstance(form, Cons) and form.car in _VARIABLE_DEFINITIONS \
+                and isinstance(form.cdr, Cons) and isinstance(form.cdr.car, Symbol):
+            name = form.cdr.car
+            self.image.specials.add(name)
+            self.image.unknown_globals.add(name)
+            defined = f"; {name.name} has an unknown value"
+        return warning("unknown-load-outcome",
+                       f"this form's outcome depends on code that is not loaded (it has "
+                       f"{forked.outcomes} outcomes): its effects are left out{defined}", span)
 
     def reader_options(self) -> dict:
         """Hooks for the reader of the next file, that run `#.` and reader macros on this
@@ -243,6 +263,8 @@ class SessionEvaluator:
                 self._run_at_compile_time(form, package)
             else:
                 self.session.load_forms([(form, package)])
+        except LoadForked as forked:
+            self.diagnostics.append(self.session.leave_out(forked, span))
         except LoadError as failure:
             if not self.compile_only:
                 raise InputError(error("load-error", failure.message, span)) from None
@@ -274,6 +296,17 @@ _COMPILE_TIME_WRAPPERS = (cl_symbol("PROGN"), cl_symbol("LOCALLY"))
 _COMPILE_TIME_DEFINERS = tuple(cl_symbol(name) for name in (
     "DEFPACKAGE", "IN-PACKAGE", "DEFMACRO", "DEFINE-SYMBOL-MACRO", "DEFINE-COMPILER-MACRO",
     "DEFSETF", "DEFINE-SETF-EXPANDER", "DEFINE-MODIFY-MACRO", "DEFTYPE"))
+
+
+class LoadForked(LoadError):
+    """A top-level form had several outcomes: it depends on values of unknown shape."""
+
+    def __init__(self, outcomes: int, form: object):
+        super().__init__(f"loading depends on symbolic values ({outcomes} outcomes)", form)
+        self.outcomes = outcomes
+
+
+_VARIABLE_DEFINITIONS = (cl_symbol("DEFVAR"), cl_symbol("DEFPARAMETER"))
 
 
 def describe_failure(exploration: Exploration) -> str:

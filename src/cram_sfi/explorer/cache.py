@@ -33,6 +33,7 @@ from cram_sfi.lisp.data import Char, Cons, LispVector, Span, Symbol
 from cram_sfi.machine.nodes import Node, TagbodyFrame
 from cram_sfi.machine.state import State
 from cram_sfi.machine.values import Closure, ConditionObject, Location
+from cram_sfi.machine.shapes import shape_of_variable
 from cram_sfi.model.assumed_designators import designator_of_variable
 from cram_sfi.model.designators import Links, chain_view
 from cram_sfi.solver import _slice
@@ -111,11 +112,13 @@ class Fingerprinter:
             else:  # a symbolic variable: its number is its name
                 variables[item[1]] = position
                 known = designator_of_variable(state.heap, item[1])
-                if known is None:
+                shape = shape_of_variable(state.heap, item[1])
+                if known is None and shape is None:
                     parts.append(("var", position))
                     position += 1
                     continue
-                contents = known  # live exactly as long as the variable
+                # live exactly as long as the variable
+                contents = known if shape is None else (known, *shape)
             shape, inner = self.shape_of(contents)
             wiring = []
             for other in inner:

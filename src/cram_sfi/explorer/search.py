@@ -24,6 +24,7 @@ from contextlib import contextmanager
 from dataclasses import dataclass, field
 
 from cram_sfi.machine.machine import Machine, RunResult
+from cram_sfi.machine.shapes import tails_taken
 from cram_sfi.machine.state import State
 
 
@@ -52,6 +53,9 @@ class Exploration:
     solver_queries: int = 0
     solver_z3_calls: int = 0
     cache_hits: int = 0
+    # Cache hits on an ancestor by a loop walking a lazily made list: each stands for the
+    # loop's further rounds over longer lists, which the uncached path count leaves out.
+    list_walks: int = 0
     paths_represented: int = 0   # paths an exploration without the state cache would take
 
     @property
@@ -121,6 +125,7 @@ class _Search:
         self.stop_at_first = stop_at_first
         self.graph: list[_GraphNode] = []
         self.seen: dict[tuple, int] = {}
+        self.tails: dict[int, int] = {}  # node -> tails_taken of its state (see `known`)
         self.started = started
 
     def run(self, initial: State) -> None:
@@ -164,9 +169,15 @@ class _Search:
         earlier = self.seen.get(key)
         if earlier is None:
             self.seen[key] = node
+            self.tails[node] = tails_taken(state.heap)
             return False
         self.exploration.cache_hits += 1
         if self.is_ancestor(earlier, node):
+            if tails_taken(state.heap) > self.tails[earlier]:
+                # each round walked further down a lazily made list: it ends with the list,
+                # and every way out of the loop was explored from the earlier state
+                self.exploration.list_walks += 1
+                return True
             self.add_result(RunResult("cycle", state), node)
         else:
             self.graph[node].alias = earlier

@@ -33,6 +33,7 @@ from cram_sfi.machine.builtins.numbers import FIXNUM_LIMIT
 from cram_sfi.machine.builtins.random_states import RandomState
 from cram_sfi.machine.builtins.registry import LispError
 from cram_sfi.machine.streams import LispStream
+from cram_sfi.machine.shapes import SHAPES, NeedsShape, is_opaque, shaped, take_shape
 from cram_sfi.machine.values import (
     Closure,
     ConditionObject,
@@ -337,12 +338,22 @@ def slot_value(m, instance: object, slot: Symbol) -> object:
         slots = m.heap[instance.location]
         if slot in slots:
             return slots[slot]
+        if any(cls in m.image.forward_classes for cls in instance.cls.precedence):
+            return _unknown_slot(m, instance, slot, slots)
         if any(spec.name is slot for spec in instance.cls.all_slots()):
             raise LispError("UNBOUND-SLOT", f"the slot {slot.name} is unbound", NAME=slot,
                             INSTANCE=instance)
     elif type(instance) is Sym:
         raise IncompletePath(f"SLOT-VALUE {slot.name} of a symbolic value")
     raise LispError("SIMPLE-ERROR", f"the object has no slot named {slot.name}")
+
+
+def _unknown_slot(m, instance: Instance, slot: Symbol, slots: immutables.Map) -> Sym:
+    """A slot no loaded class defines, of an instance of a class with a superclass nobody
+    defined: that superclass's slot, of any value, the same at every read until set."""
+    value = m.fresh("object", slot.name)
+    m.heap = m.heap.set(instance.location, slots.set(slot, value))
+    return value
 
 
 def set_slot_value(m, instance: object, slot: Symbol, value: object) -> None:
@@ -371,6 +382,17 @@ def generic_function(image, name: object) -> GenericFunction:
 
 
 def _dispatch(generic: GenericFunction, m, args, node) -> None:
+    if m.heap.get(SHAPES) is not None:
+        args = tuple(shaped(m.heap, arg) for arg in args)
+    for position, arg in enumerate(args):
+        if is_opaque(arg):
+            cases = _dispatch_cases(m.image, generic, position)
+            if cases:
+                from cram_sfi.machine.compiler import Apply
+
+                need = NeedsShape(arg, "INSTANCE", _label(generic.name), cases)
+                take_shape(m, need, Apply(m.image.functions[generic.name], args), m.heap)
+                return
     applicable = applicable_methods(m.image, generic, args)
     if generic.combination is not None:
         runner = m.image.functions[m.image.symbol_for("SFI-IMPL:RUN-METHOD-COMBINATION")]
@@ -389,8 +411,79 @@ def _dispatch(generic: GenericFunction, m, args, node) -> None:
                           ("around", "before", "primary", "after")) + (lisp_list(args),), node)
 
 
+def of_unknown_class(m, args) -> bool:
+    """Is one of `args` an instance of a class with a superclass nobody defined? Then methods
+    of the library that defines it may apply where no loaded method does."""
+    forward = m.image.forward_classes
+    return bool(forward) and any(
+        isinstance(arg, Instance) and any(cls in forward for cls in arg.cls.precedence)
+        for arg in args)
+
+
+_LIST_CLASSES = frozenset({"LIST", "CONS", "NULL", "SEQUENCE"})
+_NUMBER_CLASSES = frozenset({"NUMBER", "REAL", "FLOAT", "DOUBLE-FLOAT", "SINGLE-FLOAT",
+                             "RATIONAL", "RATIO"})
+_INTEGER_CLASSES = frozenset({"INTEGER", "FIXNUM", "BIGNUM"})
+
+
+def _dispatch_cases(image, generic: GenericFunction, position: int) -> tuple:
+    """The shapes a value of unknown shape may take, as the methods of `generic` tell them
+    apart at argument `position`: an instance of an unknown subclass of each class a method
+    is specialised on, a list or a number where one is, and an instance of a class nothing
+    loaded knows. Empty: no method looks at that argument."""
+    classes = []
+    for method in generic.methods:
+        if position >= len(method.specializers):
+            continue
+        specializer = method.specializers[position]
+        if specializer is T or specializer in classes:
+            continue
+        if isinstance(specializer, tuple):
+            raise IncompletePath(f"method dispatch of {_label(generic.name)} on a value of "
+                                 "unknown shape (an EQL specializer)")
+        classes.append(specializer)
+    if not classes:
+        return ()
+    cases: list = [("INSTANCE", None)]
+    for name in classes:
+        cls = image.classes.get(name)
+        if isinstance(cls, StandardClass):
+            cases.append(("INSTANCE", cls))
+        elif name.name in _LIST_CLASSES and name.package is T.package:
+            cases.extend(case for case in ("NIL", "CONS") if case not in cases)
+        elif name.name in _NUMBER_CLASSES | _INTEGER_CLASSES and name.package is T.package:
+            case = "INTEGER" if name.name in _INTEGER_CLASSES else "REAL"
+            if case not in cases:
+                cases.append(case)
+        elif name.name != "STANDARD-OBJECT":
+            raise IncompletePath(f"method dispatch of {_label(generic.name)} on a value of "
+                                 f"unknown shape (a method specialised on {_label(name)})")
+    return tuple(cases)
+
+
+def unknown_subclass(image, parent: StandardClass | None) -> StandardClass:
+    """A class nothing loaded defines, below `parent` (None: below STANDARD-OBJECT only): what
+    an object of unknown shape is an instance of, when a method is chosen for it. It counts
+    as forward-referenced, so its slots are unknown (see `slot_value`)."""
+    key = ("unknown subclass", parent)
+    known = image.classes.get(key)
+    if known is None:
+        label = f"unknown subclass of {parent.name.name}" if parent else "unknown class"
+        known = StandardClass(Symbol(label.upper(), None), (parent or _standard_object(image),),
+                              ())
+        known.precedence = _precedence(known)
+        image.classes[key] = known
+        image.forward_classes.add(known)
+    return known
+
+
 def no_applicable_method(m, generic: GenericFunction, args: tuple, node) -> None:
-    """(apply #'no-applicable-method generic-function args); its default method signals."""
+    """(apply #'no-applicable-method generic-function args); its default method signals.
+    For an instance of a class with an undefined superclass, a method of the library not
+    loaded may apply: the call is one of an unknown function."""
+    if of_unknown_class(m, args):
+        m.call_unknown(("METHOD", generic.name), args)
+        return
     if generic.name is _NO_APPLICABLE_METHOD:
         raise LispError("ERROR", f"no applicable method for {_label(args[0].name)} "
                         f"on these arguments" if isinstance(args[0], NativeFunction) else

@@ -45,6 +45,9 @@ class Image:
         self.functions: dict[object, object] = {}
         self.macros: dict[Symbol, object] = {}
         self.specials: set[Symbol] = set()
+        # Global variables whose initial value depends on code that is not loaded (loading
+        # their defvar forked): read before assigned, each is assumed (any value).
+        self.unknown_globals: set[Symbol] = set()
         self.constants: dict[Symbol, object] = {NIL: NIL, T: T}
         self.condition_classes: dict[Symbol, ConditionClass] = {}
         self.gensym_counter = 0
@@ -139,6 +142,11 @@ class Image:
             self._unknown_function_objects[name] = stand_in
         return stand_in
 
+    def unknown_function_value(self, label: str) -> NativeFunction:
+        """A function value nobody knows (an unknown value taken to be a function): calling it
+        is calling an unknown function."""
+        return self.function_object(impl_symbol(f"{label}.function"))
+
     def define_function(self, name: object, function: object) -> None:
         if isinstance(function, Closure) and function.info.name is None:
             function.info.name = name
@@ -148,6 +156,8 @@ class Image:
         """Whether an unbound global variable belongs to code that is not loaded, so that its
         value is assumed: its package was never defined (a system not found) or is one of
         cram-sfi's substitutes. A variable of loaded code that is unbound is unbound."""
+        if symbol in self.unknown_globals:
+            return True
         package = symbol.package
         return package is not None and (package.placeholder or package in self.builtin_packages)
 

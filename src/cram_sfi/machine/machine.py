@@ -12,7 +12,13 @@ from functools import partial
 
 from cram_sfi.lisp.data import NIL, Symbol, cl_symbol
 from cram_sfi.machine.builtins.arrays import call_with_copies
-from cram_sfi.machine.builtins.registry import Builtin, HeapArgument, LispError, Values
+from cram_sfi.machine.builtins.registry import (
+    Builtin,
+    DeferToLisp,
+    HeapArgument,
+    LispError,
+    Values,
+)
 from cram_sfi.machine.nodes import (
     HALT,
     CatchFrame,
@@ -23,6 +29,15 @@ from cram_sfi.machine.nodes import (
     SignalResume,
     UnwindProtectFrame,
     UnwindResume,
+)
+from cram_sfi.machine.shapes import (
+    SHAPES,
+    ApplyAgain,
+    CallAgain,
+    NeedsShape,
+    shaped,
+    shaped_deeply,
+    take_shape,
 )
 from cram_sfi.machine.state import State, TraceEvent
 from cram_sfi.machine.symbolic import call_symbolic, negate, truth_of
@@ -133,6 +148,9 @@ class Machine:
                     self.signal_lisp_error(error)
                 except IncompletePath as incomplete:
                     self.stop_incomplete(incomplete.reason)
+                except NeedsShape as need:  # met outside a builtin's call
+                    self.stop_incomplete(f"{need.operation or 'an operation'} needs the shape "
+                                         f"of a value of unknown shape ({need.shape_class})")
                 except RecursionError:
                     self.stop_incomplete("nesting too deep for the machine (Python recursion)")
             return RunResult("budget", self.snapshot())
@@ -208,7 +226,8 @@ class Machine:
             constant = self.image.constant_value(symbol)
             if constant is not None:
                 return constant
-            if symbol not in self.image.specials and self.image.assumable_global(symbol):
+            if (symbol not in self.image.specials or symbol in self.image.unknown_globals) \
+                    and self.image.assumable_global(symbol):
                 return self.assume_global(symbol)
             raise LispError("UNBOUND-VARIABLE", f"The variable {symbol.name} is unbound.",
                             NAME=symbol) from None
@@ -338,23 +357,47 @@ class Machine:
                 self.call_primitive(implementation, args, node)
         elif kind is Symbol:
             self.call_global(function, args, node)
+        elif kind is Sym and function.sort == "object" and function.fresh:
+            known = shaped(self.heap, function)
+            if known is not function:
+                self.apply(known, args, node)
+                return
+            take_shape(self, NeedsShape(function, "FUNCTION", "FUNCALL"),
+                       ApplyAgain(function, args), self.heap)
         else:
             raise LispError("TYPE-ERROR", "not a function designator", DATUM=function,
                             EXPECTED_TYPE=self.image.cl("FUNCTION"))
 
     def call_builtin(self, builtin: Builtin, args: tuple) -> None:
+        """Call a native builtin (always in tail position of a step: a value of unknown shape
+        it meets makes the path fork, each successor calling it again)."""
         count = len(args)
         if count < builtin.min_args or (builtin.max_args is not None and count > builtin.max_args):
             raise _arity_error(builtin.symbol_name, count)
-        for arg in args:
-            if type(arg) is Sym:
-                call_symbolic(self, builtin, args)
-                return
+        heap = self.heap
+        if SHAPES in heap:
+            args = tuple(shaped(heap, arg) for arg in args)
         try:
-            result = builtin.function(self, *args) if builtin.context else builtin.function(*args)
-        except HeapArgument as error:
-            function = partial(builtin.function, self) if builtin.context else builtin.function
-            result = call_with_copies(self.heap_get, function, args, error)
+            for arg in args:
+                if type(arg) is Sym:
+                    call_symbolic(self, builtin, args)
+                    return
+            try:
+                result = builtin.function(self, *args) if builtin.context \
+                    else builtin.function(*args)
+            except HeapArgument as error:
+                function = partial(builtin.function, self) if builtin.context \
+                    else builtin.function
+                result = call_with_copies(self.heap_get, function, args, error)
+        except NeedsShape as need:
+            self.heap = heap
+            self.give_shape(need, builtin, args)
+            return
+        except DeferToLisp as deferral:
+            self.heap = heap
+            self.apply(self.image.functions[self.image.symbol_for(deferral.function_name)],
+                       args)
+            return
         if type(result) is Values:
             items = result.items
             self.value = items[0] if items else NIL
@@ -362,6 +405,20 @@ class Machine:
         else:
             self.value = result
             self.mv = None
+
+    def give_shape(self, need: NeedsShape, builtin: Builtin, args: tuple) -> None:
+        """`builtin` met a value of unknown shape: fork over its shapes, or, if it already has
+        one (it was inside a structure), call again with the shapes in place."""
+        if not need.operation:
+            need.operation = builtin.symbol_name
+        if shaped(self.heap, need.value) is need.value:
+            take_shape(self, need, CallAgain(builtin, args), self.heap)
+            return
+        resolved = tuple(shaped_deeply(self.heap, arg) for arg in args)
+        if all(new is old for new, old in zip(resolved, args, strict=True)):
+            raise IncompletePath(f"{builtin.symbol_name} met a value of known shape it cannot "
+                                 "see (inside a structure other than a list)")
+        self.call_builtin(builtin, resolved)
 
     def call_primitive(self, primitive: Primitive, args: tuple, node: Node | None) -> None:
         count = len(args)

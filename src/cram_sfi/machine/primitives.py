@@ -16,6 +16,7 @@ from cram_sfi.lisp.data import (
     Symbol,
     T,
     cl_symbol,
+    impl_symbol,
     is_list,
     iter_list,
     lisp_list,
@@ -23,6 +24,7 @@ from cram_sfi.lisp.data import (
 from cram_sfi.machine.builtins.numbers import number_subtypep, number_type_of
 from cram_sfi.machine.builtins.registry import LispError
 from cram_sfi.machine.constant_forms import is_constant_form
+from cram_sfi.machine.shapes import ApplyAgain, NeedsShape, is_opaque, shaped, take_shape
 from cram_sfi.machine.streams import LispStream
 from cram_sfi.machine.symbolic import numeric_type_condition
 from cram_sfi.machine.values import Closure, ConditionObject, NativeFunction
@@ -506,10 +508,25 @@ def with_position(m, args, node) -> None:
 @primitive("SFI-IMPL:%CHECK-DESTRUCTURING", 3, 3)
 def check_destructuring(m, args, node) -> None:
     value, minimum, maximum = args
+    value = shaped(m.heap, value)
     count, tail = 0, value
     while isinstance(tail, Cons):
         count += 1
-        tail = tail.cdr
+        tail = shaped(m.heap, tail.cdr)
+    if is_opaque(tail) and (maximum is NIL or count <= maximum) and minimum is not NIL:
+        # a value of unknown shape destructured is taken to fit the pattern (as any other
+        # operation takes it to be of the type it needs): the elements it must have, then
+        # the end of the list or more elements where the pattern allows them
+        if count < minimum:
+            shape_class = "CONS"
+        elif maximum is NIL:
+            _return(m, NIL)
+            return
+        else:
+            shape_class = "LIST" if count < maximum else "NULL"
+        again = ApplyAgain(m.image.functions[impl_symbol("%CHECK-DESTRUCTURING")], args)
+        take_shape(m, NeedsShape(tail, shape_class, "DESTRUCTURING-BIND"), again, m.heap)
+        return
     too_short = count < minimum
     too_long = maximum is not NIL and (count > maximum or tail is not NIL)
     if too_short or too_long or (not is_list(value)):
@@ -720,8 +737,9 @@ def define_method(m, args, node) -> None:
 @primitive("MAKE-INSTANCE", 1)
 def make_instance(m, args, node) -> None:
     """A class nobody defined (from a library not loaded) gives any value, like an unknown
-    function; so does one with a superclass nobody defined (forward-referenced), which SBCL
-    could not make an instance of."""
+    function. A class with a superclass nobody defined (forward-referenced: a class of a
+    library not loaded) makes an instance, whose slots from that superclass are unknown (see
+    clos.slot_value)."""
     from cram_sfi.machine.clos import find_class
     from cram_sfi.machine.clos import make_instance as make
 
@@ -731,12 +749,25 @@ def make_instance(m, args, node) -> None:
         m.call_unknown(("CLASS", name), args)
         return
     cls = find_class(m.image, name)
-    forward = next((c for c in getattr(cls, "precedence", ()) if c in m.image.forward_classes),
-                   None)
-    if forward is not None:
-        m.call_unknown(("CLASS", forward.name), args)
+    if cls in m.image.forward_classes:
+        m.call_unknown(("CLASS", cls.name), args)
         return
     make(m, cls, list(args[1:]), partial(_initialize, tuple(args[1:])))
+
+
+@primitive("SFI-IMPL:NO-NEXT-METHOD", 2, 2)
+def no_next_method(m, args, node) -> None:
+    """No next method (or no primary one) for `arguments`: an error, unless one of them is an
+    instance of a class with an undefined superclass, whose library may define the method
+    (then the call is one of an unknown function)."""
+    from cram_sfi.machine.clos import of_unknown_class
+
+    message, arguments = args
+    arguments = tuple(iter_list(arguments))
+    if of_unknown_class(m, arguments):
+        m.call_unknown(("METHOD", impl_symbol("NEXT-METHOD")), arguments)
+        return
+    raise LispError("SIMPLE-ERROR", message)
 
 
 def _initialize(initargs: tuple, m, instance) -> None:

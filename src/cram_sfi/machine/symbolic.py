@@ -7,6 +7,7 @@ a symbolic argument stops the path as incomplete, naming the builtin.
 
 from __future__ import annotations
 
+import math
 from fractions import Fraction
 from functools import reduce
 
@@ -15,6 +16,7 @@ import z3
 from cram_sfi.lisp.data import NIL, Char, Cons, Symbol, T, cl_symbol
 from cram_sfi.machine.builtins.predicates import ATOMIC_TYPES, NUMBER_TYPES
 from cram_sfi.machine.builtins.registry import Builtin, LispError, Values
+from cram_sfi.machine.shapes import NeedsShape, needed_shape
 from cram_sfi.machine.values import IncompletePath
 from cram_sfi.solver.terms import TRUTHY, Atom, Sym, literal, type_predicate
 
@@ -61,7 +63,11 @@ def call_symbolic(m, builtin: Builtin, args: tuple) -> None:
             m.mv = None
             return
     implementation = SYMBOLIC.get(name)
+    if implementation is None and name in BOUNDED_RESULTS:
+        _bounded_result(m, name, args)
+        return
     if implementation is None:
+        _ask_for_shapes(name, args)
         raise IncompletePath(f"a symbolic value reached {name}, which only takes concrete "
                              "values")
     result = implementation(*args)
@@ -69,6 +75,42 @@ def call_symbolic(m, builtin: Builtin, args: tuple) -> None:
         m.value, m.mv = result.items[0], result.items
     else:
         m.value, m.mv = result, None
+
+
+_PI = Fraction(math.pi)
+_ABOVE_PI = Fraction(3141593, 1000000)  # bounds hold for every double the function returns
+BOUNDED_RESULTS = {  # function -> (lowest, highest) of its real results (None: no bound)
+    "ATAN": (-_ABOVE_PI, _ABOVE_PI), "ASIN": (-_ABOVE_PI / 2, _ABOVE_PI / 2),
+    "ACOS": (0, _ABOVE_PI), "SIN": (-1, 1), "COS": (-1, 1), "TAN": (None, None),
+    "SQRT": (0, None), "EXP": (0, None), "LOG": (None, None), "EXPT": (None, None),
+    "SINH": (None, None), "COSH": (1, None), "TANH": (-1, 1), "ASINH": (None, None),
+    "ACOSH": (0, None), "ATANH": (None, None), "CIS": None, "PHASE": (-_ABOVE_PI, _ABOVE_PI),
+}
+del BOUNDED_RESULTS["CIS"]  # complex results: no real stands for them
+
+
+def _bounded_result(m, name: str, args: tuple) -> None:
+    """A function with no exact z3 form, of symbolic numbers: a fresh real within the bounds
+    that hold for the function (atan in [-pi, pi], sqrt non-negative, ...). Each argument
+    must be a number (a value of unknown shape becomes one)."""
+    for arg in args:
+        _numeric(arg)
+    result = m.fresh("real", name.lower())
+    low, high = BOUNDED_RESULTS[name]
+    for bound, compare in ((low, ">="), (high, "<=")):
+        if bound is not None:
+            m.path = m.path.add(_comparison(compare)(result, bound))
+    m.value, m.mv = result, None
+
+
+def _ask_for_shapes(name: str, args: tuple) -> None:
+    """A value of unknown shape passed where the function needs a list, a number, ... takes
+    that shape (the function then runs on it)."""
+    for position, arg in enumerate(args):
+        if type(arg) is Sym and arg.sort == "object" and arg.fresh:
+            shape_class = needed_shape(name, position)
+            if shape_class is not None:
+                raise NeedsShape(arg, shape_class, name)
 
 
 def _only_stored_symbolic(name: str, args: tuple) -> bool:
@@ -99,6 +141,8 @@ def _decided_for_designator(m, builtin: Builtin, args: tuple) -> object | None:
 def _numeric(value: object) -> tuple[z3.ExprRef, frozenset[str], str]:
     """(term, variables, sort) of a number, concrete or symbolic."""
     if type(value) is Sym:
+        if value.sort == "object" and value.fresh:
+            raise NeedsShape(value, "NUMBER")
         if value.sort not in ("int", "real"):
             raise LispError("TYPE-ERROR", "not a number", DATUM=value)
         return value.term, value.variables, value.sort

@@ -105,3 +105,29 @@
   (setf (gethash :a h) 1)
   (with-hash-table-iterator (next h)
     (list (multiple-value-list (next)) (multiple-value-list (next)))))
+
+;;; case: define-hash-table-test-finds-keys-by-its-test
+(defun same-floor (a b) (= (floor a) (floor b)))
+(defun floor-hash (a) (sxhash (floor a)))
+(sb-ext:define-hash-table-test same-floor floor-hash)
+(let ((table (make-hash-table :test 'same-floor)))
+  (setf (gethash 1.5 table) :a)
+  (setf (gethash 1.7 table) :b)
+  (list (gethash 1.2 table) (hash-table-count table) (gethash 3 table)))
+
+;;; case: define-hash-table-test-removes-by-its-test
+(defun same-floor (a b) (= (floor a) (floor b)))
+(defun floor-hash (a) (sxhash (floor a)))
+(sb-ext:define-hash-table-test same-floor floor-hash)
+(let ((table (make-hash-table :test #'same-floor)))
+  (setf (gethash 2.5 table) :a)
+  (list (remhash 2.9 table) (hash-table-count table) (remhash 2.9 table)))
+
+;;; case: define-hash-table-test-table-names-its-test
+(defun same-floor (a b) (= (floor a) (floor b)))
+(defun floor-hash (a) (sxhash (floor a)))
+(sb-ext:define-hash-table-test same-floor floor-hash)
+(hash-table-test (make-hash-table :test 'same-floor))
+
+;;; case: make-hash-table-refuses-an-undefined-test
+(make-hash-table :test 'string=)

@@ -29,6 +29,7 @@ from cram_sfi.machine.builtins.heap_arrays import HeapArray
 from cram_sfi.machine.builtins.numbers import REAL_TYPES
 from cram_sfi.machine.builtins.registry import (
     BuiltinContext,
+    DeferToLisp,
     LispError,
     Values,
     builtin,
@@ -153,8 +154,8 @@ NORMALISERS = {cl_symbol("EQ"): eql_key, cl_symbol("EQL"): eql_key,
 def _test_symbol(designator: object) -> Symbol:
     test = getattr(designator, "lisp_function_name", designator)
     if test not in NORMALISERS:
-        raise LispError("SIMPLE-ERROR", "MAKE-HASH-TABLE: the :TEST must be EQ, EQL, EQUAL or "
-                                        "EQUALP (as a symbol or a function)")
+        # a test of define-hash-table-test, or none: Lisp code looks it up
+        raise DeferToLisp("SFI-IMPL:MAKE-CUSTOM-HASH-TABLE")
     return test
 
 
@@ -162,6 +163,15 @@ def _require_table(value: object) -> HashTable:
     if type(value) is not HashTable:
         raise type_error(value, "HASH-TABLE")
     return value
+
+
+def _normaliser(table: HashTable, custom_operation: str):
+    """How `table` normalises keys; a table whose test is written in Lisp (from
+    define-hash-table-test) is looked up by Lisp code, `custom_operation`."""
+    normaliser = NORMALISERS.get(table.test)
+    if normaliser is None:
+        raise DeferToLisp(custom_operation)
+    return normaliser
 
 
 def _contents(ctx: BuiltinContext, table: HashTable) -> HashContents:
@@ -177,11 +187,23 @@ def make_hash_table(ctx: BuiltinContext, *keywords: object) -> HashTable:
     return HashTable(ctx.allocate(EMPTY_CONTENTS), test)
 
 
+@builtin("SFI-IMPL:%MAKE-CUSTOM-HASH-TABLE", context=True)
+def make_custom_hash_table(ctx: BuiltinContext, test: object) -> HashTable:
+    """A hash table whose test is the function named `test` (define-hash-table-test): its
+    entries are found by Lisp code, by identity of the stored keys here."""
+    return HashTable(ctx.allocate(EMPTY_CONTENTS), test)
+
+
 @builtin("GETHASH", context=True)
 def gethash(ctx: BuiltinContext, key: object, table: object, default: object = NIL) -> Values:
     """(gethash key table &optional default) => value, present-p."""
     _require_table(table)
-    entry = _contents(ctx, table).entries.get(NORMALISERS[table.test](key))
+    normal_key = _normaliser(table, "SFI-IMPL:CUSTOM-GETHASH")(key)
+    return _lookup(ctx, table, normal_key, default)
+
+
+def _lookup(ctx: BuiltinContext, table: HashTable, normal_key: object, default: object):
+    entry = _contents(ctx, table).entries.get(normal_key)
     if entry is None:
         return Values((default, NIL))
     return Values((entry[2], T))
@@ -191,21 +213,45 @@ def gethash(ctx: BuiltinContext, key: object, table: object, default: object = N
 def puthash(ctx: BuiltinContext, key: object, table: object, value: object) -> object:
     """(setf (gethash key table) value) => value."""
     _require_table(table)
-    contents = _contents(ctx, table)
-    ctx.heap_set(table.location,
-                 contents.with_entry(NORMALISERS[table.test](key), key, value))
+    return _store(ctx, table, _normaliser(table, "SFI-IMPL:CUSTOM-PUTHASH")(key), key, value)
+
+
+def _store(ctx: BuiltinContext, table: HashTable, normal_key: object, key: object,
+           value: object) -> object:
+    ctx.heap_set(table.location, _contents(ctx, table).with_entry(normal_key, key, value))
     return value
 
 
 @builtin("REMHASH", context=True)
 def remhash(ctx: BuiltinContext, key: object, table: object) -> object:
     _require_table(table)
+    return _remove(ctx, table, _normaliser(table, "SFI-IMPL:CUSTOM-REMHASH")(key))
+
+
+def _remove(ctx: BuiltinContext, table: HashTable, normal_key: object) -> object:
     contents = _contents(ctx, table)
-    normal_key = NORMALISERS[table.test](key)
     if normal_key not in contents.entries:
         return NIL
     ctx.heap_set(table.location, contents.without_entry(normal_key))
     return T
+
+
+# The entries of a table with a Lisp test, by the identity of the key stored (the Lisp code
+# finds that key with the test).
+
+@builtin("SFI-IMPL:%STORED-GETHASH", context=True)
+def stored_gethash(ctx: BuiltinContext, key: object, table: object) -> Values:
+    return _lookup(ctx, _require_table(table), _Identity(key), NIL)
+
+
+@builtin("SFI-IMPL:%STORED-PUTHASH", context=True)
+def stored_puthash(ctx: BuiltinContext, key: object, table: object, value: object) -> object:
+    return _store(ctx, _require_table(table), _Identity(key), key, value)
+
+
+@builtin("SFI-IMPL:%STORED-REMHASH", context=True)
+def stored_remhash(ctx: BuiltinContext, key: object, table: object) -> object:
+    return _remove(ctx, _require_table(table), _Identity(key))
 
 
 @builtin("CLRHASH", context=True)

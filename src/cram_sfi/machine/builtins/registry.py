@@ -24,6 +24,7 @@ from typing import Protocol
 from cram_sfi.lisp.data import COMMON_LISP, NIL, Symbol
 from cram_sfi.lisp.errors import LispError
 from cram_sfi.machine.builtins.heap_arrays import HeapArray
+from cram_sfi.solver.terms import Sym
 
 
 class HeapArgument(LispError):
@@ -32,8 +33,34 @@ class HeapArgument(LispError):
     (a builtin must raise it before any side effect)."""
 
 
-def type_error(datum: object, expected_type: str) -> LispError:
-    """The TYPE-ERROR for `datum` not being of `expected_type` (a CL type name)."""
+class DeferToLisp(Exception):
+    """Raised by a builtin (before any side effect) for arguments only Lisp code can handle
+    (a hash table with a test written in Lisp): the machine calls the Lisp function
+    `function_name` ("PKG:NAME") with the same arguments instead."""
+
+    def __init__(self, function_name: str):
+        super().__init__(function_name)
+        self.function_name = function_name
+
+
+def type_error(datum: object, expected_type: str) -> Exception:
+    """The TYPE-ERROR for `datum` not being of `expected_type` (a CL type name). For a value
+    of unknown shape, instead: the request that it take a shape of that type (see
+    machine/shapes.py), or, for a type no shape is made for, the end of the path as
+    incomplete (the value may well be of that type: an error would be a false finding)."""
+    if type(datum) is Sym and datum.sort == "object" and datum.fresh:
+        from cram_sfi.machine.shapes import NeedsShape, shape_class_of_type
+        from cram_sfi.machine.values import IncompletePath
+
+        shape_class = shape_class_of_type(expected_type)
+        if shape_class is None:
+            return IncompletePath(f"a value of unknown shape where a {expected_type} is needed")
+        return NeedsShape(datum, shape_class)
+    return plain_type_error(datum, expected_type)
+
+
+def plain_type_error(datum: object, expected_type: str) -> LispError:
+    """The TYPE-ERROR for `datum` not being of `expected_type`, whatever `datum` is."""
     from cram_sfi.lisp.data import cl_symbol
     from cram_sfi.lisp.printer import prin1_to_string
 

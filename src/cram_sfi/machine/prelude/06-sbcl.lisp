@@ -478,6 +478,39 @@ HASH-FUNCTION under NAME (its SB-IMPL::HASH-TABLE-TEST property)."
            (cons #',name ,(if (symbolp hash-function) `#',hash-function hash-function)))
      ',name))
 
+(defun sfi-impl::make-custom-hash-table (&rest options &key (test 'eql) &allow-other-keys)
+  "MAKE-HASH-TABLE with a :TEST that is not one of the four standard ones: a test of
+DEFINE-HASH-TABLE-TEST (by name or function), else an error as in SBCL."
+  (declare (ignore options))
+  (let ((name (if (functionp test) (nth-value 2 (function-lambda-expression test)) test)))
+    (unless (and (symbolp name) (get name 'sb-impl::hash-table-test))
+      (error "MAKE-HASH-TABLE: the :TEST must be EQ, EQL, EQUAL or EQUALP (as a symbol or a ~
+              function), or defined with DEFINE-HASH-TABLE-TEST"))
+    (sfi-impl::%make-custom-hash-table name)))
+
+(defun sfi-impl::custom-stored-key (key table)
+  "The key stored in TABLE (whose test is from DEFINE-HASH-TABLE-TEST) that the test finds
+equal to KEY, and whether there is one."
+  (let ((test (car (get (hash-table-test table) 'sb-impl::hash-table-test))))
+    (loop for (stored . nil) in (sfi-impl:hash-table-pairs table)
+          when (funcall test key stored)
+            do (return-from sfi-impl::custom-stored-key (values stored t)))
+    (values nil nil)))
+
+(defun sfi-impl::custom-gethash (key table &optional default)
+  (multiple-value-bind (stored found) (sfi-impl::custom-stored-key key table)
+    (if found
+        (sfi-impl::%stored-gethash stored table)
+        (values default nil))))
+
+(defun sfi-impl::custom-puthash (key table value)
+  (multiple-value-bind (stored found) (sfi-impl::custom-stored-key key table)
+    (sfi-impl::%stored-puthash (if found stored key) table value)))
+
+(defun sfi-impl::custom-remhash (key table)
+  (multiple-value-bind (stored found) (sfi-impl::custom-stored-key key table)
+    (and found (sfi-impl::%stored-remhash stored table))))
+
 (defmacro with-locked-hash-table ((hash-table) &body body)
   `(progn ,hash-table ,@body))
 

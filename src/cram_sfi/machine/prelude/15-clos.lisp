@@ -6,7 +6,7 @@
 (defun sfi-impl::call-next (next arguments)
   (if next
       (funcall next arguments)
-      (error "CALL-NEXT-METHOD: there is no next method")))
+      (sfi-impl::no-next-method "CALL-NEXT-METHOD: there is no next method" arguments)))
 
 (defun sfi-impl::method-chain (methods final)
   "A function of the arguments that runs the first method with the others as its next."
@@ -22,7 +22,8 @@
                  (multiple-value-prog1
                      (if primaries
                          (funcall (sfi-impl::method-chain primaries nil) arguments)
-                         (error "no primary method is applicable"))
+                         (sfi-impl::no-next-method "no primary method is applicable"
+                                                   arguments))
                    (dolist (method afters) (funcall method arguments nil))))))
     (funcall (sfi-impl::method-chain arounds inner) arguments)))
 
