@@ -12,7 +12,7 @@ from cram_sfi.machine.builtins.hash_tables import (
     make_hash_table,
     puthash,
 )
-from cram_sfi.machine.builtins.registry import DeferToLisp, LispError
+from cram_sfi.machine.builtins.registry import DeferToLisp
 from test_builtins_support import FakeContext, FakeFunction, check_case, recorded_cases
 
 

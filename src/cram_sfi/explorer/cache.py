@@ -31,9 +31,9 @@ import immutables
 
 from cram_sfi.lisp.data import Char, Cons, LispVector, Span, Symbol
 from cram_sfi.machine.nodes import Node, TagbodyFrame
+from cram_sfi.machine.shapes import ApplyAgain, CallAgain, shape_of_variable
 from cram_sfi.machine.state import State
 from cram_sfi.machine.values import Closure, ConditionObject, Location
-from cram_sfi.machine.shapes import shape_of_variable
 from cram_sfi.model.assumed_designators import designator_of_variable
 from cram_sfi.model.designators import Links, chain_view
 from cram_sfi.solver import _slice
@@ -45,6 +45,7 @@ _BY_IDENTITY = frozenset({"Builtin", "LambdaInfo",
                           "ConditionClass", "StandardClass", "StructureClass", "BuiltInClass",
                           "Method", "GenericFunction", "Scope", "Package", "function",
                           "builtin_function_or_method", "method", "Image", "Halt"})
+_CALLS_AGAIN = frozenset({CallAgain, ApplyAgain})
 _ATOM_TYPES = (int, float, str, bool, type(None), Symbol, Span, Fraction, Char)
 # Leaves worth remembering by identity: symbolic values (printing their term is costly) and
 # objects as lasting as the program (memoising passing numbers and strings would keep them all)
@@ -242,6 +243,8 @@ class Fingerprinter:
             return known
         if kind is Sym:
             return self.symbolic_leaf(item)
+        if kind in _CALLS_AGAIN:  # made per fork, holding the arguments: described by them
+            return None
         if isinstance(item, Node) or kind.__name__ in _BY_IDENTITY:
             return self.intern(("id", id(item))), ()
         return None

@@ -32,8 +32,8 @@ from cram_sfi.lisp.data import (
 from cram_sfi.machine.builtins.numbers import FIXNUM_LIMIT
 from cram_sfi.machine.builtins.random_states import RandomState
 from cram_sfi.machine.builtins.registry import LispError
-from cram_sfi.machine.streams import LispStream
 from cram_sfi.machine.shapes import SHAPES, NeedsShape, is_opaque, shaped, take_shape
+from cram_sfi.machine.streams import LispStream
 from cram_sfi.machine.values import (
     Closure,
     ConditionObject,

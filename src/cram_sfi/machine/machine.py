@@ -7,6 +7,7 @@ The registers are plain attributes that change step by step; what they point to 
 from __future__ import annotations
 
 import operator
+import re
 from dataclasses import dataclass
 from functools import partial
 
@@ -35,6 +36,7 @@ from cram_sfi.machine.shapes import (
     ApplyAgain,
     CallAgain,
     NeedsShape,
+    needed_shape,
     shaped,
     shaped_deeply,
     take_shape,
@@ -49,6 +51,16 @@ from cram_sfi.machine.values import (
     NativeFunction,
 )
 from cram_sfi.solver.terms import Sym, fresh_symbol
+
+_POSITION = re.compile(r":[0-9]+:[0-9]+")  # a file:line:col in a reason
+
+
+
+def _is_standard(name: object) -> bool:
+    """Is `name` a symbol of COMMON-LISP (a standard function the prelude writes in Lisp)?"""
+    return type(name) is Symbol and name.package is not None \
+        and name.package.name == "COMMON-LISP"
+
 
 # ---------------------------------------------------------------------------------------------
 # How a run ends. These are Python control flow of the interpreter itself, never Lisp conditions:
@@ -147,10 +159,11 @@ class Machine:
                     self.node = None
                     self.signal_lisp_error(error)
                 except IncompletePath as incomplete:
-                    self.stop_incomplete(incomplete.reason)
+                    self.stop_incomplete(self.located(incomplete.reason, node))
                 except NeedsShape as need:  # met outside a builtin's call
-                    self.stop_incomplete(f"{need.operation or 'an operation'} needs the shape "
-                                         f"of a value of unknown shape ({need.shape_class})")
+                    self.stop_incomplete(self.located(
+                        f"{need.operation or 'an operation'} needs the shape of a value of "
+                        f"unknown shape ({need.shape_class})", node))
                 except RecursionError:
                     self.stop_incomplete("nesting too deep for the machine (Python recursion)")
             return RunResult("budget", self.snapshot())
@@ -158,6 +171,17 @@ class Machine:
             return stop.result
         finally:
             self.steps += steps
+
+    def located(self, reason: str, node: Node | None) -> str:
+        """An incomplete reason with where it happened: the analysed code's call being run,
+        else the form being evaluated (unless the reason says where already)."""
+        if _POSITION.search(reason):
+            return reason
+        for holder in (self.site, node):
+            pos = getattr(getattr(holder, "form", None), "pos", None)
+            if pos is not None:
+                return f"{reason} (at {pos})"
+        return reason
 
     def halt(self) -> None:
         raise _Stop(RunResult("value", self.snapshot(), value=self.value))
@@ -348,6 +372,8 @@ class Machine:
     def apply(self, function: object, args: tuple, node: Node | None = None) -> None:
         kind = type(function)
         if kind is Closure:
+            if _is_standard(function.info.name) and self.shape_arguments(function, args):
+                return
             self.enter_closure(function, args)
         elif kind is NativeFunction:
             implementation = function.implementation
@@ -419,6 +445,21 @@ class Machine:
             raise IncompletePath(f"{builtin.symbol_name} met a value of known shape it cannot "
                                  "see (inside a structure other than a list)")
         self.call_builtin(builtin, resolved)
+
+    def shape_arguments(self, function: Closure, args: tuple) -> bool:
+        """A standard function written in Lisp (mapcar, find, ...) given a value of unknown
+        shape where it needs a list, a sequence or a number takes it as one, as a builtin does
+        (a sequence is taken to be a list). True: the path forks to call it again."""
+        name = function.info.name.name
+        for position, arg in enumerate(args):
+            if type(arg) is Sym and arg.sort == "object" and arg.fresh \
+                    and shaped(self.heap, arg) is arg:
+                shape_class = needed_shape(name, position)
+                if shape_class is not None:
+                    take_shape(self, NeedsShape(arg, shape_class, name),
+                               ApplyAgain(function, args), self.heap)
+                    return True
+        return False
 
     def call_primitive(self, primitive: Primitive, args: tuple, node: Node | None) -> None:
         count = len(args)

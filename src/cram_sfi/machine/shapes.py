@@ -26,7 +26,10 @@ states keep their own and the same value has the same shape on the rest of its p
 condition records the choice (NIL or not, the type predicates asked of the value), so tests
 made before and after agree. Lazily made structure is bounded: a value made inside a shape
 has a depth one more than its container, and a shape deeper than `MAX_DEPTH` ends the path as
-incomplete, saying where.
+incomplete, saying where; so does the rest of a lazily made list after `MAX_LENGTH` elements.
+The length bound is small because a walk down an unknown list forks at every element and
+the paths multiply (2^n for `find` with a `:key`): the state cache does not merge them, since
+the list's first cons stays reachable from the walk's own variables.
 """
 
 from __future__ import annotations
@@ -45,7 +48,7 @@ from cram_sfi.machine.values import IncompletePath
 from cram_sfi.solver.terms import LITERALS, TRUTHY, TYPE_PREDICATES, Sym
 
 MAX_DEPTH = 8     # lazily made structure nested deeper ends the path as incomplete
-MAX_LENGTH = 32   # so does a lazily made list longer than this
+MAX_LENGTH = 4    # so does a lazily made list longer than this (see the docstring)
 
 
 class NeedsShape(Exception):
@@ -303,7 +306,7 @@ def take_shape(m, need: NeedsShape, retry, heap: immutables.Map) -> None:
     if place.depth >= MAX_DEPTH:
         raise IncompletePath(f"{operation} needs the shape of a value {place.depth} levels "
                              f"deep in lazily made structure (the bound is {MAX_DEPTH})")
-    if place.position >= MAX_LENGTH:
+    if place.position > MAX_LENGTH:
         raise IncompletePath(f"{operation} needs the rest of a lazily made list after "
                              f"{place.position} elements (the bound is {MAX_LENGTH})")
     involved = value.name in m.path.domains or value.name in m.path.complex_variables

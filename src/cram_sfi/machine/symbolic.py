@@ -296,8 +296,24 @@ def _type_tests() -> dict:
         "CHARACTERP": (False, False, False), "FUNCTIONP": (False, False, False),
         "HASH-TABLE-P": (False, False, False), "VECTORP": (False, False, False),
     }
-    return {name: _object_type_test(name, concrete(name), numbers, nil_or_t(when_t, when_nil))
-            for name, (numbers, when_t, when_nil) in specs.items() if name in BUILTINS}
+    tests = {name: _object_type_test(name, concrete(name), numbers, nil_or_t(when_t, when_nil))
+             for name, (numbers, when_t, when_nil) in specs.items() if name in BUILTINS}
+    for name, sorts in (("NUMBERP", ("int", "real")), ("REALP", ("int", "real")),
+                        ("INTEGERP", ("int",)), ("FLOATP", ("real",))):
+        tests[name] = _number_type_test(name, concrete(name), sorts)
+    return tests
+
+
+def _number_type_test(name: str, concrete_test, sorts: tuple[str, ...]):
+    """A numeric type predicate: decided by the sort of a symbolic number (a real stands for
+    a float), a fresh choice for an opaque object (it may be a number)."""
+    of_object = _object_type_test(name, concrete_test, False, lambda value: NIL)
+
+    def apply(value: object) -> object:
+        if type(value) is Sym and value.sort in ("int", "real"):
+            return T if value.sort in sorts else NIL
+        return of_object(value)
+    return apply
 
 
 def _predicate(test):
@@ -589,9 +605,6 @@ SYMBOLIC = {
     "ABS": lambda x: _extremum(lambda a, b: a >= b)(x, _minus(x)),
     "MAX": _extremum(lambda a, b: a >= b),
     "MIN": _extremum(lambda a, b: a <= b),
-    "NUMBERP": lambda x: T if type(x) is Sym and x.sort in ("int", "real") else NIL,
-    "INTEGERP": lambda x: T if type(x) is Sym and x.sort == "int" else NIL,
-    "REALP": lambda x: T if type(x) is Sym and x.sort in ("int", "real") else NIL,
     "/": _divide,
     "FLOAT": _float,
     "ASH": _ash,

@@ -30,7 +30,6 @@ from cram_sfi.machine.builtins.numbers import REAL_TYPES
 from cram_sfi.machine.builtins.registry import (
     BuiltinContext,
     DeferToLisp,
-    LispError,
     Values,
     builtin,
     parse_keywords,

@@ -56,7 +56,25 @@ def type_error(datum: object, expected_type: str) -> Exception:
         if shape_class is None:
             return IncompletePath(f"a value of unknown shape where a {expected_type} is needed")
         return NeedsShape(datum, shape_class)
+    end = _unknown_end(datum)
+    if end is not datum and expected_type in ("LIST", "SEQUENCE", "CONS"):
+        from cram_sfi.machine.shapes import NeedsShape
+
+        return NeedsShape(end, "LIST")
     return plain_type_error(datum, expected_type)
+
+
+def _unknown_end(datum: object) -> object:
+    """A list that ends in a value of unknown shape is not known to be improper: that value is
+    what must take a shape (the rest of a list: a list)."""
+    from cram_sfi.lisp.data import Cons
+
+    if type(datum) is not Cons:
+        return datum
+    tail = datum
+    while type(tail) is Cons:
+        tail = tail.cdr
+    return tail if type(tail) is Sym and tail.sort == "object" and tail.fresh else datum
 
 
 def plain_type_error(datum: object, expected_type: str) -> LispError:
