@@ -257,6 +257,20 @@ def test_a_redefined_fact_group_replaces_its_rules():
         "(((?C . BLUE)))"
 
 
+def test_fact_groups_extending_a_predicate_give_its_rules_in_definition_order():
+    assert solutions("(holds ?x)", "(prolog:def-fact-group a (holds) (prolog:<- (holds 1)))"
+                     "(prolog:def-fact-group b (holds) (prolog:<- (holds 2)))"
+                     "(prolog:def-fact-group c (holds) (prolog:<- (holds 3)))") == \
+        "(((?X . 1)) ((?X . 2)) ((?X . 3)))"
+
+
+def test_a_redefined_fact_group_keeps_its_place_among_the_others():
+    assert solutions("(holds ?x)", "(prolog:def-fact-group a (holds) (prolog:<- (holds 1)))"
+                     "(prolog:def-fact-group b (holds) (prolog:<- (holds 2)))"
+                     "(prolog:def-fact-group a (holds) (prolog:<- (holds 0)))") == \
+        "(((?X . 0)) ((?X . 2)))"
+
+
 # -- the query interface ------------------------------------------------------------------------
 
 def test_initial_bindings_are_used_and_reported():

@@ -118,25 +118,9 @@ Action and motion groundings are always defined: no rule means no grounding."
   (and (plain-consp form) (plain-symbolp (car form)) (string= (symbol-name (car form)) "<-")
        (plain-consp (cdr form)) (plain-consp (second form))))
 
-(defun replace-fact-group (table name rules)
-  "TABLE with fact group NAME holding RULES: a later definition replaces an earlier one in
-its place, a new one goes last."
-  (if (assoc name table)
-      (mapcar (lambda (entry) (if (eq (car entry) name) (cons name rules) entry)) table)
-      (append table (list (cons name rules)))))
-
-(defun adjoin-all (known items)
-  "KNOWN, then each symbol of ITEMS not yet among them, in order."
-  (dolist (item items known)
-    (when (and (plain-symbolp item) (not (member item known)))
-      (setf known (append known (list item))))))
-
-(defun rules-of (predicate table)
-  "The rules of PREDICATE in TABLE, in fact-group then rule order, as RULE-ENTRY makes them."
-  (loop for group in table
-        append (loop for rule in (cdr group)
-                     when (eq (car (second rule)) predicate)
-                       collect (rule-entry rule))))
+;; A fact group adds its rules to the index without rebuilding it (loading a system defines
+;; its fact groups one after another: rebuilding at each was quadratic, 4.4 of the 5.6 s that
+;; loading cram-mobile-pick-place-plans took). Only a redefinition rebuilds the index.
 
 (defun rule-entry (rule)
   "RULE, (<- head goal...), as the engine keeps it: (variables type-guard head goal...).
@@ -155,20 +139,57 @@ HEAD (as grounding rules begin), else NIL."
                    (plain-keywordp (second pattern)) (null (cddr pattern)))
           (second pattern))))))
 
-(defun index-rules (table declared)
-  "The rule index of TABLE, with an entry for every DECLARED predicate (rules or not)."
-  (let ((heads (loop for group in table
-                     append (mapcar (lambda (rule) (car (second rule))) (cdr group)))))
-    (mapcar (lambda (predicate) (cons predicate (rules-of predicate table)))
-            (adjoin-all declared heads))))
+(defun rule-predicate (rule)
+  (car (second rule)))
+
+(defun new-predicates (index candidates)
+  "The symbols of CANDIDATES that INDEX has no entry for, each once, in order."
+  (let ((found '()))
+    (dolist (candidate candidates (nreverse found))
+      (when (and (plain-symbolp candidate) (not (sfi-impl::%assoc candidate index))
+                 (not (member candidate found)))
+        (push candidate found)))))
+
+(defun index-group (index rules predicates)
+  "INDEX with the entries of RULES (a new fact group's) after each predicate's older ones,
+and an entry for every predicate it declares or defines that INDEX lacks, after the others."
+  (let* ((heads (mapcar #'rule-predicate rules))
+         (added (new-predicates index (append predicates heads)))
+         (extended (append index (mapcar #'list added))))
+    (if (null rules)
+        extended
+        (let ((entries (mapcar #'rule-entry rules)))
+          (mapcar (lambda (slot)
+                    (if (member (car slot) heads)
+                        (cons (car slot)
+                              (append (cdr slot)
+                                      (loop for head in heads
+                                            for entry in entries
+                                            when (eq head (car slot)) collect entry)))
+                        slot))
+                  extended)))))
+
+(defun reindex (table predicates)
+  "The index of every rule of TABLE, with an entry for each of PREDICATES first."
+  (let ((index (mapcar #'list (new-predicates '() predicates))))
+    (dolist (group table index)
+      (setq index (index-group index (cdr group) '())))))
 
 (defun sfi-impl::register-fact-group (name predicates rules)
-  "Make the rules of fact group NAME the ones the engine uses (see def-fact-group).
-The predicates a fact group declares are defined from then on, even with no rule."
-  (let* ((table (replace-fact-group (sfi-impl::fact-group-table) name
-                                    (remove-if-not #'rule-form-p rules)))
-         (declared (adjoin-all (mapcar #'car (sfi-impl::rule-index)) predicates))
-         (index (index-rules table declared)))
+  "Make the rules of fact group NAME the ones the engine uses (see def-fact-group): a later
+definition replaces an earlier one in its place, a new one goes last. The predicates a fact
+group declares are defined from then on, even with no rule."
+  (let* ((rules (remove-if-not #'rule-form-p rules))
+         (table (sfi-impl::fact-group-table))
+         (index (if (assoc name table)
+                    (reindex (setq table (mapcar (lambda (group)
+                                                   (if (eq (car group) name)
+                                                       (cons name rules)
+                                                       group))
+                                                 table))
+                             (append (mapcar #'car (sfi-impl::rule-index)) predicates))
+                    (progn (setq table (append table (list (cons name rules))))
+                           (index-group (sfi-impl::rule-index) rules predicates)))))
     (sfi-impl::%defun 'sfi-impl::fact-group-table (lambda () table))
     (sfi-impl::%defun 'sfi-impl::rule-index (lambda () index))
     name))
@@ -514,7 +535,7 @@ is not compared)."
 
 (defun prolog (query &optional bindings)
   "Every solution of QUERY, in order, as a list of binding alists (CRAM's is lazy)."
-  (let ((variables (adjoin-all (term-variables query) (mapcar #'car bindings)))
+  (let ((variables (term-variables (mapcar #'car bindings) (term-variables query)))
         (solutions '()))
     (prove query bindings
            (lambda (solution) (push (solution-bindings variables solution) solutions)))
