@@ -4,9 +4,14 @@
 (defpackage :cram-prolog
   (:nicknames :prolog)
   (:use :common-lisp)
-  (:export #:def-fact-group #:<- #:prolog #:fail #:lisp-fun #:lisp-pred #:lisp-type #:once
-           #:true #:-> #:bound #:ground #:findall #:forall #:== #:def-prolog-handler
-           #:bagof #:setof #:call))
+  (:export #:def-fact-group #:<- #:prolog #:def-prolog-handler #:*break-on-lisp-errors*
+           ;; the predicates, as CRAM's cram-prolog exports them
+           #:and #:or #:not #:-> #:*-> #:cut #:lisp-fun #:lisp-pred #:assert-type #:bound
+           #:ground #:true #:fail #:once #:call #:findall #:bagof #:setof #:every #:forall
+           #:member #:take #:filter-bindings #:generate-values #:== #:equal #:length
+           #:append #:sort #:reduce #:max #:string-concat #:format #:warn #:error
+           #:slot-value #:get-slot-value #:instance-of #:lisp-type #:symbol-value
+           #:set-symbol-value #:?_ #:< #:> #:<= #:>=))
 
 (defpackage :cram-utilities
   (:nicknames :cut)

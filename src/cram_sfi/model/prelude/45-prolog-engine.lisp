@@ -123,9 +123,18 @@ Action and motion groundings are always defined: no rule means no grounding."
 ;; loading cram-mobile-pick-place-plans took). Only a redefinition rebuilds the index.
 
 (defun rule-entry (rule)
-  "RULE, (<- head goal...), as the engine keeps it: (variables type-guard head goal...).
-Its variables are found once, not at every use; see TYPE-GUARD."
-  (list* (term-variables (cdr rule)) (type-guard (second rule) (third rule)) (cdr rule)))
+  "RULE, (<- head goal...), as the engine keeps it: (variables type-guard barrier head
+goal...). Its variables are found once, not at every use; see TYPE-GUARD. BARRIER is NIL,
+or, for a body that cuts, the variable its cuts name (see WITH-CUT-BARRIER)."
+  (let* ((barrier (when (some #'cuts-p (cddr rule)) (make-symbol "?CUT-BARRIER")))
+         (body (if barrier
+                   (mapcar (lambda (goal) (with-cut-barrier goal barrier)) (cddr rule))
+                   (cddr rule))))
+    (list* (if barrier
+               (cons barrier (term-variables (cdr rule)))
+               (term-variables (cdr rule)))
+           (type-guard (second rule) (third rule))
+           barrier (second rule) body)))
 
 (defun type-guard (head first-goal)
   "The type K when FIRST-GOAL is (spec:property ?d (:type K)) for the first argument ?d of
@@ -225,9 +234,61 @@ renamed when the search reaches it (most rules fail at their first goals)."
   (dolist (rule rules)
     (unless (excluded-by-type-p (second rule) goal bindings)
       (let* ((renaming (renaming-for (first rule)))
-             (matched (unify goal (renamed (third rule) renaming) bindings)))
+             (matched (unify goal (renamed (fourth rule) renaming) bindings)))
         (unless (eq matched :no-match)
-          (prove-renamed (cdddr rule) renaming matched success))))))
+          (if (third rule)
+              (when (cut-by-p (cdr (assoc (third rule) renaming))
+                              (lambda () (prove-renamed (cddddr rule) renaming matched
+                                                        success)))
+                (return))
+              (prove-renamed (cddddr rule) renaming matched success)))))))
+
+;;; Cut. A cut commits the clause it is in: the goals before it in the body and the
+;;; remaining rules of the predicate are not tried again. The body's cuts (also inside and,
+;;; or, and the branches of -> and *->) name a barrier, a variable renamed apart at each use
+;;; of the rule, so each use has its own; once the cut's continuation is done, it throws to
+;;; that barrier. A goal run apart (not, once, call, findall, a query) is its own clause.
+
+(defun cut-goal-p (goal)
+  (and (plain-consp goal) (plain-symbolp (car goal)) (string= (symbol-name (car goal)) "CUT")))
+
+(defun transparent-goals (goal)
+  "The subgoals of GOAL a cut inside commits GOAL's clause from, or NIL."
+  (when (and (plain-consp goal) (plain-symbolp (car goal)))
+    (let ((name (symbol-name (car goal))))
+      (cond ((member name '("AND" "OR") :test #'string=) (cdr goal))
+            ((member name '("->" "*->") :test #'string=) (cddr goal))))))
+
+(defun cuts-p (goal)
+  "GOAL cuts its clause."
+  (or (and (cut-goal-p goal) (null (cdr goal)))
+      (some #'cuts-p (transparent-goals goal))))
+
+(defun with-cut-barrier (goal barrier)
+  "GOAL with each of its cuts naming BARRIER."
+  (cond ((and (cut-goal-p goal) (null (cdr goal))) (list (car goal) barrier))
+        ((transparent-goals goal)
+         (let ((kept (ldiff goal (transparent-goals goal))))
+           (append kept (mapcar (lambda (subgoal) (with-cut-barrier subgoal barrier))
+                                (transparent-goals goal)))))
+        (t goal)))
+
+(defun cut-by-p (barrier search)
+  "Run SEARCH; true when a cut naming BARRIER ended it."
+  (eq (catch barrier (funcall search) nil) barrier))
+
+(defun prove-apart (goal bindings success)
+  "The solutions of GOAL as a clause of its own: a cut in it commits only GOAL."
+  (if (cuts-p goal)
+      (let ((barrier (make-symbol "?CUT-BARRIER")))
+        (cut-by-p barrier (lambda () (prove (with-cut-barrier goal barrier) bindings success))))
+      (prove goal bindings success)))
+
+(defun prove-cut (arguments bindings success)
+  "(cut): succeed once, then commit the clause (its barrier is the argument)."
+  (funcall success bindings)
+  (when arguments
+    (throw (first arguments) (first arguments))))
 
 (defun excluded-by-type-p (type goal bindings)
   "A shortcut with the same answer as trying the rule: GOAL's first argument is a designator
@@ -257,7 +318,8 @@ none of whose properties can unify with the (:type TYPE) the rule's first goal a
 (defun first-solution (goals bindings)
   "(bindings) of the first solution of GOALS, or NIL; the search stops at it."
   (block search
-    (prove-all goals bindings (lambda (solution) (return-from search (list solution))))
+    (prove-apart (cons 'and goals) bindings
+                 (lambda (solution) (return-from search (list solution))))
     nil))
 
 (defun succeed-if-unified (x y bindings success)
@@ -325,16 +387,34 @@ injected outcome."
                                           (desig:desig-prop . prove-property)
                                           (desig:current-designator . prove-current-designator)
                                           (desig:designator . prove-designator)))
-           (sfi-impl::%assoc (symbol-name predicate)
-                  '(("AND" . prove-all) ("OR" . prove-or) ("->" . prove-if-then-else)
-                    ("ONCE" . prove-once) ("NOT" . prove-not) ("TRUE" . prove-true)
-                    ("FAIL" . prove-fail) ("EQUAL" . prove-equal) ("==" . prove-identical)
-                    ("MEMBER" . prove-member) ("LISP-FUN" . prove-lisp-fun)
-                    ("LISP-PRED" . prove-lisp-pred) ("LISP-TYPE" . prove-lisp-type)
-                    ("BOUND" . prove-bound) ("GROUND" . prove-ground)
-                    ("FINDALL" . prove-findall) ("FORALL" . prove-forall)
-                    ("BAGOF" . prove-bagof) ("SETOF" . prove-setof) ("CALL" . prove-call))
-                  'string=))))
+           (sfi-impl::%assoc (symbol-name predicate) (builtins-by-name) 'string=))))
+
+(defun builtins-by-name ()
+  "The predicates of CRAM's Prolog (cram_prolog: its handlers and the fact groups of
+prolog-facts.lisp), by name: plans write them in their own packages."
+  '(;; control
+    ("AND" . prove-all) ("OR" . prove-or) ("->" . prove-if-then-else)
+    ("*->" . prove-soft-if-then-else) ("ONCE" . prove-once) ("NOT" . prove-not)
+    ("TRUE" . prove-true) ("FAIL" . prove-fail) ("CUT" . prove-cut) ("CALL" . prove-call)
+    ;; terms
+    ("EQUAL" . prove-equal) ("==" . prove-equal) ("BOUND" . prove-bound)
+    ("GROUND" . prove-ground) ("LISP-TYPE" . prove-lisp-type)
+    ("ASSERT-TYPE" . prove-assert-type)
+    ;; Lisp
+    ("LISP-FUN" . prove-lisp-fun) ("LISP-PRED" . prove-lisp-pred)
+    ("<" . prove-less) (">" . prove-greater) ("<=" . prove-at-most) (">=" . prove-at-least)
+    ("SYMBOL-VALUE" . prove-symbol-value) ("SET-SYMBOL-VALUE" . prove-set-symbol-value)
+    ("SLOT-VALUE" . prove-slot-value) ("GET-SLOT-VALUE" . prove-get-slot-value)
+    ("INSTANCE-OF" . prove-instance-of) ("GENERATE-VALUES" . prove-generate-values)
+    ("FORMAT" . prove-format) ("WARN" . prove-warn) ("ERROR" . prove-error)
+    ;; lists and strings
+    ("MEMBER" . prove-member) ("LENGTH" . prove-length) ("APPEND" . prove-append)
+    ("SORT" . prove-sort) ("REDUCE" . prove-reduce) ("MAX" . prove-max) ("TAKE" . prove-take)
+    ("STRING-CONCAT" . prove-string-concat)
+    ;; all solutions
+    ("FINDALL" . prove-findall) ("BAGOF" . prove-bagof) ("SETOF" . prove-setof)
+    ("FORALL" . prove-forall) ("EVERY" . prove-every)
+    ("FILTER-BINDINGS" . prove-filter-bindings)))
 
 (defun prove-or (goals bindings success)
   "(or goal...): the solutions of each goal in turn."
@@ -372,12 +452,6 @@ fail)."
   "(equal x y): X and Y unify."
   (succeed-if-unified (first arguments) (second arguments) bindings success))
 
-(defun prove-identical (arguments bindings success)
-  "(== x y): X and Y are equal as they are, binding nothing."
-  (when (equal (instantiate (first arguments) bindings)
-               (instantiate (second arguments) bindings))
-    (funcall success bindings)))
-
 (defun prove-member (arguments bindings success)
   "(member x list): X unifies with each element of LIST in turn."
   (destructuring-bind (element list) arguments
@@ -393,46 +467,81 @@ fail)."
          (eval (list 'function designator)))
         (t (error "PROLOG: ~s does not name a function" designator))))
 
+(defvar *break-on-lisp-errors* nil
+  "When true, a Lisp error in LISP-FUN or LISP-PRED escapes the query, and ASSERT-TYPE
+checks; else the goal fails with a warning (as in CRAM).")
+
 (defun call-lisp (call bindings)
-  "Apply the function of CALL, (function argument...), to the instantiated arguments."
+  "Apply the function of CALL, (function argument...), to the instantiated arguments: its
+value and T, or NIL and NIL when it signalled an error (a warning says which) and
+*BREAK-ON-LISP-ERRORS* is false."
   (let ((call (instantiate call bindings)))
-    (apply (lisp-function (car call)) (cdr call))))
+    (if *break-on-lisp-errors*
+        (values (apply (lisp-function (car call)) (cdr call)) t)
+        (handler-case (values (apply (lisp-function (car call)) (cdr call)) t)
+          (error (condition)
+            (warn "An error occurred while executing the lisp function `~a': `~a'"
+                  (car call) condition)
+            (values nil nil))))))
 
 (defun prove-lisp-fun (arguments bindings success)
   "(lisp-fun function argument... ?result): ?RESULT unifies with the function's value."
-  (let ((result (call-lisp (butlast arguments) bindings)))
-    (succeed-if-unified (car (last arguments)) result bindings success)))
+  (multiple-value-bind (result returned) (call-lisp (butlast arguments) bindings)
+    (when returned
+      (succeed-if-unified (car (last arguments)) result bindings success))))
 
 (defun prove-lisp-pred (arguments bindings success)
   "(lisp-pred function argument...): the function returns true."
   (when (call-lisp arguments bindings)
     (funcall success bindings)))
 
+(defun bound-p (term bindings)
+  "TERM is not an unbound variable (CRAM's IS-BOUND)."
+  (not (variable-p (walk term bindings))))
+
 (defun prove-lisp-type (arguments bindings success)
-  "(lisp-type x type): X is of TYPE."
-  (when (typep (instantiate (first arguments) bindings) (instantiate (second arguments) bindings))
+  "(lisp-type x type): with X bound and TYPE not, TYPE unifies with X's TYPE-OF; with both
+ground, X is of TYPE."
+  (destructuring-bind (object type) arguments
+    (cond ((and (bound-p object bindings) (not (bound-p type bindings)))
+           (prove-lisp-fun (list 'type-of object type) bindings success))
+          ((and (ground-p object bindings) (ground-p type bindings))
+           (prove-lisp-pred (list 'typep object type) bindings success)))))
+
+(defun prove-assert-type (arguments bindings success)
+  "(assert-type object type tag): succeeds; with *BREAK-ON-LISP-ERRORS*, only when OBJECT
+is of TYPE (else a SIMPLE-ERROR naming TAG)."
+  (destructuring-bind (object type tag) arguments
+    (when *break-on-lisp-errors*
+      (let ((object (instantiate object bindings))
+            (type (instantiate type bindings)))
+        (unless (typep object type)
+          (error "[~a]: ~a had to be of type ~a" (instantiate tag bindings) object type))))
     (funcall success bindings)))
 
 (defun prove-bound (arguments bindings success)
-  (unless (variable-p (walk (first arguments) bindings))
+  (when (bound-p (first arguments) bindings)
     (funcall success bindings)))
+
+(defun ground-p (term bindings)
+  (null (term-variables (instantiate term bindings))))
 
 (defun prove-ground (arguments bindings success)
-  (unless (term-variables (instantiate (first arguments) bindings))
+  (when (ground-p (first arguments) bindings)
     (funcall success bindings)))
 
-(defun prove-findall (arguments bindings success)
-  "(findall template goal ?result): ?RESULT unifies with TEMPLATE for every solution."
-  (destructuring-bind (template goal result) arguments
-    (let ((found '()))
-      (prove goal bindings (lambda (solution) (push (instantiate template solution) found)))
-      (succeed-if-unified result (reverse found) bindings success))))
+;;; All the solutions of a goal. The goal is run apart: a cut in it commits only the goal.
 
 (defun template-instances (template goal bindings)
   "TEMPLATE instantiated by every solution of GOAL, in order."
   (let ((found '()))
-    (prove goal bindings (lambda (solution) (push (instantiate template solution) found)))
+    (prove-apart goal bindings (lambda (solution) (push (instantiate template solution) found)))
     (reverse found)))
+
+(defun prove-findall (arguments bindings success)
+  "(findall template goal ?result): ?RESULT unifies with TEMPLATE for every solution."
+  (destructuring-bind (template goal result) arguments
+    (succeed-if-unified result (template-instances template goal bindings) bindings success)))
 
 (defun prove-bagof (arguments bindings success)
   "(bagof template goal ?result): findall, failing when GOAL has no solution."
@@ -442,21 +551,223 @@ fail)."
         (succeed-if-unified result found bindings success)))))
 
 (defun prove-setof (arguments bindings success)
-  "(setof template goal ?result): bagof without repeated (EQUAL) instances."
+  "(setof template goal ?result): bagof without repeated (EQUAL) instances; the last of
+equal ones stays, as REMOVE-DUPLICATES leaves it (CRAM's)."
   (destructuring-bind (template goal result) arguments
-    (let ((found (remove-duplicates (template-instances template goal bindings)
-                                    :test #'equal :from-end t)))
+    (let ((found (remove-duplicates (template-instances template goal bindings) :test #'equal)))
       (when found
         (succeed-if-unified result found bindings success)))))
 
 (defun prove-call (arguments bindings success)
   "(call goal): the solutions of GOAL (a term, typically a variable bound to one)."
-  (prove (instantiate (first arguments) bindings) bindings success))
+  (prove-apart (instantiate (first arguments) bindings) bindings success))
 
 (defun prove-forall (arguments bindings success)
   "(forall condition action): ACTION holds for every solution of CONDITION."
   (destructuring-bind (condition action) arguments
     (prove-not (list (list 'and condition (list 'not action))) bindings success)))
+
+(defun query-solutions (goal bindings)
+  "Every solution of GOAL run apart, each as the alist of the bound variables of GOAL and
+BINDINGS with their instantiated values."
+  (let ((variables (term-variables (mapcar #'car bindings) (term-variables goal)))
+        (found '()))
+    (prove-apart goal bindings
+                 (lambda (solution) (push (solution-bindings variables solution) found)))
+    (reverse found)))
+
+(defun merged-bindings (solution bindings)
+  "BINDINGS with each binding of SOLUTION unified in, or :NO-MATCH."
+  (dolist (binding solution bindings)
+    (setq bindings (unify (car binding) (cdr binding) bindings))
+    (when (eq bindings :no-match)
+      (return :no-match))))
+
+(defun prove-every (arguments bindings success)
+  "(every generator pattern): PATTERN holds for each solution of GENERATOR in turn, with the
+same values for its variables GENERATOR does not bind. (CRAM's also forgets the bindings
+the query had before, when they are GENERATOR's; here they are kept.)"
+  (destructuring-bind (generator pattern) arguments
+    (let ((free (remove-if (lambda (variable) (bound-p variable bindings))
+                           (term-variables generator))))
+      (prove-for-each pattern free (query-solutions generator bindings) bindings success))))
+
+(defun prove-for-each (pattern free solutions bindings success)
+  (if (null solutions)
+      (funcall success bindings)
+      (let ((merged (merged-bindings (first solutions) bindings)))
+        (unless (eq merged :no-match)
+          (dolist (solution (query-solutions pattern merged))
+            (prove-for-each pattern free (rest solutions)
+                            (remove-if (lambda (binding) (member (car binding) free)) solution)
+                            success))))))
+
+(defun prove-filter-bindings (arguments bindings success)
+  "(filter-bindings term goal...): each solution of the goals with only the variables of
+TERM bound (the others, older bindings too, are dropped)."
+  (destructuring-bind (term &rest goals) arguments
+    (let ((variables (term-variables term)))
+      (prove-all goals bindings
+                 (lambda (solution) (funcall success (solution-bindings variables solution)))))))
+
+(defun prove-soft-if-then-else (arguments bindings success)
+  "(*-> condition then [else]): THEN with each solution of CONDITION; ELSE when it has none."
+  (destructuring-bind (condition then &optional (else nil else-p)) arguments
+    (let ((found nil))
+      (prove-apart condition bindings
+                   (lambda (solution) (setq found t) (prove then solution success)))
+      (when (and (not found) else-p)
+        (prove else bindings success)))))
+
+;;; The predicates CRAM's prolog-facts.lisp defines by rules, each as its rules answer:
+;;; most of them call Lisp once their arguments are bound (LISP-FUN: an error fails them).
+
+(defun prove-comparison (function arguments bindings success)
+  (prove-lisp-pred (cons function arguments) bindings success))
+
+(defun prove-less (arguments bindings success) (prove-comparison '< arguments bindings success))
+(defun prove-greater (arguments bindings success)
+  (prove-comparison '> arguments bindings success))
+(defun prove-at-most (arguments bindings success)
+  (prove-comparison '<= arguments bindings success))
+(defun prove-at-least (arguments bindings success)
+  (prove-comparison '>= arguments bindings success))
+
+(defun prove-symbol-value (arguments bindings success)
+  "(symbol-value symbol ?value)."
+  (prove-lisp-fun (cons 'symbol-value arguments) bindings success))
+
+(defun prove-set-symbol-value (arguments bindings success)
+  "(set-symbol-value symbol value): SET."
+  (prove-lisp-fun (append (list 'set) arguments (list '?_)) bindings success))
+
+(defun set-slot (object slot value)
+  (setf (slot-value object slot) value))
+
+(defun prove-slot-value (arguments bindings success)
+  "(slot-value object slot ?value): with ?VALUE unbound, the slot's value; bound, it is
+stored in the slot."
+  (destructuring-bind (object slot value) arguments
+    (when (and (bound-p object bindings) (bound-p slot bindings))
+      (if (bound-p value bindings)
+          (prove-lisp-fun (list 'set-slot object slot value '?_) bindings success)
+          (prove-lisp-fun (list 'slot-value object slot value) bindings success)))))
+
+(defun prove-get-slot-value (arguments bindings success)
+  "(get-slot-value object slot ?value): ?VALUE unifies with the slot's value."
+  (destructuring-bind (object slot value) arguments
+    (when (and (bound-p object bindings) (bound-p slot bindings))
+      (prove-lisp-fun (list 'slot-value object slot value) bindings success))))
+
+(defun prove-instance-of (arguments bindings success)
+  "(instance-of type ?object): a new instance of TYPE when ?OBJECT is unbound, then
+(lisp-type ?object type)."
+  (destructuring-bind (type object) arguments
+    (when (and (bound-p type bindings) (not (bound-p object bindings)))
+      (prove-lisp-fun (list 'make-instance type object) bindings success))
+    (prove-lisp-type (list object type) bindings success)))
+
+(defun prove-generate-values (arguments bindings success)
+  "(generate-values ?values (function argument...)): ?VALUES unifies with the function's
+value."
+  (destructuring-bind (values generator) arguments
+    (let ((call (instantiate generator bindings)))
+      (unless (and (plain-consp call) (plain-symbolp (car call)) (fboundp (car call)))
+        (error "Generator function `~a' not valid" (and (plain-consp call) (car call))))
+      (succeed-if-unified values (apply (car call) (cdr call)) bindings success))))
+
+(defun format-to-output (arguments)
+  (apply #'format t arguments))
+
+(defun prove-format (arguments bindings success)
+  "(format control argument...): FORMAT to standard output."
+  (prove-lisp-fun (list 'format-to-output arguments '?_) bindings success))
+
+(defun prolog-message (prefix datum)
+  (concatenate 'string prefix datum))
+
+(defun warn-from-prolog (datum arguments)
+  (apply #'warn (prolog-message "[PROLOG WARNING] " datum) arguments))
+
+(defun error-from-prolog (datum arguments)
+  (apply #'error (prolog-message "[PROLOG ERROR] " datum) arguments))
+
+(defun prove-warn (arguments bindings success)
+  "(warn [control argument...]): a warning."
+  (prove-lisp-fun (list 'warn-from-prolog (if arguments (first arguments) "")
+                        (rest arguments) '?_)
+                  bindings success))
+
+(defun prove-error (arguments bindings success)
+  "(error [control argument...]): an error, which LISP-FUN catches: the goal fails, with a
+warning (it escapes with *BREAK-ON-LISP-ERRORS*)."
+  (prove-lisp-fun (list 'error-from-prolog (if arguments (first arguments) "")
+                        (rest arguments) '?_)
+                  bindings success))
+
+(defun prove-length (arguments bindings success)
+  "(length list ?length), LIST bound."
+  (when (bound-p (first arguments) bindings)
+    (prove-lisp-fun (cons 'length arguments) bindings success)))
+
+(defun prove-append (arguments bindings success)
+  "(append list-1 list-2 ?result): with both lists bound, their APPEND (committed: no other
+solution when it unifies); else the relation, list by list."
+  (destructuring-bind (first second result) arguments
+    (unless (and (bound-p first bindings) (bound-p second bindings)
+                 (let ((found nil))
+                   (prove-lisp-fun (list 'append first second result) bindings
+                                   (lambda (solution) (setq found t)
+                                     (funcall success solution)))
+                   found))
+      (succeed-if-unified (list first second) (list nil result) bindings success)
+      (let* ((element (make-symbol "?ELEM"))
+             (rest (make-symbol "?REST"))
+             (appended (make-symbol "?RESULT"))
+             (matched (unify (list first result)
+                             (list (cons element rest) (cons element appended))
+                             bindings)))
+        (unless (eq matched :no-match)
+          (prove-append (list rest second appended) matched success))))))
+
+(defun sorted-copy (list predicate key)
+  (sort (copy-list (cut:force-ll list)) predicate :key key))
+
+(defun prove-sort (arguments bindings success)
+  "(sort list predicate [key] ?result), all but ?RESULT bound."
+  (destructuring-bind (list predicate key &optional (result nil result-p)) arguments
+    (unless result-p
+      (setq result key key 'identity))
+    (when (every (lambda (term) (bound-p term bindings)) (list list predicate key))
+      (prove-lisp-fun (list 'sorted-copy list predicate key result) bindings success))))
+
+(defun reduced (function list)
+  (reduce function (copy-list (cut:force-ll list))))
+
+(defun prove-reduce (arguments bindings success)
+  "(reduce function list ?result), LIST bound."
+  (destructuring-bind (function list result) arguments
+    (when (bound-p list bindings)
+      (prove-lisp-fun (list 'reduced function list result) bindings success))))
+
+(defun prove-max (arguments bindings success)
+  "(max list ?result)."
+  (prove-reduce (cons 'max arguments) bindings success))
+
+(defun prove-take (arguments bindings success)
+  "(take n list ?taken): the first N elements of LIST (all of them when it is shorter)."
+  (destructuring-bind (count list taken) arguments
+    (let ((list (instantiate list bindings)))
+      (succeed-if-unified taken (subseq list 0 (min (instantiate count bindings) (length list)))
+                          bindings success))))
+
+(defun prove-string-concat (arguments bindings success)
+  "(string-concat string-1 string-2 ?result), both strings bound (else CRAM's rule calls
+ERROR, \"Not implemented.\": the goal fails)."
+  (destructuring-bind (first second result) arguments
+    (if (and (bound-p first bindings) (bound-p second bindings))
+        (prove-lisp-fun (list 'prolog-message first second result) bindings success)
+        (prove-error (list "Not implemented.") bindings success))))
 
 ;;; Designator predicates. An opaque symbolic value (a plan's argument, a property of a
 ;;; designator under `check --action`, what a reasoning subroutine returned) that they read is
@@ -537,8 +848,8 @@ is not compared)."
   "Every solution of QUERY, in order, as a list of binding alists (CRAM's is lazy)."
   (let ((variables (term-variables (mapcar #'car bindings) (term-variables query)))
         (solutions '()))
-    (prove query bindings
-           (lambda (solution) (push (solution-bindings variables solution) solutions)))
+    (prove-apart query bindings
+                 (lambda (solution) (push (solution-bindings variables solution) solutions)))
     (reverse solutions)))
 
 (defun sfi-impl::action-grounding (designator)
