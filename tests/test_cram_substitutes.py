@@ -71,7 +71,8 @@ def test_bagof_collects_every_instance_and_fails_without_one():
 
 
 def test_setof_collects_each_instance_once():
-    assert only("(prolog:prolog '(setof ?x (member ?x (1 2 1 3)) ?set))") == "(((?SET 1 2 3)))"
+    # Of equal instances the last stays, as REMOVE-DUPLICATES leaves them in CRAM's setof.
+    assert only("(prolog:prolog '(setof ?x (member ?x (1 2 1 3)) ?set))") == "(((?SET 2 1 3)))"
 
 
 def test_call_proves_the_goal_a_variable_is_bound_to():

@@ -46,6 +46,8 @@ class Links:
     predecessor: Designator | None = None
     effective: bool = False
     data: object = None     # what `reference` resolved it to (None: not yet)
+    solution: int = 0       # for an action designator: which grounding of its description
+                            # `data` is (0: the first; next-solution counts on)
 
 
 def make_designator(m, kind: Symbol, properties: object, quantifier: Symbol) -> Designator:
@@ -145,7 +147,7 @@ def chain_view(heap, identity, history_observed: bool = True) -> ChainView | Non
         return None
     newest = newer[-1] if newer else "self"
     if not history_observed:
-        return ChainView(("chain", own.effective, own.data, newest), None, 0)
+        return ChainView(("chain", own.effective, own.data, own.solution, newest), None, 0)
 
     def referenced(member) -> bool:
         return heap[member.identity].effective
@@ -155,7 +157,8 @@ def chain_view(heap, identity, history_observed: bool = True) -> ChainView | Non
         newest_referenced = "self" if own.effective else \
             next((m for m in older if referenced(m)), None)
     first = older[-1] if older else "self"
-    observed = ("chain", own.effective, own.data, first, newest, newest_referenced)
+    observed = ("chain", own.effective, own.data, own.solution, first, newest,
+                newest_referenced)
     return ChainView(observed, older[-1].identity if older else identity, len(older))
 
 

@@ -27,6 +27,7 @@ from cram_sfi.model.designators import (
     links,
     make_designator,
     newest_effective,
+    set_links,
 )
 from cram_sfi.solver.terms import Sym
 
@@ -88,11 +89,101 @@ def install_designator_classes(image, desig) -> None:
 
 
 def install_model(image, model: Model) -> None:
-    """Replace the functions the model declares by their worst case."""
+    """Replace the functions the model declares by their worst case (for an action
+    designator, reference and next-solution run its grounding rules first, as CRAM's)."""
     image.model = model
     for symbol, worst in model.functions.items():
-        primitive = Primitive(symbol.name, partial(call_worst_case, worst, symbol), 0, None)
-        image.functions[symbol] = NativeFunction(symbol, primitive)
+        call = partial(call_worst_case, worst, symbol)
+        by_rules = _RESOLVED_BY_RULES.get(symbol.qualified_name())
+        if by_rules is not None:
+            call = partial(_action_or_worst_case, by_rules, call)
+        image.functions[symbol] = NativeFunction(symbol, Primitive(symbol.name, call, 0, None))
+
+
+# -- action designators: their grounding rules (R20) ----------------------------------------------
+# CRAM's action designator resolves to the solutions of (desig:action-grounding designator
+# ?grounding) (cram_designators' action-designator.lisp): reference gives the first, and
+# keeps it; next-solution gives a new designator, equated with it, that stands for the next.
+
+def _action_or_worst_case(by_rules, worst_case, m, args, node) -> None:
+    if len(args) >= 1 and type(args[0]) is Designator and args[0].kind is ACTION:
+        by_rules(m, args[0], node)
+        return
+    worst_case(m, args, node)
+
+
+def resolve_action(m, designator: Designator, then) -> None:
+    """Continue with `then(m, grounding)`: the grounding `designator` stands for (the one
+    already found, or the first solution of its rules), or NIL when it has none."""
+    data = links(m, designator).data
+    if data is not None:
+        then(m, data)
+        return
+    _nth_grounding(m, designator, 0, partial(_resolved, designator, then))
+
+
+def _nth_grounding(m, designator: Designator, number: int, then) -> None:
+    grounder = m.image.functions[m.image.symbol_for("SFI-IMPL:NTH-ACTION-GROUNDING")]
+    m.call_function(grounder, (visible(designator), number), then)
+
+
+def _resolved(designator: Designator, then, m, grounding: object) -> None:
+    if grounding is not NIL:
+        set_links(m, designator, data=grounding)
+    then(m, grounding)
+
+
+def _reference_action(m, designator: Designator, node) -> None:
+    """(desig:reference action-designator): its grounding, and it is effective from now on;
+    none: DESIGNATOR-ERROR."""
+    resolve_action(m, designator, partial(_referenced, designator, _return))
+
+
+def _referenced(designator: Designator, then, m, grounding: object) -> None:
+    if grounding is NIL:
+        _designator_error(m, designator)
+        return
+    set_links(m, designator, effective=True)
+    then(m, grounding)
+
+
+def _next_action_solution(m, designator: Designator, node) -> None:
+    """(desig:next-solution action-designator): a new designator with its description,
+    equated with it, standing for its next grounding; NIL when there is none. It references
+    the designator first (CRAM's does)."""
+    resolve_action(m, designator,
+                   partial(_referenced, designator, partial(_next_grounding, designator)))
+
+
+def _next_grounding(designator: Designator, m, grounding: object) -> None:
+    number = links(m, designator).solution + 1
+    _nth_grounding(m, designator, number, partial(_next_designator_for, designator, number))
+
+
+def _next_designator_for(designator: Designator, number: int, m, grounding: object) -> None:
+    if grounding is NIL:
+        _return(m, NIL)
+        return
+    successor = make_designator(m, ACTION, designator.properties, designator.quantifier)
+    equate(m, designator, successor)
+    set_links(m, successor, data=grounding, solution=number)
+    _return(m, successor)
+
+
+def _designator_error(m, designator: Designator) -> None:
+    from cram_sfi.lisp.printer import prin1_to_string
+    from cram_sfi.machine.conditions import FORMAT_ARGUMENTS, FORMAT_CONTROL
+
+    cls = m.image.condition_class(m.image.registry.find("CRAM-DESIGNATORS")
+                                  .intern("DESIGNATOR-ERROR"))
+    message = f"Cannot resolve action designator {prin1_to_string(designator, pretty=False)}."
+    m.signal(ConditionObject(cls, {FORMAT_CONTROL: message, FORMAT_ARGUMENTS: NIL}), True)
+
+
+_RESOLVED_BY_RULES = {
+    "CRAM-DESIGNATORS:REFERENCE": _reference_action,
+    "CRAM-DESIGNATORS:NEXT-SOLUTION": _next_action_solution,
+}
 
 
 # -- designator functions -----------------------------------------------------------------------
@@ -261,9 +352,16 @@ def _perform_as(m, designator: Designator, kind: Symbol, type_name: str | None,
     if kind is not ACTION:
         _reference_failure(m, designator, call)
         return
-    grounder = m.image.functions[m.image.symbol_for("SFI-IMPL:ACTION-GROUNDING")]
-    m.call_function(grounder, (visible(designator),),
-                    partial(_perform_grounding, designator, call))
+    if type(designator) is Designator:  # CRAM's perform references it
+        resolve_action(m, designator, partial(_perform_referenced, designator, call))
+        return
+    _nth_grounding(m, designator, 0, partial(_perform_grounding, designator, call))
+
+
+def _perform_referenced(designator: Designator, call: Node | None, m, grounding: object) -> None:
+    if grounding is not NIL:
+        set_links(m, designator, effective=True)
+    _perform_grounding(designator, call, m, grounding)
 
 
 class PerformAs(Node):

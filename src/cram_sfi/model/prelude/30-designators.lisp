@@ -14,7 +14,8 @@
            #:list-location-generators #:list-location-validation-functions
            #:with-designator-solution-filter #:register-designator-class
            #:with-desig-props #:action-designator #:motion-designator #:location-designator
-           #:object-designator #:human-designator))
+           #:object-designator #:human-designator #:loc-desig? #:obj-desig? #:action-desig?
+           #:motion-desig?))
 
 (defpackage :cram-executive
   (:nicknames :exe)

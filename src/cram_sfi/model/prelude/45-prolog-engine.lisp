@@ -8,11 +8,15 @@
 ;;;; order, goals left to right; returning from PROVE is backtracking. A search that wants
 ;;;; only the first solution (once, ->, not, groundings) leaves with a non-local exit.
 ;;;;
-;;;; Deviations from CRAM's Prolog: PROLOG returns a list of all solutions, not a lazy list
-;;;; (CUT:LAZY-CAR and friends work on it); solutions bind only the query's own variables;
-;;;; there is no occurs check. A predicate no rule and no builtin defines is a reasoning
-;;;; subroutine under the worst case: it fails, or succeeds once binding its unbound
-;;;; variables to fresh symbolic values (see PROVE-UNKNOWN).
+;;;; The predicates are CRAM's (cram_prolog's handlers and the fact groups of its
+;;;; prolog-facts.lisp, see BUILTINS-BY-NAME), with its answers: tests/data/prolog checks them
+;;;; against the real engine. Deviations from CRAM's Prolog: PROLOG returns a list of all
+;;;; solutions, not a lazy list (CUT:LAZY-CAR and friends work on it); solutions bind only the
+;;;; query's own variables; there is no occurs check; cut is the standard one (CRAM's, built
+;;;; on conditions and restarts over lazy lists, agrees with it on the cases tested). A
+;;;; predicate no rule and no builtin defines is a reasoning subroutine under the worst case:
+;;;; it fails, or succeeds once binding its unbound variables to fresh symbolic values (see
+;;;; PROVE-UNKNOWN); CRAM's engine fails it with a warning.
 
 (in-package :cram-prolog)
 
@@ -184,21 +188,24 @@ and an entry for every predicate it declares or defines that INDEX lacks, after 
     (dolist (group table index)
       (setq index (index-group index (cdr group) '())))))
 
+(defun with-group-replaced (table name rules)
+  (mapcar (lambda (group) (if (eq (car group) name) (cons name rules) group)) table))
+
 (defun sfi-impl::register-fact-group (name predicates rules)
   "Make the rules of fact group NAME the ones the engine uses (see def-fact-group): a later
 definition replaces an earlier one in its place, a new one goes last. The predicates a fact
 group declares are defined from then on, even with no rule."
+  ;; No variable here is assigned: the tables' functions close over them, and a closure
+  ;; over an assigned variable would hold a heap cell of this state, not of the image.
   (let* ((rules (remove-if-not #'rule-form-p rules))
-         (table (sfi-impl::fact-group-table))
-         (index (if (assoc name table)
-                    (reindex (setq table (mapcar (lambda (group)
-                                                   (if (eq (car group) name)
-                                                       (cons name rules)
-                                                       group))
-                                                 table))
-                             (append (mapcar #'car (sfi-impl::rule-index)) predicates))
-                    (progn (setq table (append table (list (cons name rules))))
-                           (index-group (sfi-impl::rule-index) rules predicates)))))
+         (old-table (sfi-impl::fact-group-table))
+         (redefined (assoc name old-table))
+         (table (if redefined
+                    (with-group-replaced old-table name rules)
+                    (append old-table (list (cons name rules)))))
+         (index (if redefined
+                    (reindex table (append (mapcar #'car (sfi-impl::rule-index)) predicates))
+                    (index-group (sfi-impl::rule-index) rules predicates))))
     (sfi-impl::%defun 'sfi-impl::fact-group-table (lambda () table))
     (sfi-impl::%defun 'sfi-impl::rule-index (lambda () index))
     name))
@@ -386,7 +393,14 @@ injected outcome."
   (cdr (or (sfi-impl::%assoc predicate '((spec:property . prove-property)
                                           (desig:desig-prop . prove-property)
                                           (desig:current-designator . prove-current-designator)
-                                          (desig:designator . prove-designator)))
+                                          (desig:designator . prove-designator)
+                                          (desig:newest-effective-designator
+                                           . prove-newest-effective-designator)
+                                          (desig:desig-equal . prove-desig-equal)
+                                          (desig:loc-desig? . prove-location-designator)
+                                          (desig:obj-desig? . prove-object-designator)
+                                          (desig:action-desig? . prove-action-designator)
+                                          (desig:motion-desig? . prove-motion-designator)))
            (sfi-impl::%assoc (symbol-name predicate) (builtins-by-name) 'string=))))
 
 (defun builtins-by-name ()
@@ -810,19 +824,63 @@ may also be absent. A KEY that is a variable may be any property (PROVE-ANYHOW).
 
 (defun prove-current-designator (arguments bindings success)
   "(desig:current-designator designator ?current): the newest designator of its chain (an
-unknown designator stands for its newest one)."
+unknown designator stands for its newest one); of NIL, NIL (CRAM's current-desig is
+NIL-safe)."
   (destructuring-bind (designator current) arguments
     (let ((designator (walk designator bindings)))
-      (cond ((or (assumed-designator-p designator) (desig:designator-p designator))
+      (cond ((and (not (sfi:symbolic-p designator)) (null designator))
+             (succeed-if-unified current nil bindings success))
+            ((or (assumed-designator-p designator) (desig:designator-p designator))
              (succeed-if-unified current (desig:current-desig designator) bindings success))
             ((unknown-value-p designator)
              (succeed-if-unified current designator bindings success))))))
+
+(defun prove-newest-effective-designator (arguments bindings success)
+  "(desig:newest-effective-designator designator ?effective): the newest referenced
+designator of its chain, or NIL (for NIL too)."
+  (prove-lisp-fun (cons 'desig:newest-effective-designator arguments) bindings success))
+
+(defun prove-desig-equal (arguments bindings success)
+  "(desig:desig-equal designator-1 designator-2): both are designators of one chain."
+  (destructuring-bind (first second) arguments
+    (let ((first (walk first bindings))
+          (second (walk second bindings)))
+      (cond ((or (unknown-value-p first) (unknown-value-p second))
+             (prove-anyhow nil bindings success))
+            ((and (desig:designator-p first) (desig:designator-p second)
+                  (desig:desig-equal first second))
+             (funcall success bindings))))))
+
+(defun prove-designator-class (class arguments bindings success)
+  "(loc-desig? designator) and its kin: the value is a designator of CLASS (an unknown
+value may be one or not)."
+  (let ((designator (walk (first arguments) bindings)))
+    (cond ((and (eq class 'desig:designator) (assumed-designator-p designator))
+           (funcall success bindings))
+          ((or (assumed-designator-p designator) (unknown-value-p designator))
+           (prove-anyhow nil bindings success))
+          ((typep designator class) (funcall success bindings)))))
+
+(defun prove-location-designator (arguments bindings success)
+  (prove-designator-class 'desig:location-designator arguments bindings success))
+(defun prove-object-designator (arguments bindings success)
+  (prove-designator-class 'desig:object-designator arguments bindings success))
+(defun prove-action-designator (arguments bindings success)
+  (prove-designator-class 'desig:action-designator arguments bindings success))
+(defun prove-motion-designator (arguments bindings success)
+  (prove-designator-class 'desig:motion-designator arguments bindings success))
 
 ;; Grounding rules build the designator they pass on with this one.
 (defun prove-designator (arguments bindings success)
   "(desig:designator kind properties ?designator): a new designator of KIND with PROPERTIES
 when ?DESIGNATOR is unbound; for a designator, its properties unify with PROPERTIES (its kind
-is not compared)."
+is not compared). (desig:designator value): VALUE is a designator (an unknown value may be
+one or not; CRAM's enumerates every designator when it is unbound, here there is none)."
+  (if (null (cdr arguments))
+      (prove-designator-class 'desig:designator arguments bindings success)
+      (prove-designator-3 arguments bindings success)))
+
+(defun prove-designator-3 (arguments bindings success)
   (destructuring-bind (kind properties designator) arguments
     (let ((designator (walk designator bindings)))
       (cond ((variable-p designator)
@@ -852,13 +910,19 @@ is not compared)."
                  (lambda (solution) (push (solution-bindings variables solution) solutions)))
     (reverse solutions)))
 
-(defun sfi-impl::action-grounding (designator)
-  "R20: the grounding (function argument...) of the first solution of
-(desig:action-grounding designator ?grounding), or NIL when there is none."
-  (let ((found (first-solution (list (list 'desig:action-grounding designator '?grounding))
-                               '())))
-    (when found
-      (instantiate '?grounding (first found)))))
+(defun sfi-impl::nth-action-grounding (designator number)
+  "R20: the grounding (function argument...) of solution NUMBER (from 0) of
+(desig:action-grounding designator ?grounding), or NIL when there are fewer; solutions that
+leave ?grounding unbound do not count (as in CRAM's resolve-designator)."
+  (block search
+    (prove-apart (list 'desig:action-grounding designator '?grounding) '()
+                 (lambda (solution)
+                   (let ((grounding (walk '?grounding solution)))
+                     (unless (variable-p grounding)
+                       (when (zerop number)
+                         (return-from search (instantiate grounding solution)))
+                       (decf number)))))
+    nil))
 
 ;;; The utilities plans use on solutions
 
