@@ -123,6 +123,16 @@ def test_designator_classes_are_types():
         "(T NIL CRAM-DESIGNATORS:OBJECT-DESIGNATOR)"
 
 
+def test_a_class_defined_over_the_designator_class_is_a_standard_class_with_its_slots():
+    source = """
+(defclass my-designator (desig:designator) ())
+(defmethod kind-of ((d desig:designator)) :designator)
+(let ((instance (make-instance 'my-designator :description '((:type :test)))))
+  (list (kind-of instance) (typep instance 'desig:designator)
+        (slot-value instance 'desig::description) (slot-value instance 'desig::data)))"""
+    assert only(source) == "(:DESIGNATOR T ((:TYPE :TEST)) NIL)"
+
+
 # -- cram-language --------------------------------------------------------------------------------
 
 def test_try_each_in_order_returns_the_first_element_whose_body_succeeds():

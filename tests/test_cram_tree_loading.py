@@ -19,6 +19,9 @@ LIBRARIES = ["alexandria", "split-sequence", "cl-utilities", "metabang-bind", "i
                  strict=True, reason="cl-ppcre compiles regexes while loading with destructive "
                                      "list operations; conses are immutable in cram-sfi"))]
 
+# CRAM's own systems that once stopped on a general gap, each loaded alone from the tree.
+CRAM_SYSTEMS = ["cram-designators-test", "cram-process-modules-test"]
+
 
 def load_errors(paths: list[str], names: list[str] = ()) -> list[str]:
     loaded = Session().load(paths, systems=system_search([str(cram_root())], list(names)))
@@ -36,6 +39,11 @@ def test_every_cram_file_outside_the_libraries_reads(capsys):
 @pytest.mark.parametrize("library", LIBRARIES)
 def test_a_library_system_loads_from_its_source(library):
     assert load_errors([], [library]) == []
+
+
+@pytest.mark.parametrize("system", CRAM_SYSTEMS)
+def test_a_cram_system_loads_from_its_source(system):
+    assert load_errors([], [system]) == []
 
 
 @pytest.mark.xfail(strict=True, reason="cram-bullet-reasoning (timeline.lisp:95) dispatches a "

@@ -174,9 +174,9 @@ def define_standard_classes(image) -> None:
 
 def class_typep(image, value: object, cls: object) -> bool:
     """Is `value` an instance of the class `cls` (or of a subclass)?"""
-    if isinstance(cls, BuiltInClass):
-        return cls.name in class_precedence_names(image, value)
-    return isinstance(value, Instance) and cls in value.cls.precedence
+    if isinstance(value, Instance) and not isinstance(cls, BuiltInClass):
+        return cls in value.cls.precedence
+    return cls.name in class_precedence_names(image, value)
 
 
 # -- classes ------------------------------------------------------------------------------------

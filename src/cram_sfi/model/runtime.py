@@ -71,12 +71,9 @@ _DESIGNATOR_KINDS = ("ACTION", "MOTION", "LOCATION", "OBJECT", "HUMAN")
 
 
 def install_designator_classes(image, desig) -> None:
-    from cram_sfi.machine.clos import BuiltInClass
-
+    """The classes themselves are defclasses of the prelude (30-designators.lisp)."""
     general = desig.intern("DESIGNATOR")
     by_kind = {keyword(kind): desig.intern(f"{kind}-DESIGNATOR") for kind in _DESIGNATOR_KINDS}
-    for name in (general, *by_kind.values()):
-        image.classes[name] = BuiltInClass(name, "STANDARD-CLASS")
 
     def class_names(value: object) -> list[Symbol]:
         if not isinstance(value, Designator):

@@ -147,6 +147,21 @@ solution) among the filters of location solutions."
 
 ;;; Designator classes and properties
 
+;;; CRAM's designator classes, with the real DESIGNATOR's slots, so that a defclass over them
+;;; (a test's own designator class) is an ordinary standard class. The model's designators are
+;;; native values that belong to these classes (install_designator_classes in runtime.py);
+;;; their readers are the native functions above, so the slots name no readers here.
+(defclass designator ()
+  ((timestamp :initform nil) (description :initarg :description)
+   (parent :initarg :parent :initform nil) (successor :initform nil) (effective :initform nil)
+   (data :initform nil) (lock :initform nil) (quantifier :initform :a)))
+
+(defclass action-designator (designator) ())
+(defclass motion-designator (designator) ())
+(defclass location-designator (designator) ())
+(defclass object-designator (designator) ())
+(defclass human-designator (designator) ())
+
 (defun sfi-impl::designator-classes ()
   "((type . class-name) ...): the classes registered for designator types, newest first."
   '())
