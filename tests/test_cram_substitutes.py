@@ -135,6 +135,13 @@ def test_a_class_defined_over_the_designator_class_is_a_standard_class_with_its_
 
 # -- cram-language --------------------------------------------------------------------------------
 
+def test_a_package_that_uses_cpl_alone_has_all_of_common_lisp():
+    assert only("(defpackage :uses-cpl (:use :cpl)) "
+                "(list (eq (find-symbol \"DEFUN\" :uses-cpl) 'defun) "
+                "(eq (find-symbol \"NIL\" :uses-cpl) nil) "
+                "(eq (find-symbol \"SLEEP\" :uses-cpl) 'cpl:sleep))") == "(T T T)"
+
+
 def test_try_each_in_order_returns_the_first_element_whose_body_succeeds():
     assert only("(cpl:try-each-in-order (x '(1 2 3)) (if (< x 2) (cpl:fail \"no\") (* 10 x)))") \
         == "20"

@@ -15,12 +15,14 @@ FETCH_DELIVER = "cram_pr2/cram_pr2_fetch_deliver_plans/cram-pr2-fetch-deliver-pl
 # The pure Common Lisp libraries of cram_3rdparty that CRAM's systems depend on, by system.
 LIBRARIES = ["alexandria", "split-sequence", "cl-utilities", "metabang-bind", "iterate",
              "lisp-unit", "yason", "fiveam", "float-features", "named-readtables",
+             "alexandria-tests", "trivial-features-tests", "metabang-bind-test",
              pytest.param("cl-ppcre", marks=pytest.mark.xfail(
                  strict=True, reason="cl-ppcre compiles regexes while loading with destructive "
                                      "list operations; conses are immutable in cram-sfi"))]
 
 # CRAM's own systems that once stopped on a general gap, each loaded alone from the tree.
-CRAM_SYSTEMS = ["cram-designators-test", "cram-process-modules-test"]
+CRAM_SYSTEMS = ["cram-designators-test", "cram-process-modules-test", "cram-commander",
+                "cram-cloud-logger"]
 
 
 def load_errors(paths: list[str], names: list[str] = ()) -> list[str]:

@@ -23,6 +23,8 @@ Codes used by the reader and loader:
 - `ignored-package-option`: a `defpackage` option cram-sfi does not use.
 - `malformed-definition`: a top-level `defun`, `define-condition`, ... of the wrong shape.
 - `no-lisp-files`: a directory given on the command line holds no .lisp file.
+- `unknown-operator`: a top-level form is headed by an operator nobody defined, of a package
+  of code that is not loaded (it may be a macro): the form is skipped (a warning).
 
 Codes used by the analysis:
 - `model-error`: a model file (cram-sfi.toml) is not valid TOML or does not fit the schema.

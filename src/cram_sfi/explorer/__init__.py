@@ -19,6 +19,7 @@ from cram_sfi.lisp.data import (
     lisp_list,
     list_items,
 )
+from cram_sfi.loader.model import Resolution
 from cram_sfi.loader.systems import NO_SEARCH, SystemSearch
 from cram_sfi.machine.image import Image
 from cram_sfi.machine.machine import RunResult
@@ -217,6 +218,9 @@ class SessionEvaluator:
         self.prelude = prelude
         self.diagnostics: list = []
         self.bound: dict = {}
+        self.not_loaded: list[str] = []  # the systems of this load not loaded from source
+        self.missing: list[str] = []     # ... and of those, the ones found nowhere
+        self.warned_operators: set = set()
 
     def reader_options(self) -> dict:
         return self.session.reader_options()
@@ -235,6 +239,12 @@ class SessionEvaluator:
             configure_reader(reader, Machine(self.session.image, self.session.solver,
                                              self.session.state))
 
+    def systems_resolved(self, systems: list) -> None:
+        self.not_loaded = [system.name for system in systems
+                           if system.resolution is not Resolution.SOURCE]
+        self.missing = [system.name for system in systems
+                        if system.resolution is Resolution.MISSING]
+
     def evaluate(self, form: object, span, package):
         from cram_sfi.diagnostics import InputError, error, warning
 
@@ -249,7 +259,33 @@ class SessionEvaluator:
             self.diagnostics.append(warning(
                 "compile-time-error", f"{failure.message} (while running what compiling this "
                 f"form runs; `inventory --load` loads everything)", span))
+        finally:
+            self._warn_skipped_forms(span)
         return self.session.current_package()
+
+    def _warn_skipped_forms(self, span) -> None:
+        """A warning for the first top-level form headed by each operator of code that is not
+        loaded (the compiler skips them: SkippedForm)."""
+        skipped = self.session.image.skipped_forms
+        for form, packages in skipped:
+            if form.car not in self.warned_operators:
+                self.warned_operators.add(form.car)
+                self.diagnostics.append(self._skipped_warning(form, packages, form.pos or span))
+        skipped.clear()
+
+    def _skipped_warning(self, form: Cons, packages: tuple, span):
+        from cram_sfi.diagnostics import warning
+
+        names = {name for package in packages for name in (package.name, *package.nicknames)}
+        systems = [name for name in self.not_loaded if name.upper() in names]
+        if len(systems) < len(packages):  # a package of no system by its name: any missing one
+            systems += [name for name in self.missing if name not in systems]
+        origin = f"not loaded: {', '.join(systems)}" if systems else "no system defines it"
+        return warning("unknown-operator", (
+            f"{form.car.name} is defined nowhere: it may be a macro of package "
+            f"{' or '.join(package.name for package in packages)} ({origin}); this top-level "
+            f"form and every later one it heads are skipped, and what they would define is "
+            f"unknown"), span)
 
     def _run_at_compile_time(self, form: object, package) -> None:
         """What compile-file runs of a top-level form (CLHS 3.2.3.1): package forms, macro

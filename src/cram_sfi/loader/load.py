@@ -46,6 +46,9 @@ class TopLevelEvaluator(Protocol):
         """Run `form`, read in `package`; the package current afterwards. Raises InputError
         when the form cannot be loaded."""
 
+    def systems_resolved(self, systems: list) -> None:
+        """The systems of this load, in load order, before any file is loaded."""
+
     def configure(self, reader: Reader) -> None:
         """Give `reader` what the next form is read with (*package*, *readtable*, *read-base*,
         *features*, ...: the forms before may have changed them)."""
@@ -62,6 +65,8 @@ def load_paths(paths: list[str], features: frozenset[str] = DEFAULT_FEATURES,
     result = LoadResult(registry if registry is not None else PackageRegistry())
     found = sources(paths, features, result.diagnostics, systems)
     result.systems = found.systems
+    if evaluator is not None:
+        evaluator.systems_resolved(found.systems)
     for file in found.files:
         if not load_file(file, features, result, evaluator):
             break

@@ -69,6 +69,23 @@ class SignalError(n.Node):
         raise self.error
 
 
+class SkippedForm(n.Node):
+    """A top-level form of loaded sources headed by an operator nobody defined, of a package of
+    code that is not loaded (Image.packages_not_loaded_for): it may be a macro, whose arguments
+    are no forms to evaluate, so it is skipped, noted for the loader's warning, and is NIL."""
+
+    __slots__ = ("packages",)
+
+    def __init__(self, form: Cons, packages: tuple):
+        self.form = form
+        self.packages = packages
+
+    def eval(self, m) -> None:
+        m.image.skipped_forms.append((self.form, self.packages))
+        m.value = NIL
+        m.mv = None
+
+
 class Apply(n.Node):
     """Apply a function value to argument values (used to run macro expanders)."""
 
@@ -131,6 +148,10 @@ class Compiler:
         # functions there are reported in witnesses.
         self.user_code = False
         self.position = None  # the source position of the form being compiled
+        # The forms of the top-level form being compiled that are top-level forms too (CLHS
+        # 3.2.3.1: the bodies of progn, locally, macrolet, symbol-macrolet and eval-when, and
+        # macro expansions), by id.
+        self.top_level: dict[int, object] = {}
         self.special_forms = {_sym(name): getattr(self, method)
                               for name, method in _SPECIAL_FORMS.items()}
         self.special_forms.update({impl_symbol(name): getattr(self, method)
@@ -141,9 +162,13 @@ class Compiler:
     def compile_toplevel(self, form: object, package, m) -> n.Node:
         self.machine = m
         self.position = None
+        self.top_level = {id(form): form}
         if package is not None:
             m.globals = m.globals.set(_sym("*PACKAGE*"), package)
-        return self.compile(form, None)
+        try:
+            return self.compile(form, None)
+        finally:
+            self.top_level = {}
 
     def compile(self, form: object, scope: Scope | None) -> n.Node:
         if isinstance(form, Cons):
@@ -255,17 +280,40 @@ class Compiler:
             if local is not None:
                 kind, value = local
                 if kind == "macro":
-                    return self.compile(self.run_expander(value, form, scope), scope)
+                    return self.compile(self.expanded(form, self.run_expander(value, form, scope)),
+                                        scope)
                 return n.LocalCall(value, self.compile_args(form, scope), form)
             expansion = self.expand_global_macro(form, scope)
             if expansion is not None:
-                return self.compile(expansion, scope)
+                return self.compile(self.expanded(form, expansion), scope)
+            skipped = self.skipped_form(form)
+            if skipped is not None:
+                return skipped
             call = n.UserCall if self.user_code else n.Call
             return call(head, self.compile_args(form, scope), form)
         if isinstance(head, Cons) and head.car is LAMBDA:
             function = self.compile_function_form(head, scope)
             return n.LocalCall(function, self.compile_args(form, scope), form)
         raise CompileError(f"illegal function call {_show(form)}")
+
+    def at_top_level(self, form: Cons, body: list) -> list:
+        """`body`, the forms of `form` that are top-level forms when `form` is one."""
+        if id(form) in self.top_level:
+            self.top_level.update((id(subform), subform) for subform in body)
+        return body
+
+    def expanded(self, form: Cons, expansion: object) -> object:
+        """The expansion of the macro form `form`: a top-level form when `form` is one."""
+        self.at_top_level(form, [expansion])
+        return expansion
+
+    def skipped_form(self, form: Cons) -> SkippedForm | None:
+        """A SkippedForm for a top-level form of the sources being loaded whose operator may be
+        a macro of code that is not loaded; None for any other call."""
+        if not (self.user_code and self.file_compilation and id(form) in self.top_level):
+            return None
+        packages = self.image.packages_not_loaded_for(form.car)
+        return SkippedForm(form, tuple(packages)) if packages else None
 
     def compile_args(self, form: Cons, scope: Scope | None) -> tuple[n.Node, ...]:
         return tuple(self.compile(arg, scope) for arg in _proper(form.cdr, form))
@@ -457,7 +505,7 @@ class Compiler:
 
     def form_progn(self, form: Cons, scope) -> n.Node:
         """(progn form...)"""
-        return self.compile_body(_proper(form.cdr, form), scope)
+        return self.compile_body(self.at_top_level(form, _proper(form.cdr, form)), scope)
 
     def form_let(self, form: Cons, scope, sequential: bool = False) -> n.Node:
         """(let ((var init)...) declaration... body...)"""
@@ -540,7 +588,8 @@ class Compiler:
             static.entries[("macro", parts[0])] = self.make_macro_function(
                 parts[0], parts[1], parts[2:], definition)
         body, declared = parse_body(args[1:])
-        return self.compile_body(body, self._free_specials(static, declared, binds=False))
+        return self.compile_body(self.at_top_level(form, body),
+                                 self._free_specials(static, declared, binds=False))
 
     def form_symbol_macrolet(self, form: Cons, scope) -> n.Node:
         """(symbol-macrolet ((symbol expansion)...) body...)"""
@@ -554,7 +603,8 @@ class Compiler:
                 raise CompileError(f"SYMBOL-MACROLET: malformed binding {_show(binding)}")
             static.entries[("symbol-macro", parts[0])] = parts[1]
         body, declared = parse_body(args[1:])
-        return self.compile_body(body, self._free_specials(static, declared, binds=False))
+        return self.compile_body(self.at_top_level(form, body),
+                                 self._free_specials(static, declared, binds=False))
 
     def form_block(self, form: Cons, scope) -> n.Node:
         """(block name body...)"""
@@ -660,7 +710,8 @@ class Compiler:
     def form_locally(self, form: Cons, scope) -> n.Node:
         """(locally declaration... body...)"""
         body, declared = parse_body(_proper(form.cdr, form))
-        return self.compile_body(body, self._free_specials(scope, declared, binds=False))
+        return self.compile_body(self.at_top_level(form, body),
+                                 self._free_specials(scope, declared, binds=False))
 
     def form_eval_when(self, form: Cons, scope) -> n.Node:
         """(eval-when (situation...) body...)"""
@@ -672,7 +723,7 @@ class Compiler:
         if self.file_compilation:  # as ASDF does: compile-file, then load the fasl
             executed |= {"LOAD-TOPLEVEL", "LOAD", "COMPILE-TOPLEVEL", "COMPILE"}
         if situations & executed:
-            return self.compile_body(args[1:], scope)
+            return self.compile_body(self.at_top_level(form, args[1:]), scope)
         return n.Const(NIL)
 
     def form_load_time_value(self, form: Cons, scope) -> n.Node:

@@ -89,6 +89,8 @@ class Image:
         self.assumed_globals: dict[Symbol, int] = {}
         # cram-sfi's own packages (its substitutes of CRAM's systems), once the prelude is in.
         self.builtin_packages: frozenset = frozenset()
+        # Top-level forms skipped while loading, for the loader's warnings (SkippedForm).
+        self.skipped_forms: list[tuple] = []
         # Whether code has asked a designator for an older member of its chain (first-desig,
         # newest-effective-designator): until then the state cache need not tell apart what
         # only those could show (cram_sfi.model.designators.chain_view).
@@ -150,6 +152,20 @@ class Image:
         cram-sfi's substitutes. A variable of loaded code that is unbound is unbound."""
         package = symbol.package
         return package is not None and (package.placeholder or package in self.builtin_packages)
+
+    def packages_not_loaded_for(self, operator: Symbol) -> list:
+        """The packages of code that is not loaded which could define `operator`, an operator
+        nobody defined: its own package if that package was never defined (a system not found)
+        or is a substitute's, else the never-defined packages its package uses (whose exports
+        are unknown: the symbol could be one of them). Empty: `operator` is simply undefined."""
+        from cram_sfi.machine.language import is_fbound
+
+        package = operator.package
+        if package is None or is_fbound(self, operator):
+            return []
+        if self.assumable_global(operator):
+            return [package]
+        return [used for used in package.use_list if used.placeholder]
 
     def action_property_keys(self, action_type: str) -> list[Symbol]:
         """The properties the grounding rules of an action type read (model/groundings.py)."""

@@ -417,3 +417,4 @@ until BODY returns from the implicit block NIL."
 (defun fl-value-changed (fluent &key test key)
   (declare (ignore test key))
   (fl-funcall #'identity fluent))
+
