@@ -22,7 +22,8 @@ LIBRARIES = ["alexandria", "split-sequence", "cl-utilities", "metabang-bind", "i
 
 # CRAM's own systems that once stopped on a general gap, each loaded alone from the tree.
 CRAM_SYSTEMS = ["cram-designators-test", "cram-process-modules-test", "cram-commander",
-                "cram-cloud-logger"]
+                "cram-cloud-logger", "cram-language-designator-support", "cram-language-tests",
+                "cram-prolog-tests", "cram-beginner-tutorial"]
 
 
 def load_errors(paths: list[str], names: list[str] = ()) -> list[str]:

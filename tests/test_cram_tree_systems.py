@@ -19,29 +19,34 @@ FETCH_DELIVER = Path("cram_pr2", "cram_pr2_fetch_deliver_plans",
 
 FETCH_DELIVER_ORDER = [
     ("roslisp", "substitute"), ("cl-transforms", "missing"), ("cl-transforms-stamped", "missing"),
-    ("cram-tf", "substitute"), ("cram-language", "substitute"), ("cram-executive", "substitute"),
-    ("cram-designators", "substitute"), ("cram-prolog", "substitute"),
-    ("cram-common-failures", "source"), ("roslisp-utilities", "substitute"),
-    ("sb-concurrency", "substitute"), ("synchronization-tools", "substitute"),
-    ("alexandria", "source"), ("cram-utilities", "source"), ("cram-execution-trace", "substitute"),
-    ("cram-occasions-events", "source"), ("cram-plan-occasions-events", "source"),
-    ("cl-urdf", "missing"), ("cram-robot-interfaces", "source"),
-    ("cram-object-interfaces", "source"), ("cram-mobile-pick-place-plans", "source"),
-    ("cram-projection", "substitute"), ("cl-bullet", "substitute"),
+    ("alexandria", "source"), ("sb-concurrency", "substitute"), ("sb-rt", "substitute"),
+    ("sb-queue", "substitute"), ("synchronization-tools", "substitute"),
+    ("cram-utilities", "source"), ("cram-prolog", "substitute"), ("trivial-garbage", "substitute"),
+    ("cram-designators", "substitute"), ("cl-urdf", "missing"),
+    ("cram-robot-interfaces", "source"), ("cl-tf", "substitute"), ("tf2_msgs-msg", "substitute"),
+    ("roslisp-utilities", "substitute"), ("cram-designator-specification", "source"),
+    ("visualization_msgs-msg", "substitute"), ("cram-tf", "substitute"),
+    ("sb-cltl2", "substitute"), ("cram-language", "substitute"),
+    ("cram-process-modules", "substitute"), ("cl-store", "missing"),
+    ("cram-execution-trace", "substitute"), ("cram-occasions-events", "source"),
+    ("cram-executive", "substitute"), ("cram-common-failures", "source"),
+    ("cram-plan-occasions-events", "source"), ("cram-object-interfaces", "source"),
+    ("cram-mobile-pick-place-plans", "source"), ("cram-projection", "substitute"),
+    ("cffi", "substitute"), ("cffi-grovel", "substitute"), ("ros-load-manifest", "substitute"),
+    ("split-sequence", "source"), ("cffi-ros-utils", "substitute"), ("cl-bullet", "substitute"),
+    ("cl-opengl", "substitute"), ("cl-glu", "substitute"), ("cl-glut", "substitute"),
+    ("cl-glx", "substitute"), ("geometry_msgs-msg", "substitute"),
+    ("shape_msgs-msg", "substitute"), ("cram-physics-utils", "substitute"),
     ("cl-bullet-vis", "substitute"), ("moveit_msgs-srv", "substitute"),
     ("moveit_msgs-msg", "substitute"), ("sensor_msgs-msg", "substitute"), ("gsll", "substitute"),
-    ("cram-math", "source"), ("nav_msgs-msg", "substitute"),
-    ("visualization_msgs-msg", "substitute"), ("trivial-garbage", "substitute"),
-    ("cram-location-costmap", "source"), ("cram-json-prolog", "substitute"),
-    ("cram-semantic-map-utils", "source"), ("cram-physics-utils", "substitute"),
-    ("cram-bullet-reasoning", "source"), ("cl-tf", "substitute"),
-    ("cram-pr2-description", "source"), ("cram-designator-specification", "source"),
-    ("cram-common-designators", "source"), ("cram-process-modules", "substitute"),
-    ("pr2_arm_kinematics-msg", "substitute"), ("pr2_arm_kinematics-srv", "substitute"),
-    ("cram-semantic-map", "source"), ("cram-pr2-projection", "source"),
-    ("cram-pr2-projection-reasoning", "source"), ("tf2_msgs-msg", "substitute"),
-    ("geometry_msgs-msg", "substitute"), ("giskard_msgs-msg", "substitute"),
-    ("giskard_msgs-srv", "substitute"), ("shape_msgs-msg", "substitute"),
+    ("cram-math", "source"), ("nav_msgs-msg", "substitute"), ("cram-location-costmap", "source"),
+    ("json_prolog_msgs-srv", "substitute"), ("trivial-gray-streams", "missing"),
+    ("yason", "source"), ("cram-json-prolog", "substitute"), ("cram-semantic-map-utils", "source"),
+    ("cram-bullet-reasoning", "source"), ("cram-pr2-description", "source"),
+    ("cram-common-designators", "source"), ("pr2_arm_kinematics-msg", "substitute"),
+    ("pr2_arm_kinematics-srv", "substitute"), ("cram-semantic-map", "source"),
+    ("cram-pr2-projection", "source"), ("cram-pr2-projection-reasoning", "source"),
+    ("giskard_msgs-msg", "substitute"), ("giskard_msgs-srv", "substitute"),
     ("cram-bullet-reasoning-belief-state", "source"),
     ("cram-bullet-reasoning-utilities", "source"), ("cram-robot-pose-gaussian-costmap", "source"),
     ("cram-occupancy-grid-costmap", "source"), ("cram-pr2-environment-manipulation", "source"),
@@ -73,12 +78,15 @@ def test_fetch_and_deliver_resolves_its_systems_in_asdf_order(fetch_deliver):
         FETCH_DELIVER_ORDER
 
 
-def test_fetch_and_deliver_misses_only_the_ros_math_libraries_outside_the_tree(fetch_deliver):
+def test_fetch_and_deliver_misses_only_libraries_outside_the_tree(fetch_deliver):
+    """The ROS math libraries, and two that substitutes' own files need (the substitutes'
+    dependencies are resolved as the real systems' are)."""
     found, diagnostics = fetch_deliver
     missing = [system.name for system in found.systems
                if system.resolution is Resolution.MISSING]
-    assert missing == ["cl-transforms", "cl-transforms-stamped", "cl-urdf"]
-    assert [d.code for d in diagnostics] == ["missing-system"] * 3
+    assert missing == ["cl-transforms", "cl-transforms-stamped", "cl-urdf", "cl-store",
+                       "trivial-gray-streams"]
+    assert [d.code for d in diagnostics] == ["missing-system"] * 5
 
 
 def test_every_system_of_fetch_and_deliver_comes_after_its_dependencies(root, fetch_deliver):

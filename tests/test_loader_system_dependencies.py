@@ -54,3 +54,13 @@ def test_a_system_shared_by_two_dependents_is_loaded_once(tmp_path):
     write_system(tmp_path / "base", "base", "", "base-fn")
     assert loaded_functions(tmp_path / "top.asd") == ["BASE-FN", "LEFT-FN", "RIGHT-FN",
                                                       "TOP-FN"]
+
+
+def test_the_dependencies_of_a_substitute_found_on_disk_are_loaded_from_source(tmp_path):
+    write_system(tmp_path / "app", "app", '"cram-designators"', "app-fn")
+    write_system(tmp_path / "designators", "cram-designators", '"helpers"', "never-loaded")
+    write_system(tmp_path / "helpers", "helpers", "", "helper-fn")
+    result = load_paths([str(tmp_path / "app" / "app.asd")],
+                        systems=system_search([str(tmp_path)], []))
+    assert [d.name.name for d in result.definitions if d.kind == "function"] == ["HELPER-FN",
+                                                                                "APP-FN"]

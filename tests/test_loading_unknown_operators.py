@@ -38,7 +38,7 @@ def test_a_top_level_form_of_an_operator_of_a_package_nobody_defined_is_skipped(
                                                        "(defun after () :loaded)")
     assert codes(diagnostics) == ["unknown-operator"]
     (warning,) = [d for d in diagnostics if d.code == "unknown-operator"]
-    assert "DEFTEST" in warning.message and "package RTEST" in warning.message
+    assert "DEFTEST" in warning.message and "(RTEST: never defined)" in warning.message
     assert warning.span.line == 2
     assert defined(session, "AFTER")
 
@@ -51,7 +51,8 @@ def test_only_the_first_form_an_unknown_operator_heads_is_warned_about(tmp_path)
 def test_an_operator_a_substitute_lacks_is_skipped_at_top_level(tmp_path):
     _, diagnostics = load(tmp_path, "(roslisp:def-service-callback my-srv (request) request)")
     (warning,) = diagnostics
-    assert warning.code == "unknown-operator" and "package ROSLISP" in warning.message
+    assert warning.code == "unknown-operator"
+    assert "(ROSLISP: a substitute of cram-sfi's)" in warning.message
 
 
 def test_the_forms_of_a_top_level_progn_or_macrolet_are_top_level_forms_too(tmp_path):
@@ -83,4 +84,4 @@ def test_the_warning_names_the_missing_system_of_the_package(tmp_path):
     _, diagnostics = load(tmp_path, "(defpackage :mine (:use :cl :lift)) (in-package :mine)\n"
                                     "(deftestsuite my-suite () ())", system="mine")
     (warning,) = [d for d in diagnostics if d.code == "unknown-operator"]
-    assert "DEFTESTSUITE" in warning.message and "(not loaded: lift)" in warning.message
+    assert "DEFTESTSUITE" in warning.message and "(LIFT: system lift)" in warning.message

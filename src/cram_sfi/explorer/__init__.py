@@ -276,16 +276,23 @@ class SessionEvaluator:
     def _skipped_warning(self, form: Cons, packages: tuple, span):
         from cram_sfi.diagnostics import warning
 
-        names = {name for package in packages for name in (package.name, *package.nicknames)}
-        systems = [name for name in self.not_loaded if name.upper() in names]
-        if len(systems) < len(packages):  # a package of no system by its name: any missing one
-            systems += [name for name in self.missing if name not in systems]
-        origin = f"not loaded: {', '.join(systems)}" if systems else "no system defines it"
+        origins = "; ".join(f"{package.name}: {self._origin(package)}" for package in packages)
         return warning("unknown-operator", (
-            f"{form.car.name} is defined nowhere: it may be a macro of package "
-            f"{' or '.join(package.name for package in packages)} ({origin}); this top-level "
-            f"form and every later one it heads are skipped, and what they would define is "
-            f"unknown"), span)
+            f"{form.car.name} is defined nowhere: it may be a macro of a package of code that "
+            f"is not loaded ({origins}); this top-level form and every later one it heads "
+            f"are skipped, and what they would define is unknown"), span)
+
+    def _origin(self, package) -> str:
+        """Which system that is not loaded a package belongs to, as far as names tell."""
+        names = {package.name, *package.nicknames}
+        systems = [name for name in self.not_loaded if name.upper() in names]
+        if systems:
+            return f"system {', '.join(systems)}"
+        if not package.placeholder:
+            return "a substitute of cram-sfi's"
+        if self.missing:
+            return f"never defined; systems not found: {', '.join(self.missing)}"
+        return "never defined"
 
     def _run_at_compile_time(self, form: object, package) -> None:
         """What compile-file runs of a top-level form (CLHS 3.2.3.1): package forms, macro

@@ -214,9 +214,8 @@ class SystemResolver:
             return []
         substitution = substitution_of(name)
         definition = self.registry.find(name)
-        asd = None if definition is None else str(definition.asd)
         if substitution is Substitution.ALWAYS or (definition is None and substitution is not None):
-            return self._record(_Resolving(name, Resolution.SUBSTITUTE, asd), needed_by, span)
+            return self._substitute(name, definition, needed_by, span)
         if definition is None:
             if weak:
                 return []
@@ -233,14 +232,30 @@ class SystemResolver:
                                tuple(system.needed_by), system.files)
                 for system in self._resolved.values()]
 
-    def _load(self, definition: SystemDefinition, needed_by: str | None,
-              span: Span | None) -> list[str]:
+    def _substitute(self, name: str, definition: SystemDefinition | None,
+                    needed_by: str | None, span: Span | None) -> list[str]:
+        """A substitute stands in for the system's own files, not for its dependencies: those
+        the real .asd names are resolved as the real system's (code over the substitute may
+        use what they define, as it could over the real one)."""
+        files: list[str] = []
+        if definition is not None:
+            files = self._dependencies(definition)
+        system = _Resolving(name, Resolution.SUBSTITUTE,
+                            None if definition is None else str(definition.asd))
+        return files + self._record(system, needed_by, span)
+
+    def _dependencies(self, definition: SystemDefinition) -> list[str]:
         files: list[str] = []
         self._chain.append(definition.name)
         for dependency in system_dependencies(definition, self.features, self.diagnostics):
             files += self.require(dependency.name, definition.name, dependency.span,
                                   dependency.weak)
         self._chain.pop()
+        return files
+
+    def _load(self, definition: SystemDefinition, needed_by: str | None,
+              span: Span | None) -> list[str]:
+        files = self._dependencies(definition)
         own = system_files(definition, self.features, self.diagnostics)
         system = _Resolving(definition.name, Resolution.SOURCE, str(definition.asd),
                             files=tuple(own))

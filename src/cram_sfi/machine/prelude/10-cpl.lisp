@@ -3,7 +3,7 @@
 ;;;; handlers: the semantics of sections 2 and 3 of CPL.md come out by construction.
 
 (defpackage :cram-language
-  (:nicknames :cpl :cpl-impl)
+  (:nicknames :cpl :cpl-impl :cram-language-implementation)
   (:use :common-lisp)
   (:shadow #:sleep)
   (:export #:plan-failure #:simple-plan-failure #:composite-failure #:composite-failures
