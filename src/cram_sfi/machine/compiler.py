@@ -162,13 +162,13 @@ class Compiler:
     def compile_toplevel(self, form: object, package, m) -> n.Node:
         self.machine = m
         self.position = None
-        self.top_level = {id(form): form}
+        outer, self.top_level = self.top_level, {id(form): form}  # an expander may `eval`
         if package is not None:
             m.globals = m.globals.set(_sym("*PACKAGE*"), package)
         try:
             return self.compile(form, None)
         finally:
-            self.top_level = {}
+            self.top_level = outer
 
     def compile(self, form: object, scope: Scope | None) -> n.Node:
         if isinstance(form, Cons):
