@@ -1,7 +1,8 @@
 """The CRAM tree's systems as cram-sfi resolves and loads them: one row per system defined by
 an .asd (CRAM's own, then the libraries of cram_3rdparty), each resolved alone with
 `--systems $CRAM_ROOT`, then (with --load) loaded alone in a fresh session as `check` loads
-it: the outcome is `loads` or the first load error, and the CPU seconds it took.
+it: the outcome is `loads` (naming the operators of code not loaded whose top-level forms
+were skipped, if any) or the first load error, and the CPU seconds it took.
 
 Usage: CRAM_ROOT=path/to/cram python benchmarks/cram_systems.py [--load] [--output FILE]
 (default benchmarks/out/cram_systems.md)
@@ -67,7 +68,10 @@ def load_outcome(root: Path, name: str) -> tuple[str, float]:
     seconds = time.process_time() - start
     errors = [d for d in loaded.diagnostics if d.severity == "error"]
     if not errors:
-        return "loads", seconds
+        skipped = [d.message.split()[0] for d in loaded.diagnostics
+                   if d.code == "unknown-operator"]
+        return ("loads" + (f" (skipped top-level forms of {', '.join(skipped)})" if skipped
+                           else "")), seconds
     where = errors[0].location or ""
     where = where.replace(str(root) + "/", "")
     return f"{where}: {errors[0].message}".replace("|", "\\|")[:300], seconds
@@ -107,7 +111,7 @@ def main() -> None:
     for title, rows in (("CRAM", own), (f"Libraries ({LIBRARIES})", libraries)):
         table = [table_row(name, asd, root, systems, options.load)
                  for name, asd, systems in rows]
-        loads = sum("| loads |" in row for row in table)
+        loads = sum("| loads" in row for row in table)
         summary = [f"{loads} of {len(rows)} load with no error.", ""] if options.load else []
         lines += [f"## {title}", "", *summary, HEADER, *table, ""]
     output = Path(options.output)
