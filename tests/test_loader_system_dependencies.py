@@ -14,8 +14,10 @@ def write_system(folder, name: str, depends_on: str, defines: str) -> None:
     (folder / "code.lisp").write_text(f"(defun {defines} () t)\n")
 
 
-def loaded_functions(path) -> list[str]:
-    result = load_paths([str(path)])
+def loaded_functions(path, systems_folder=None) -> list[str]:
+    """The functions loading `path` defines, in order (with `--systems systems_folder`)."""
+    search = system_search([str(systems_folder)], []) if systems_folder else None
+    result = load_paths([str(path)], **({"systems": search} if search else {}))
     return [d.name.name for d in result.definitions if d.kind == "function"]
 
 
@@ -28,10 +30,7 @@ def test_a_dependency_below_the_systems_folder_is_loaded_first(tmp_path):
 def test_a_sibling_system_is_found_in_the_systems_directories(tmp_path):
     write_system(tmp_path / "app", "app", '#:lib', "app-fn")
     write_system(tmp_path / "lib", "lib", "", "lib-fn")
-    result = load_paths([str(tmp_path / "app" / "app.asd")],
-                        systems=system_search([str(tmp_path)], []))
-    assert [d.name.name for d in result.definitions if d.kind == "function"] == ["LIB-FN",
-                                                                                "APP-FN"]
+    assert loaded_functions(tmp_path / "app" / "app.asd", tmp_path) == ["LIB-FN", "APP-FN"]
 
 
 def test_a_sibling_system_is_not_looked_for_beside_the_folder(tmp_path):
@@ -60,7 +59,4 @@ def test_the_dependencies_of_a_substitute_found_on_disk_are_loaded_from_source(t
     write_system(tmp_path / "app", "app", '"cram-designators"', "app-fn")
     write_system(tmp_path / "designators", "cram-designators", '"helpers"', "never-loaded")
     write_system(tmp_path / "helpers", "helpers", "", "helper-fn")
-    result = load_paths([str(tmp_path / "app" / "app.asd")],
-                        systems=system_search([str(tmp_path)], []))
-    assert [d.name.name for d in result.definitions if d.kind == "function"] == ["HELPER-FN",
-                                                                                "APP-FN"]
+    assert loaded_functions(tmp_path / "app" / "app.asd", tmp_path) == ["HELPER-FN", "APP-FN"]
