@@ -15,9 +15,15 @@ FETCH_DELIVER = "cram_pr2/cram_pr2_fetch_deliver_plans/cram-pr2-fetch-deliver-pl
 # The pure Common Lisp libraries of cram_3rdparty that CRAM's systems depend on, by system.
 LIBRARIES = ["alexandria", "split-sequence", "cl-utilities", "metabang-bind", "iterate",
              "lisp-unit", "yason", "fiveam", "float-features", "named-readtables",
+             "alexandria-tests", "trivial-features-tests", "metabang-bind-test",
              pytest.param("cl-ppcre", marks=pytest.mark.xfail(
                  strict=True, reason="cl-ppcre compiles regexes while loading with destructive "
                                      "list operations; conses are immutable in cram-sfi"))]
+
+# CRAM's own systems that once stopped on a general gap, each loaded alone from the tree.
+CRAM_SYSTEMS = ["cram-designators-test", "cram-process-modules-test", "cram-commander",
+                "cram-cloud-logger", "cram-language-designator-support", "cram-language-tests",
+                "cram-prolog-tests", "cram-beginner-tutorial"]
 
 
 def load_errors(paths: list[str], names: list[str] = ()) -> list[str]:
@@ -36,6 +42,11 @@ def test_every_cram_file_outside_the_libraries_reads(capsys):
 @pytest.mark.parametrize("library", LIBRARIES)
 def test_a_library_system_loads_from_its_source(library):
     assert load_errors([], [library]) == []
+
+
+@pytest.mark.parametrize("system", CRAM_SYSTEMS)
+def test_a_cram_system_loads_from_its_source(system):
+    assert load_errors([], [system]) == []
 
 
 def test_the_fetch_and_deliver_plans_load_with_everything_they_depend_on():

@@ -3,7 +3,7 @@
 ;;;; handlers: the semantics of sections 2 and 3 of CPL.md come out by construction.
 
 (defpackage :cram-language
-  (:nicknames :cpl :cpl-impl)
+  (:nicknames :cpl :cpl-impl :cram-language-implementation)
   (:use :common-lisp)
   (:shadow #:sleep)
   (:export #:plan-failure #:simple-plan-failure #:composite-failure #:composite-failures
@@ -417,3 +417,4 @@ until BODY returns from the implicit block NIL."
 (defun fl-value-changed (fluent &key test key)
   (declare (ignore test key))
   (fl-funcall #'identity fluent))
+
