@@ -56,7 +56,10 @@ def measure(name: str, forks_between_lookups: int | None, repeat: int) -> str:
     if forks_between_lookups is not None:
         session.limits = dataclasses.replace(session.limits,
                                              forks_between_lookups=forks_between_lookups)
-    target = action_target(name[1:]) if name.startswith("@") else resolve_plan(session, name)
+    if name.startswith("@"):
+        target = action_target(session, name[1:])
+    else:
+        target = resolve_plan(session, name)
     runs = [timed_analysis(session, target) for _ in range(repeat)]
     seconds, exploration, clock = min(runs, key=lambda run: run[0])
     return (f"{target.label:24} {seconds:8.2f} s  {exploration.states:>9,} states  "

@@ -2,7 +2,9 @@
 
 Each subcommand is one `add_<name>_command(subcommands)` function that registers its parser and
 sets `run` to its handler, `run_<name>(options) -> exit code`; list it in `COMMANDS`.
-Exit codes: 0 success, 2 bad input (diagnostics on stderr) or bad usage (argparse).
+Exit codes: 0 success (check: all proven), 1 check: a failure escapes, 2 bad input
+(diagnostics on stderr) or bad usage (argparse), 3 check: nothing escapes but the analysis is
+incomplete, 4 an internal error (a bug in cram-sfi: one line, the traceback with --debug).
 """
 
 from __future__ import annotations
@@ -10,6 +12,7 @@ from __future__ import annotations
 import argparse
 import os
 import sys
+import traceback
 from collections.abc import Callable, Iterable
 
 from cram_sfi import __version__
@@ -20,6 +23,7 @@ from cram_sfi.reader import DEFAULT_FEATURES, feature_name
 
 EXIT_OK = 0
 EXIT_INPUT_ERROR = 2
+EXIT_INTERNAL_ERROR = 4
 
 
 def add_input_arguments(parser: argparse.ArgumentParser) -> None:
@@ -127,9 +131,22 @@ def add_exploration_arguments(parser: argparse.ArgumentParser) -> None:
 
 
 def positive_int(text: str) -> int:
-    value = int(text)
+    try:
+        value = int(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"expected a positive whole number, got {text}") from None
     if value <= 0:
         raise argparse.ArgumentTypeError(f"expected a positive number, got {text}")
+    return value
+
+
+def positive_seconds(text: str) -> float:
+    try:
+        value = float(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"expected a number of seconds, got {text}") from None
+    if not value > 0 or value == float("inf"):  # also refuses nan
+        raise argparse.ArgumentTypeError(f"expected a positive number of seconds, got {text}")
     return value
 
 
@@ -178,8 +195,9 @@ def add_check_command(subcommands: argparse._SubParsersAction) -> None:
                         help="stop each plan at its first top-level failure")
     parser.add_argument("--format", choices=("text", "json", "sarif"), default="text")
     parser.add_argument("--output", metavar="FILE", help="write the report there, not stdout")
-    parser.add_argument("--time-limit", type=float, metavar="SECONDS",
-                        help="per plan; past it the verdict is incomplete")
+    parser.add_argument("--time-limit", type=positive_seconds, metavar="SECONDS",
+                        help="per plan (loading not included); past it the verdict is "
+                             "incomplete")
     parser.add_argument("--max-states", type=positive_int, default=1_000_000, metavar="N",
                         help="states explored per plan before the verdict is incomplete")
     parser.add_argument("--quiet", action="store_true", help="no progress display")
@@ -198,6 +216,10 @@ def run_check(options: argparse.Namespace) -> int:
         print("cram-sfi check: error: say what to analyse: --plan NAME, --action TYPE or "
               "--all-plans", file=sys.stderr)
         return EXIT_INPUT_ERROR
+    unwritable = output_problem(options.output)
+    if unwritable:
+        print(f"cram-sfi check: error: --output {options.output}: {unwritable}", file=sys.stderr)
+        return EXIT_INPUT_ERROR
     check_options = CheckOptions(
         paths=options.paths, features=features_of(options), systems=systems_of(options),
         plans=options.plan,
@@ -212,6 +234,21 @@ def run_check(options: argparse.Namespace) -> int:
     from cram_sfi.report.canonical import exit_code
 
     return exit_code(document)
+
+
+def output_problem(path: str | None) -> str | None:
+    """Why the report cannot be written to `path` (checked before the analysis), or None."""
+    if path is None:
+        return None
+    directory = os.path.dirname(os.path.abspath(path))
+    if os.path.isdir(path):
+        return "is a directory"
+    if not os.path.isdir(directory):
+        return f"the directory {directory} does not exist"
+    if not os.access(directory, os.W_OK) or (os.path.exists(path)
+                                             and not os.access(path, os.W_OK)):
+        return "permission denied"
+    return None
 
 
 def write_report(document: dict, options: argparse.Namespace) -> None:
@@ -245,6 +282,8 @@ def build_parser() -> argparse.ArgumentParser:
         description="Symbolic fault injection for CRAM plans: finds every failure that can "
                     "escape a CPL plan, or proves that none can.")
     parser.add_argument("--version", action="version", version=f"cram-sfi {__version__}")
+    parser.add_argument("--debug", action="store_true",
+                        help="on an internal error (exit 4), print Python's traceback")
     subcommands = parser.add_subparsers(dest="command", metavar="COMMAND", required=True)
     for add_command in COMMANDS:
         add_command(subcommands)
@@ -262,3 +301,18 @@ def main(argv: list[str] | None = None) -> int:
         # The reader of our output went away (`cram-sfi ... | head`): stop quietly.
         os.dup2(os.open(os.devnull, os.O_WRONLY), sys.stdout.fileno())
         return EXIT_OK
+    except Exception as problem:  # noqa: BLE001 - the one place a bug of ours is reported
+        return report_internal_error(problem, options.debug)
+
+
+def report_internal_error(problem: BaseException, debug: bool) -> int:
+    """One line that says cram-sfi itself failed (not the input); the traceback with --debug."""
+    if debug:
+        traceback.print_exception(problem, file=sys.stderr)
+    where = traceback.extract_tb(problem.__traceback__)[-1:] if problem.__traceback__ else []
+    at = f" at {os.path.basename(where[0].filename)}:{where[0].lineno}" if where else ""
+    message = " ".join(str(problem).split())[:500]
+    print(f"cram-sfi: internal error (a bug in cram-sfi, not in your input): "
+          f"{type(problem).__name__}{at}: {message}"
+          f"{'' if debug else ' (run with --debug for the traceback)'}", file=sys.stderr)
+    return EXIT_INTERNAL_ERROR

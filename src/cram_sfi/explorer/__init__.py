@@ -85,10 +85,12 @@ class Session:
     def use_model(self, path: str | None) -> None:
         """The default model extended by the user's model file (after loading the sources,
         whose failure types it may name)."""
+        from cram_sfi.explorer.notes import undefined_function_notes
         from cram_sfi.model import load_model
         from cram_sfi.model.runtime import install_model
 
         install_model(self.image, load_model(self.image, path))
+        self.warnings.extend(undefined_function_notes(self.image))
 
     def load_text(self, text: str, filename: str) -> None:
         """Load the forms of a text (a prelude file) as `load` would; errors raise."""
@@ -128,6 +130,11 @@ class Session:
         finally:
             self.image.compiler_options(file_compilation=False, user_code=False)
         loaded.preloaded_packages = preloaded
+        if not compile_only:  # only loading compiles everything (and defines the classes)
+            from cram_sfi.explorer.notes import load_notes
+
+            loaded.diagnostics.extend(load_notes(self.image, (
+                top.form for source in loaded.files for top in source.forms)))
         self.warnings = [d for d in loaded.diagnostics if d.severity != "error"]
         self.plan_names = [d.name for d in loaded.definitions if d.kind == "plan"]
         return loaded

@@ -72,7 +72,7 @@ def load_session(options: CheckOptions) -> Session:
 
 def targets(session: Session, options: CheckOptions) -> list[Target]:
     chosen = [resolve_plan(session, name) for name in options.plans]
-    chosen += [action_target(action) for action in options.actions]
+    chosen += [action_target(session, action) for action in options.actions]
     if options.all_plans:
         chosen += all_plans(session, session.cram_functions())
     unique = list(dict.fromkeys(chosen))

@@ -3,6 +3,7 @@ every execution under the worst case is explored."""
 
 from __future__ import annotations
 
+import difflib
 import time
 from dataclasses import dataclass, field
 
@@ -46,8 +47,10 @@ def resolve_plan(session, name: str) -> Target:
     if len(candidates) == 1:
         return Target("plan", display_name(candidates[0]), function=candidates[0])
     if not candidates:
+        loaded = [display_name(symbol) for symbol in _user_functions(session)]
         raise InputError(Diagnostic("error", "unknown-plan",
-                                    f"no plan or function named {name} was loaded"))
+                                    f"no plan or function named {name} was loaded"
+                                    f"{_suggestions(name, loaded)}"))
     names = ", ".join(sorted(display_name(c) for c in candidates))
     raise InputError(Diagnostic("error", "ambiguous-plan",
                                 f"{name} names several functions ({names}); qualify it "
@@ -58,19 +61,52 @@ def _named_functions(session, name: str) -> list[Symbol]:
     upper = name.upper()
     package_name, _, symbol_name = upper.rpartition(":")
     package_name = package_name.rstrip(":")
-    functions = [key for key, value in session.image.functions.items()
-                 if isinstance(key, Symbol) and isinstance(value, Closure) and value.info.user]
+    functions = _user_functions(session)
     if package_name:
         package = session.registry.find(package_name)
         return [f for f in functions if f.name == symbol_name and f.package is package]
     return [f for f in functions if f.name == upper]
 
 
+def _user_functions(session) -> list[Symbol]:
+    return [key for key, value in session.image.functions.items()
+            if isinstance(key, Symbol) and isinstance(value, Closure) and value.info.user]
+
+
+def _suggestions(name: str, known: list[str]) -> str:
+    """`; did you mean A or B?` among the `known` names (compared by their symbol name too)."""
+    by_name: dict[str, list[str]] = {}
+    for full in known:
+        by_name.setdefault(full.upper(), []).append(full)
+        by_name.setdefault(full.upper().rpartition(":")[2], []).append(full)
+    close = difflib.get_close_matches(name.upper(), sorted(by_name), n=3, cutoff=0.7)
+    found = list(dict.fromkeys(full for key in close for full in by_name[key]))[:3]
+    return f"; did you mean {' or '.join(found)}?" if found else ""
+
+
+def action_types(session) -> list[str]:
+    """The action types something performs: the action-grounding rules of the loaded fact
+    groups and the model's plans, upper case."""
+    from cram_sfi.model.groundings import image_groundings
+
+    grounded = [grounding.action_type for grounding in image_groundings(session.image.fact_groups)]
+    modelled = list(session.image.model.plans) if session.image.model else []
+    return sorted(set(grounded) | set(modelled))
+
+
 def all_plans(session, plan_symbols: list[Symbol]) -> list[Target]:
     return [Target("plan", display_name(symbol), function=symbol) for symbol in plan_symbols]
 
 
-def action_target(action_type: str) -> Target:
+def action_target(session, action_type: str) -> Target:
+    """Performing an action designator of `action_type`; an error when nothing grounds it."""
+    known = action_types(session)
+    if action_type.upper() not in known:
+        listed = ", ".join(kind.lower() for kind in known) or "none"
+        raise InputError(Diagnostic(
+            "error", "unknown-action",
+            f"no action-grounding rule or model plan performs actions of type {action_type} "
+            f"(types known: {listed}){_suggestions(action_type, [k.lower() for k in known])}"))
     return Target("action", action_type.lower(), action_type=action_type.upper())
 
 

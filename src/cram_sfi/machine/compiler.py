@@ -163,18 +163,27 @@ class Compiler:
         try:
             return self._compile(form, scope)
         except CompileError as error:
+            self.note_problem(error.message, form)
             return SignalError(LispError(error.condition_type, error.message + _where(form)),
                                form)
         except LispError as error:
+            self.note_problem(error.message, form)
             return SignalError(error, form)
         except ExpansionError as error:
             # As in SBCL's compiled code: an error while expanding a macro is a compile-time
             # error, signalled as a PROGRAM-ERROR when the form is reached.
             from cram_sfi.lisp.printer import princ_to_string
 
-            message = (f"error while expanding {_show(form)}{_where(form)}: "
-                       f"{princ_to_string(error.condition, pretty=False)}")
+            report = princ_to_string(error.condition, pretty=False)
+            self.note_problem(f"error while expanding {_show(form)}: {report}", form)
+            message = f"error while expanding {_show(form)}{_where(form)}: {report}"
             return SignalError(LispError("PROGRAM-ERROR", message), form)
+
+    def note_problem(self, message: str, form: object) -> None:
+        """Keep a compile-time error of the analysed sources for the load-time notes (SBCL's
+        compiler reports them when compiling, we when loading)."""
+        if self.user_code:
+            self.image.compile_problems.append((message, form))
 
     def _compile(self, form: object, scope: Scope | None) -> n.Node:
         if isinstance(form, Symbol):
@@ -260,8 +269,11 @@ class Compiler:
             expansion = self.expand_global_macro(form, scope)
             if expansion is not None:
                 return self.compile(expansion, scope)
-            call = n.UserCall if self.user_code else n.Call
-            return call(head, self.compile_args(form, scope), form)
+            if not self.user_code:
+                return n.Call(head, self.compile_args(form, scope), form)
+            if head not in self.image.functions:
+                self.image.calls_of_undefined.setdefault(head, form)
+            return n.UserCall(head, self.compile_args(form, scope), form)
         if isinstance(head, Cons) and head.car is LAMBDA:
             function = self.compile_function_form(head, scope)
             return n.LocalCall(function, self.compile_args(form, scope), form)

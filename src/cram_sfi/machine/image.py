@@ -83,6 +83,11 @@ class Image:
         define_standard_classes(self)
         # def-fact-group name -> (predicates, rules), as written (for action groundings)
         self.fact_groups: dict[Symbol, tuple] = {}
+        # What compiling the analysed sources met (for load-time notes, explorer/notes.py):
+        # calls of functions not defined when compiled (name -> first call form), and forms
+        # that compiled into a compile-time error ((message, form), in order).
+        self.calls_of_undefined: dict[object, object] = {}
+        self.compile_problems: list[tuple[str, object]] = []
         # Calls of functions nobody defined, by name, over everything explored.
         self.unknown_calls: dict[object, int] = {}
         # Global variables nobody defines, read unbound (each got an assumed value), by name.

@@ -495,7 +495,7 @@ class Machine:
             while index < len(bindings):
                 type_spec, handler = bindings[index]
                 index += 1
-                if typep(self, condition, type_spec):
+                if self._handler_applies(typep, condition, type_spec):
                     self.note_handler(condition, type_spec, handler)
                     self.kont = SignalResume(condition, cluster, index, is_error, saved,
                                              self.kont)
@@ -510,6 +510,15 @@ class Machine:
             return
         self.value = NIL
         self.mv = None
+
+    def _handler_applies(self, typep, condition, type_spec) -> bool:
+        """Whether a handler for `type_spec` takes `condition`; a type nobody defines (its
+        system is not loaded) ends the path incomplete: which handlers run is unknown."""
+        try:
+            return typep(self, condition, type_spec)
+        except LispError as error:
+            self.stop_incomplete(f"a handler's type cannot be tested ({error.message})")
+            return False
 
     def signal_lisp_error(self, error: LispError) -> None:
         condition = self.image.condition_from_error(error)

@@ -6,6 +6,8 @@ files analysed. It is created (using COMMON-LISP) with an `unknown-package` warn
 
 from __future__ import annotations
 
+import difflib
+
 from cram_sfi.diagnostics import Diagnostic, InputError, error, warning
 from cram_sfi.lisp.data import Char, Cons, Package, PackageRegistry, Span, Symbol, list_items
 
@@ -33,14 +35,24 @@ def find_or_create_package(registry: PackageRegistry, name: str, span: Span | No
     """The package `name`; created (using COMMON-LISP, with a warning) if nobody defined it."""
     package = registry.find(name)
     if package is None:
+        hint = _close_package_name(registry, name)
         package = registry.define(name)
         package.use_list.append(registry.common_lisp)
         package.placeholder = True
         diagnostics.append(warning(
             "unknown-package",
             f"package {name} is not defined in the files read so far: "
-            f"created it (using COMMON-LISP); a later defpackage of it takes it over", span))
+            f"created it (using COMMON-LISP); a later defpackage of it takes it over{hint}",
+            span))
     return package
+
+
+def _close_package_name(registry: PackageRegistry, name: str) -> str:
+    """`; did you mean P?` for the package name or nickname closest to a misspelt `name`."""
+    names = sorted({alias for package in registry.all() if not package.placeholder
+                    for alias in (package.name, *package.nicknames)})
+    close = difflib.get_close_matches(name, names, n=1, cutoff=0.8)
+    return f"; did you mean {close[0]}?" if close else ""
 
 
 def apply_in_package(form: object, registry: PackageRegistry, span: Span,

@@ -10,12 +10,13 @@ syntaxes are in sharpsign.py.
 
 from __future__ import annotations
 
+import difflib
 import re
 from bisect import bisect_right
 from collections.abc import Callable, Iterator
 from functools import partial
 
-from cram_sfi.diagnostics import Diagnostic
+from cram_sfi.diagnostics import Diagnostic, warning
 from cram_sfi.lisp.data import (
     COMMON_LISP,
     KEYWORD,
@@ -646,8 +647,19 @@ class Reader(SharpSignSyntax):
             symbol = package.intern(name)
         exported = package.external.get(name) is symbol
         if external and not exported and package not in _LOCKED_PACKAGES:
+            if not package.placeholder:
+                self.diagnostics.append(self._not_external(package, name, start))
             package.export(symbol)
         return symbol
+
+    def _not_external(self, package: Package, name: str, start: int) -> Diagnostic:
+        """SBCL's reader rejects `pkg:name` when `name` is not external in `pkg`; we go on
+        (cram-sfi's substitutes of CRAM's packages may lack an export), but say so."""
+        close = difflib.get_close_matches(name, sorted(package.external), n=1, cutoff=0.8)
+        hint = f"; did you mean {package.name}:{close[0]}?" if close else ""
+        return warning("not-external", f"{name} is not an external symbol of the package "
+                       f"{package.name} (SBCL's reader rejects "
+                       f"{self.text[start:self._pos]}){hint}", self._span(start, self._pos))
 
 
 _CLASSES_CACHE: dict[tuple, _SyntaxClasses] = {}
