@@ -23,10 +23,26 @@ Codes used by the reader and loader:
 - `ignored-package-option`: a `defpackage` option cram-sfi does not use.
 - `malformed-definition`: a top-level `defun`, `define-condition`, ... of the wrong shape.
 - `no-lisp-files`: a directory given on the command line holds no .lisp file.
+- `not-lisp-file`: a file given on the command line is not a Lisp source (.lisp, .lsp, .cl)
+  nor an .asd file.
+- `not-external`: `pkg:name` where `name` is not external in the package `pkg` (SBCL's reader
+  rejects it; cram-sfi warns, with the closest external name, and goes on).
+
+Load-time notes (explorer/notes.py, as SBCL's compiler notes):
+- `undefined-operator`: an operator nobody defines called with binding forms (a misspelt macro).
+- `undefined-failure-class`: a handler's type names no condition class or type.
+- `undefined-retry-counter`: `do-retry`, `reset-counter` or `get-counter` of a counter no
+  enclosing `with-retry-counters` binds.
+- `undefined-function` (a note): a function the sources call that nobody defines.
+- `compile-error` (a warning): a form that compiles into an error (signalled when reached).
 
 Codes used by the analysis:
 - `model-error`: a model file (cram-sfi.toml) is not valid TOML or does not fit the schema.
 - `load-error`: a top-level form of the plan sources signalled while being loaded.
+- `unknown-plan`, `ambiguous-plan`: `--plan NAME` names no loaded function, or several.
+- `unknown-action`: `--action TYPE` names an action type no grounding rule or model plan
+  performs.
+- `no-plans`: `--all-plans`, and the sources define no def-cram-function.
 """
 
 from __future__ import annotations

@@ -27,6 +27,9 @@ from cram_sfi.loader.systems import (
 )
 
 _PACKAGE_FILES = ("package.lisp", "packages.lisp")
+# What a file given by name may end in (Common Lisp's usual source file types); below a
+# directory only *.lisp files are read.
+LISP_SUFFIXES = (".lisp", ".lsp", ".cl")
 _OWN_FOLDER_DEPTH = 3
 
 
@@ -90,6 +93,11 @@ def _files_for(given: str, registry: SystemRegistry, resolver: SystemResolver,
         for definition in registry.read(path):
             files += resolver.require(definition.name, span=definition.span)
         return files
+    if path.suffix.lower() not in LISP_SUFFIXES:
+        diagnostics.append(error("not-lisp-file", f"not a Lisp source file (its name does not "
+                                 f"end in {', '.join(LISP_SUFFIXES)}): expected a .lisp file, "
+                                 f"a directory or an .asd file", file=given))
+        return []
     return [os.path.normpath(path)]
 
 
@@ -104,8 +112,8 @@ def _directory_files(directory: Path, registry: SystemRegistry, resolver: System
                                  f"{problem.filename}: {problem.strerror}", file=str(directory)))
         return []
     if not below:
-        diagnostics.append(warning("no-lisp-files", "no .lisp files in this directory",
-                                   file=str(directory)))
+        diagnostics.append(warning("no-lisp-files", "no .lisp files were found in this "
+                                   "directory or below it", file=str(directory)))
     definitions = [definition for asd in asd_files_below(directory)
                    for definition in registry.read(asd, given=False)]
     files: list[str] = []

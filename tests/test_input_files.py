@@ -1,0 +1,47 @@
+"""What the command line says of inputs that are no Lisp sources: empty directories, other
+files, bytes that are no UTF-8."""
+
+from cram_sfi.cli import main
+
+
+def inventory(capsys, *paths) -> tuple[int, str]:
+    code = main(["inventory", *map(str, paths)])
+    return code, capsys.readouterr().err
+
+
+def test_an_empty_directory_says_no_lisp_files_were_found_there(capsys, tmp_path):
+    _code, err = inventory(capsys, tmp_path)
+    assert f"{tmp_path}: warning: no .lisp files were found in this directory or below it " \
+           f"[no-lisp-files]" in err
+
+
+def test_a_non_lisp_file_given_by_name_is_an_error_naming_it(capsys, tmp_path):
+    notes = tmp_path / "notes.txt"
+    notes.write_text("hello\n")
+    code, err = inventory(capsys, notes)
+    assert code == 2
+    assert f"{notes}: error: not a Lisp source file" in err
+    assert "[not-lisp-file]" in err
+
+
+def test_a_non_lisp_file_below_a_directory_is_not_read(capsys, tmp_path):
+    (tmp_path / "notes.txt").write_text("(this is not lisp\n")
+    (tmp_path / "plans.lisp").write_text("(defun f () 1)\n")
+    code, err = inventory(capsys, tmp_path)
+    assert code == 0
+    assert "notes.txt" not in err
+
+
+def test_a_lisp_file_with_another_common_lisp_suffix_is_read(capsys, tmp_path):
+    source = tmp_path / "plans.cl"
+    source.write_text("(defun f () 1)\n")
+    code, _err = inventory(capsys, source)
+    assert code == 0
+
+
+def test_undecodable_bytes_are_reported_at_their_line_and_column(capsys, tmp_path):
+    source = tmp_path / "plans.lisp"
+    source.write_bytes('(defun f ()\n  "äb\xff")\n'.encode("utf-8").replace(b"\xc3\xbf", b"\xff"))
+    code, err = inventory(capsys, source)
+    assert code == 2
+    assert f"{source}:2:5: error: not UTF-8 text (the byte 0xff here is no UTF-8)" in err
