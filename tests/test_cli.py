@@ -116,4 +116,4 @@ def test_unreadable_file_gives_an_error_and_exit_2(capsys, tmp_path):
     (tmp_path / "latin1.lisp").write_bytes("(defun caf\xe9 ())".encode("latin-1"))
     code, _out, err = run(capsys, "inventory", str(tmp_path / "latin1.lisp"))
     assert code == 2
-    assert err.startswith(f"{tmp_path / 'latin1.lisp'}: error: not UTF-8 text")
+    assert err.startswith(f"{tmp_path / 'latin1.lisp'}:1:10: error: not UTF-8 text")
