@@ -41,7 +41,7 @@ def test_a_lisp_file_with_another_common_lisp_suffix_is_read(capsys, tmp_path):
 
 def test_undecodable_bytes_are_reported_at_their_line_and_column(capsys, tmp_path):
     source = tmp_path / "plans.lisp"
-    source.write_bytes('(defun f ()\n  "äb\xff")\n'.encode("utf-8").replace(b"\xc3\xbf", b"\xff"))
+    source.write_bytes('(defun f ()\n  "äb\xff")\n'.encode().replace(b"\xc3\xbf", b"\xff"))
     code, err = inventory(capsys, source)
     assert code == 2
     assert f"{source}:2:5: error: not UTF-8 text (the byte 0xff here is no UTF-8)" in err
