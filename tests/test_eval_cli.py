@@ -4,6 +4,8 @@ from __future__ import annotations
 
 import json
 
+import pytest
+
 from cram_sfi.cli import main
 
 
@@ -22,13 +24,13 @@ def test_eval_prints_a_value_as_sbcl_prints_it(capsys):
 def test_eval_prints_each_distinct_outcome_once(capsys):
     _, out, _ = run(capsys, "eval", "--expr",
                     "(if (sfi:sym-bool) (cpl:fail) (if (sfi:sym-bool) 3 3))")
-    assert out.splitlines() == ["condition: CRAM-LANGUAGE:SIMPLE-PLAN-FAILURE", "value: 3"]
+    assert out.splitlines() == ["condition: CPL:SIMPLE-PLAN-FAILURE", "value: 3"]
 
 
 def test_eval_json_lists_outcomes_and_completeness(capsys):
     _, out, _ = run(capsys, "eval", "--format", "json", "--expr", "(car 1)")
     document = json.loads(out)
-    assert document["outcomes"] == [{"kind": "condition", "printed": "COMMON-LISP:TYPE-ERROR"}]
+    assert document["outcomes"] == [{"kind": "condition", "printed": "CL:TYPE-ERROR"}]
     assert document["complete"] is True
 
 
@@ -42,7 +44,7 @@ def test_eval_loads_the_given_files_first(capsys, tmp_path):
 def test_eval_says_when_unknown_functions_made_the_result_incomplete(capsys):
     _, out, _ = run(capsys, "eval", "--expr", "(robot-ready-p)")
     assert out.splitlines()[-1] == ("note: incomplete: unknown functions assumed to return any "
-                                    "value: COMMON-LISP-USER:ROBOT-READY-P")
+                                    "value: CL-USER:ROBOT-READY-P")
 
 
 def test_eval_with_assume_unknown_is_complete(capsys):
@@ -70,3 +72,50 @@ def test_eval_breadth_first_gives_the_same_outcomes(capsys):
     _, depth_first, _ = run(capsys, "eval", "--expr", form)
     _, breadth_first, _ = run(capsys, "eval", "--search", "bfs", "--expr", form)
     assert sorted(depth_first.splitlines()) == sorted(breadth_first.splitlines())
+
+
+def test_eval_names_a_condition_as_check_does(capsys):
+    _, out, _ = run(capsys, "eval", "--expr", "(exe:perform (desig:a motion (type going)))")
+    assert "condition: COMMON-FAIL:NAVIGATION-GOAL-NOT-REACHED" in out.splitlines()
+
+
+def test_eval_of_an_unbounded_retry_says_it_can_repeat_forever(capsys, tmp_path):
+    source = tmp_path / "plans.lisp"
+    source.write_text("(cpl:def-cram-function again ()\n"
+                      "  (cpl:with-failure-handling ((cpl:plan-failure (e) (declare (ignore e))"
+                      " (cpl:retry)))\n"
+                      "    (exe:perform (desig:a motion (type going)))))\n")
+    code, out, _ = run(capsys, "eval", str(source), "--format", "json", "--expr", "(again)")
+    outcomes = json.loads(out)["outcomes"]
+    assert {"kind": "unbounded", "printed": "a state recurs on its own path: under the worst "
+                                            "case the evaluation repeats forever"} in outcomes
+    assert all(outcome["printed"] for outcome in outcomes)
+    assert code == 0
+
+
+def test_eval_uses_the_model_file_beside_the_sources(capsys, tmp_path):
+    source = tmp_path / "plans.lisp"
+    source.write_text("(defun ready () (robot-ready-p))\n")
+    (tmp_path / "cram-sfi.toml").write_text(
+        '[functions."cl-user::robot-ready-p"]\nreasoning = true\nresult = "int"\n')
+    code, out, _ = run(capsys, "eval", str(source), "--expr", "(integerp (ready))")
+    assert (code, out) == (0, "value: T\n")
+
+
+def test_eval_takes_a_model_file_given_with_model(capsys, tmp_path):
+    model = tmp_path / "elsewhere.toml"
+    model.write_text('[functions."cl-user::robot-ready-p"]\nreasoning = true\nresult = "int"\n')
+    code, out, _ = run(capsys, "eval", "--model", str(model), "--expr",
+                       "(integerp (robot-ready-p))")
+    assert (code, out) == (0, "value: T\n")
+
+
+def test_eval_that_is_incomplete_exits_3(capsys):
+    code, _, _ = run(capsys, "eval", "--expr", "(robot-ready-p)")
+    assert code == 3
+
+
+def test_eval_takes_a_time_limit_as_check_does(capsys):
+    with pytest.raises(SystemExit) as caught:
+        main(["eval", "--time-limit", "0", "--expr", "1"])
+    assert caught.value.code == 2

@@ -112,7 +112,7 @@ def test_symbolic_arithmetic_is_decided_by_z3():
 def test_a_call_of_an_unknown_function_gives_any_value_and_is_listed():
     result = evaluate_source("(if (robot-is-happy) :happy :sad)")
     assert [o.printed for o in result.outcomes] == [":HAPPY", ":SAD"]
-    assert result.unknown_functions == ["COMMON-LISP-USER:ROBOT-IS-HAPPY"]
+    assert result.unknown_functions == ["CL-USER:ROBOT-IS-HAPPY"]
     assert not result.complete
 
 

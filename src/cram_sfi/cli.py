@@ -24,6 +24,7 @@ from cram_sfi.reader import DEFAULT_FEATURES, feature_name
 
 EXIT_OK = 0
 EXIT_INPUT_ERROR = 2
+EXIT_INCOMPLETE = 3
 EXIT_INTERNAL_ERROR = 4
 
 
@@ -104,21 +105,40 @@ def run_inventory(options: argparse.Namespace) -> int:
     return EXIT_INPUT_ERROR if result.has_errors else EXIT_OK
 
 
-# cram-sfi eval [PATH...] --expr FORM [--format text|json]
+# cram-sfi eval [PATH...] --expr FORM [--format text|json] [options]
 def add_eval_command(subcommands: argparse._SubParsersAction) -> None:
     parser = subcommands.add_parser(
         "eval", help="print every possible outcome of evaluating a form",
-        description="Load the plan files, then evaluate FORM under the worst case and print "
-                    "each possible outcome once: 'value: ...', 'condition: PACKAGE:TYPE' or "
-                    "'incomplete: reason'.")
+        description="Load the plan files and the model (as check does), then evaluate FORM "
+                    "under the worst case and print each possible outcome once: 'value: ...', "
+                    "'condition: PACKAGE:TYPE', 'unbounded: ...' or 'incomplete: reason'. "
+                    "Exit 0: every outcome found; 3: the evaluation is incomplete; 2: bad "
+                    "input.")
     parser.add_argument("paths", nargs="*", metavar="PATH",
                         help="files, directories or .asd files to load first")
     add_system_arguments(parser)
     parser.add_argument("--expr", required=True, metavar="FORM",
                         help="the Lisp form(s) to evaluate, read in COMMON-LISP-USER")
     parser.add_argument("--format", choices=("text", "json"), default="text")
+    add_model_argument(parser)
+    add_limit_arguments(parser)
     add_exploration_arguments(parser)
     parser.set_defaults(run=run_eval)
+
+
+def add_model_argument(parser: argparse.ArgumentParser) -> None:
+    parser.add_argument("--model", metavar="FILE",
+                        help="the model file (default: cram-sfi.toml beside the sources)")
+
+
+def add_limit_arguments(parser: argparse.ArgumentParser) -> None:
+    parser.add_argument("--time-limit", type=positive_seconds, metavar="SECONDS",
+                        help="per plan (loading not included); past it the verdict is "
+                             "incomplete")
+    parser.add_argument("--max-states", type=positive_int, default=1_000_000, metavar="N",
+                        help="states explored per plan before the verdict is incomplete")
+    parser.add_argument("--no-cache", action="store_true",
+                        help="explore every path, without the state cache (much slower)")
 
 
 def add_exploration_arguments(parser: argparse.ArgumentParser) -> None:
@@ -152,23 +172,31 @@ def positive_seconds(text: str) -> float:
 
 
 def run_eval(options: argparse.Namespace) -> int:
-    from cram_sfi.explorer import Limits, LoadError, Session, evaluate_in_session
+    from cram_sfi.explorer import evaluate_in_session
+    from cram_sfi.explorer.check import load_session
     from cram_sfi.reader import ReaderError
     from cram_sfi.report.eval_report import render_eval_json, render_eval_text
 
-    session = Session(Limits(max_steps=options.max_steps, search=options.search))
+    session = load_session(analysis_options(options, paths=options.paths))
+    print_diagnostics(session.warnings)
     try:
-        session.load_paths(options.paths, features_of(options), systems_of(options))
-        print_diagnostics(session.warnings)
         result = evaluate_in_session(session, options.expr, options.assume_unknown)
-    except LoadError as error:
-        print_diagnostics([error.diagnostic()])
-        return EXIT_INPUT_ERROR
     except ReaderError as error:
         print_diagnostics(error.diagnostics)
         return EXIT_INPUT_ERROR
     print(render_eval_json(result) if options.format == "json" else render_eval_text(result))
-    return EXIT_OK
+    return EXIT_OK if result.complete else EXIT_INCOMPLETE
+
+
+def analysis_options(options: argparse.Namespace, **targets):
+    """What check and eval share: the inputs, the model and the limits."""
+    from cram_sfi.explorer.check import CheckOptions
+
+    return CheckOptions(
+        features=features_of(options), systems=systems_of(options), model=options.model,
+        time_limit=options.time_limit, max_states=options.max_states,
+        max_steps=options.max_steps, search=options.search,
+        assume_unknown=options.assume_unknown, cache=not options.no_cache, **targets)
 
 
 # cram-sfi check PATH... (--plan NAME | --action TYPE | --all-plans)... [options]
@@ -190,26 +218,19 @@ def add_check_command(subcommands: argparse._SubParsersAction) -> None:
                               "properties (repeatable)")
     targets.add_argument("--all-plans", action="store_true",
                          help="every def-cram-function of the loaded sources")
-    parser.add_argument("--model", metavar="FILE",
-                        help="the model file (default: cram-sfi.toml beside the sources)")
+    add_model_argument(parser)
     parser.add_argument("--first", action="store_true",
                         help="stop each plan at its first top-level failure")
     parser.add_argument("--format", choices=("text", "json", "sarif"), default="text")
     parser.add_argument("--output", metavar="FILE", help="write the report there, not stdout")
-    parser.add_argument("--time-limit", type=positive_seconds, metavar="SECONDS",
-                        help="per plan (loading not included); past it the verdict is "
-                             "incomplete")
-    parser.add_argument("--max-states", type=positive_int, default=1_000_000, metavar="N",
-                        help="states explored per plan before the verdict is incomplete")
+    add_limit_arguments(parser)
     parser.add_argument("--quiet", action="store_true", help="no progress display")
-    parser.add_argument("--no-cache", action="store_true",
-                        help="explore every path, without the state cache (much slower)")
     add_exploration_arguments(parser)
     parser.set_defaults(run=run_check)
 
 
 def run_check(options: argparse.Namespace) -> int:
-    from cram_sfi.explorer.check import CheckOptions, check
+    from cram_sfi.explorer.check import check
 
     if no_inputs(options, "check"):
         return EXIT_INPUT_ERROR
@@ -221,13 +242,9 @@ def run_check(options: argparse.Namespace) -> int:
     if unwritable:
         print(f"cram-sfi check: error: --output {options.output}: {unwritable}", file=sys.stderr)
         return EXIT_INPUT_ERROR
-    check_options = CheckOptions(
-        paths=options.paths, features=features_of(options), systems=systems_of(options),
-        plans=options.plan,
-        actions=options.action, all_plans=options.all_plans, model=options.model,
-        first=options.first, time_limit=options.time_limit, max_states=options.max_states,
-        max_steps=options.max_steps, search=options.search,
-        assume_unknown=options.assume_unknown, cache=not options.no_cache,
+    check_options = analysis_options(
+        options, paths=options.paths, plans=options.plan, actions=options.action,
+        all_plans=options.all_plans, first=options.first,
         progress=not options.quiet and sys.stderr.isatty())
     document, warnings = check(check_options)
     print_diagnostics(warnings)

@@ -21,7 +21,7 @@ from cram_sfi.lisp.data import (
 )
 from cram_sfi.loader.systems import NO_SEARCH, SystemSearch
 from cram_sfi.machine.image import Image
-from cram_sfi.machine.machine import RunResult
+from cram_sfi.machine.machine import RunResult, display_name
 from cram_sfi.machine.nodes import TopLevelForms
 from cram_sfi.machine.state import empty_state
 from cram_sfi.solver import Solver
@@ -31,9 +31,16 @@ __all__ = ["Exploration", "Explorer", "Limits", "Session", "evaluate_source"]
 
 @dataclass(frozen=True)
 class Outcome:
-    kind: str           # "value" | "condition" | "incomplete"
-    printed: str
+    kind: str           # "value" | "condition" | "unbounded" | "incomplete"
+    printed: str        # a condition by its class's full name: COMMON-LISP:TYPE-ERROR
     result: RunResult | None = field(default=None, compare=False, hash=False)
+    # As reports show it, when that differs: the class with its package's shortest name
+    # (CL:TYPE-ERROR), as check names it.
+    label: str | None = field(default=None, compare=False, hash=False)
+
+    @property
+    def shown(self) -> str:
+        return self.label or self.printed
 
 
 
@@ -329,14 +336,23 @@ def condition_name(condition: object) -> str:
 
 
 def to_outcome(result: RunResult, registry: PackageRegistry) -> Outcome:
+    """What one result of an evaluation is, named as check names it (a package's shortest
+    name)."""
     from cram_sfi.lisp.printer import prin1_to_string
     from cram_sfi.machine.structures import printable
+    from cram_sfi.machine.values import ConditionObject
 
     if result.kind == "value":
         value = printable(result.state.heap.__getitem__, result.value, registry.cl_user)
         return Outcome("value", prin1_to_string(value, registry.cl_user, pretty=False), result)
     if result.kind == "escaped":
-        return Outcome("condition", condition_name(result.condition), result)
+        condition = result.condition
+        label = display_name(condition.cls.name) if isinstance(condition, ConditionObject) \
+            else None
+        return Outcome("condition", condition_name(condition), result, label)
+    if result.kind == "cycle":
+        return Outcome("unbounded", "a state recurs on its own path: under the worst case the "
+                                    "evaluation repeats forever", result)
     return Outcome("incomplete", result.reason, result)
 
 
@@ -361,7 +377,7 @@ def evaluate_in_session(session: Session, expression: str, assume_unknown: bool 
     forms = read_toplevel(expression, filename, session.registry)
     globals_before = dict(session.image.assumed_globals)
     exploration = session.run(TopLevelForms(tuple(forms)))
-    assumed = sorted(symbol.qualified_name() for symbol, count in
+    assumed = sorted(display_name(symbol) for symbol, count in
                      session.image.assumed_globals.items()
                      if count > globals_before.get(symbol, 0))
     return evaluation_result(session, exploration, assume_unknown, assumed)
@@ -383,10 +399,10 @@ def evaluation_result(session: Session, exploration: Exploration, assume_unknown
 
 def _function_label(name: object) -> str:
     if isinstance(name, Symbol):
-        return name.qualified_name()
+        return display_name(name)
     if isinstance(name, tuple):
         kind, symbol = name
         if kind == "CLASS":
-            return f"class {symbol.qualified_name()}"
-        return f"({kind} {symbol.qualified_name()})"
+            return f"class {display_name(symbol)}"
+        return f"({kind} {display_name(symbol)})"
     return str(name)

@@ -9,7 +9,7 @@ from cram_sfi.explorer import EvalResult
 
 def eval_json(result: EvalResult) -> dict:
     return {
-        "outcomes": [{"kind": o.kind, "printed": o.printed} for o in result.outcomes],
+        "outcomes": [{"kind": o.kind, "printed": o.shown} for o in result.outcomes],
         "complete": result.complete,
         "incomplete_reasons": result.incomplete_reasons,
         "unknown_functions": result.unknown_functions,
@@ -17,7 +17,7 @@ def eval_json(result: EvalResult) -> dict:
 
 
 def render_eval_text(result: EvalResult) -> str:
-    lines = [f"{o.kind}: {o.printed}" for o in result.outcomes]
+    lines = [f"{o.kind}: {o.shown}" for o in result.outcomes]
     lines += [f"note: incomplete: {reason}" for reason in result.incomplete_reasons
               if not any(o.kind == "incomplete" and o.printed == reason
                          for o in result.outcomes)]
