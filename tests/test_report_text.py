@@ -48,3 +48,29 @@ def test_unknown_function_note_counts_its_calls():
 def test_colour_only_when_asked():
     assert "\x1b[" not in render_text(a_document())
     assert "\x1b[" in render_text(a_document(), colour=True)
+
+
+def a_plan_with(**assumptions) -> dict:
+    document = a_document()
+    document["plans"][0].update(assumptions)
+    return document
+
+
+def test_assumed_predicates_are_listed_as_in_json():
+    text = render_text(a_plan_with(assumed_predicates=["P:REACHABLE"]))
+    assert "note: P:PLAN: Prolog predicate P:REACHABLE, which no fact group or builtin " \
+           "defines, was assumed to fail or succeed with any values" in text.splitlines()
+
+
+def test_assumed_globals_are_listed_as_in_json():
+    text = render_text(a_plan_with(assumed_globals=["P:*WORLD*"]))
+    assert "note: P:PLAN: unknown global variable P:*WORLD* was assumed to have any value" \
+        in text.splitlines()
+
+
+def test_assumed_designators_are_listed_as_in_json():
+    text = render_text(a_plan_with(assumed_designators=[
+        {"name": "?OBJECT", "argument": True,
+         "location": {"file": "plans.lisp", "line": 4, "column": 6}}]))
+    assert "note: P:PLAN: argument ?OBJECT was assumed to be a designator (first used as one " \
+           "at plans.lisp:4:6)" in text.splitlines()

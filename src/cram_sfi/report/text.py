@@ -29,6 +29,9 @@ def render_text(document: dict, colour: bool = False, width: int = 100) -> str:
         for name in plan.get("assumed_globals", ()):
             console.print(f"note: {plan['plan']}: unknown global variable {name} was assumed "
                           f"to have any value")
+        for name in plan.get("assumed_predicates", ()):
+            console.print(f"note: {plan['plan']}: Prolog predicate {name}, which no fact group "
+                          f"or builtin defines, was assumed to fail or succeed with any values")
         for assumed in plan.get("assumed_designators", ()):
             what = "argument" if assumed["argument"] else "value"
             console.print(Text(f"note: {plan['plan']}: {what} {assumed['name']} was assumed "
