@@ -165,3 +165,18 @@ def test_an_action_type_nothing_performs_is_an_error_with_suggestions(capsys):
     assert code == 2
     assert "no action-grounding rule or model plan performs actions of type navigatin" in err
     assert "did you mean navigating? [unknown-action]" in err
+
+
+def test_a_model_entry_naming_a_function_nobody_defines_or_calls_is_a_warning(capsys,
+                                                                             tmp_path):
+    (tmp_path / "cram-sfi.toml").write_text(
+        '[functions."typo-plans::distance-too"]\nreasoning = true\nresult = "int"\n')
+    _code, err = check(capsys, tmp_path, """\
+        (defpackage :typo-plans (:use :cl))
+        (in-package :typo-plans)
+        (cpl:def-cram-function measure () (distance-to 1))
+        """)
+    model = tmp_path / "cram-sfi.toml"
+    assert f'{model}: warning: [functions."typo-plans::distance-too"] ' \
+           "names a function the sources neither define nor call; did you mean " \
+           "TYPO-PLANS::DISTANCE-TO? [unused-model-entry]" in err

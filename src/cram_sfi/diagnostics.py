@@ -35,6 +35,8 @@ Load-time notes (explorer/notes.py, as SBCL's compiler notes):
   enclosing `with-retry-counters` binds.
 - `undefined-function` (a note): a function the sources call that nobody defines.
 - `compile-error` (a warning): a form that compiles into an error (signalled when reached).
+- `unused-model-entry` (a warning): a model file's entry names a function the sources neither
+  define nor call, or a plan they do not define.
 
 Codes used by the analysis:
 - `model-error`: a model file (cram-sfi.toml) is not valid TOML or does not fit the schema.

@@ -92,11 +92,18 @@ class Session:
     def use_model(self, path: str | None) -> None:
         """The default model extended by the user's model file (after loading the sources,
         whose failure types it may name)."""
-        from cram_sfi.explorer.notes import undefined_function_notes
+        from cram_sfi.explorer.notes import model_entry_notes, undefined_function_notes
         from cram_sfi.model import load_model
         from cram_sfi.model.runtime import install_model
 
-        install_model(self.image, load_model(self.image, path))
+        model = load_model(self.image, path)
+        if path is not None:  # the user's own entries: what the default model does not have
+            default = load_model(self.image)
+            entries = [symbol for symbol in model.functions if symbol not in default.functions]
+            plans = [mapping.function for kind, mapping in model.plans.items()
+                     if kind not in default.plans]
+            self.warnings.extend(model_entry_notes(self.image, entries, plans, path))
+        install_model(self.image, model)
         self.warnings.extend(undefined_function_notes(self.image))
 
     def load_text(self, text: str, filename: str) -> None:

@@ -12,6 +12,8 @@ file:line:col, with a did-you-mean where a close name exists.
   function called from the sources that neither they nor the model define.
 - `compile-error` (warning): any other form that compiles into an error (it signals
   PROGRAM-ERROR when reached, as in SBCL).
+- `unused-model-entry` (warning, `model_entry_notes`): a model file's entry names a function
+  the sources neither define nor call, or a plan they do not define (a misspelt name?).
 """
 
 from __future__ import annotations
@@ -122,6 +124,27 @@ def undefined_function_notes(image) -> list[Diagnostic]:
                                     f"undefined function {written(name)} (assumed to return "
                                     f"any value){hint}", form.pos, form.pos.file))
     return sorted(notes, key=_position)
+
+
+def model_entry_notes(image, functions: list[Symbol], plans: list[Symbol],
+                      model_file: str) -> list[Diagnostic]:
+    """Warnings for the model file's entries that name nothing of the loaded sources (before
+    the model is installed: its functions replace the sources')."""
+    fbound = [key for key in (*image.functions, *image.macros) if isinstance(key, Symbol)]
+    notes = []
+    for symbol in functions:
+        if not is_fbound(image, symbol) and symbol not in image.calls_of_undefined:
+            notes.append(warning(
+                "unused-model-entry", f"[functions.\"{written(symbol).lower()}\"] names a "
+                f"function the sources neither define nor call"
+                f"{_suggestion(symbol, [*fbound, *image.calls_of_undefined])}",
+                file=model_file))
+    for symbol in plans:
+        if not is_fbound(image, symbol):
+            notes.append(warning(
+                "unused-model-entry", f"a [plans] entry calls {written(symbol).lower()}, which "
+                f"the sources do not define{_suggestion(symbol, fbound)}", file=model_file))
+    return notes
 
 
 def _arguments(form: Cons) -> list[object]:
