@@ -115,7 +115,14 @@ def test_eval_that_is_incomplete_exits_3(capsys):
     assert code == 3
 
 
-def test_eval_takes_a_time_limit_as_check_does(capsys):
+def test_eval_takes_the_limits_check_takes(capsys):
+    code, out, _ = run(capsys, "eval", "--time-limit", "60", "--max-states", "1000",
+                       "--no-cache", "--expr", "(+ 1 2)")
+    assert (code, out) == (0, "value: 3\n")
+
+
+def test_eval_refuses_a_time_limit_check_refuses(capsys):
     with pytest.raises(SystemExit) as caught:
         main(["eval", "--time-limit", "0", "--expr", "1"])
     assert caught.value.code == 2
+    assert "expected a positive number of seconds" in capsys.readouterr().err
