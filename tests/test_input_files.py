@@ -45,3 +45,12 @@ def test_undecodable_bytes_are_reported_at_their_line_and_column(capsys, tmp_pat
     code, err = inventory(capsys, source)
     assert code == 2
     assert f"{source}:2:5: error: not UTF-8 text (the byte 0xff here is no UTF-8)" in err
+
+
+def test_a_load_error_at_a_top_level_atom_names_its_line_and_column(capsys, tmp_path):
+    source = tmp_path / "plans.lisp"
+    source.write_text('(defun f () 1)\n\n  "text" 42\n bar\n')
+    code = main(["inventory", "--load", str(source)])
+    assert code == 2
+    assert capsys.readouterr().err.startswith(
+        f"{source}:4:1: error: loading signalled COMMON-LISP:UNBOUND-VARIABLE")

@@ -180,3 +180,17 @@ def test_a_model_entry_naming_a_function_nobody_defines_or_calls_is_a_warning(ca
     assert f'{model}: warning: [functions."typo-plans::distance-too"] ' \
            "names a function the sources neither define nor call; did you mean " \
            "TYPO-PLANS::DISTANCE-TO? [unused-model-entry]" in err
+
+
+def test_a_handler_for_a_class_a_substitute_package_lacks_is_a_warning(capsys, tmp_path):
+    code, err = check(capsys, tmp_path, PLANS.format(handler="desig:no-such-failure-at-all"))
+    assert code == 3
+    assert "warning: a handler for DESIG:NO-SUCH-FAILURE-AT-ALL, which names no condition " \
+           "class or type (cram-sfi's substitute of the package" in err
+
+
+def test_a_handler_for_a_class_the_sources_package_lacks_is_an_error(capsys, tmp_path):
+    code, err = check(capsys, tmp_path, PLANS.format(handler="typo-plans::nothing-like-this"))
+    assert code == 2
+    assert "error: a handler for TYPO-PLANS::NOTHING-LIKE-THIS, which names no condition " \
+           "class or type [undefined-failure-class]" in err

@@ -3,9 +3,9 @@ file:line:col, with a did-you-mean where a close name exists.
 
 - `undefined-operator` (error): a call of an operator nobody defines whose arguments are
   binding forms, `(cpl:with-failure-handlng ((failure (e) ...)) ...)`: a misspelt macro.
-- `undefined-failure-class` (error, a warning when its package is one nobody defined and no
-  close name exists: the system that defines it is not loaded): a handler's type names no
-  condition class or type.
+- `undefined-failure-class` (error; a warning when no close name exists and its package is
+  one nobody defined, or one of cram-sfi's substitutes: the system that defines it is not
+  loaded, or the substitute lacks it): a handler's type names no condition class or type.
 - `undefined-retry-counter` (error): `do-retry`, `reset-counter` or `get-counter` of a name
   no enclosing `with-retry-counters` binds.
 - `undefined-function` (note, once the model is installed: `undefined_function_notes`): a
@@ -217,13 +217,21 @@ class _SourceWalker:
     def _undefined_class(self, name: Symbol, span) -> None:
         hint = _suggestion(name, self.condition_names)
         message = f"a handler for {written(name)}, which names no condition class or type"
-        if hint or not name.package.placeholder:
+        if hint or self._defined_by_the_sources(name.package):
             self.notes.append(error("undefined-failure-class", message + hint, span))
+        elif not name.package.placeholder:  # a package of cram-sfi's substitutes
+            self.notes.append(warning(
+                "undefined-failure-class", f"{message} (cram-sfi's substitute of the package "
+                f"{name.package.name} defines no such class); paths reaching the handler are "
+                f"incomplete", span))
         else:
             self.notes.append(warning(
                 "undefined-failure-class", f"{message} (its package is defined nowhere: is "
                 f"the system that defines it loaded?); paths reaching the handler are "
                 f"incomplete", span))
+
+    def _defined_by_the_sources(self, package) -> bool:
+        return not package.placeholder and package not in self.image.builtin_packages
 
     def _check_counter(self, form: Cons, counters: frozenset | None) -> None:
         name = _second(form)
