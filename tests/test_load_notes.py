@@ -194,3 +194,41 @@ def test_a_handler_for_a_class_the_sources_package_lacks_is_an_error(capsys, tmp
     assert code == 2
     assert "error: a handler for TYPO-PLANS::NOTHING-LIKE-THIS, which names no condition " \
            "class or type [undefined-failure-class]" in err
+
+
+def test_a_retry_counter_in_a_macro_template_is_no_error(capsys, tmp_path):
+    _code, err = check(capsys, tmp_path, """\
+        (defpackage :typo-plans (:use :cl))
+        (in-package :typo-plans)
+        (defmacro retry-going () `(cpl:do-retry going-retries (cpl:retry)))
+        (cpl:def-cram-function go-again ()
+          (cpl:with-retry-counters ((going-retries 2))
+            (cpl:with-failure-handling
+                ((common-fail:navigation-low-level-failure (e)
+                   (declare (ignore e))
+                   (retry-going)))
+              (exe:perform (desig:a motion (type going))))))
+        """)
+    assert "undefined-retry-counter" not in err
+
+
+def test_a_misspelt_class_in_handler_case_is_an_error(capsys, tmp_path):
+    code, err = check(capsys, tmp_path, """\
+        (defpackage :typo-plans (:use :cl))
+        (in-package :typo-plans)
+        (cpl:def-cram-function go-safely ()
+          (handler-case (exe:perform (desig:a motion (type going)))
+            (common-fail:navigation-goal-not-reachd () nil)))
+        """)
+    assert code == 2
+    assert "plans.lisp:5:4: error: a handler for COMMON-FAIL:NAVIGATION-GOAL-NOT-REACHD" in err
+
+
+def test_a_circular_source_form_is_walked_once(capsys, tmp_path):
+    code, _err = check(capsys, tmp_path, """\
+        (defpackage :typo-plans (:use :cl))
+        (in-package :typo-plans)
+        (defparameter *ring* '#1=(a b . #1#))
+        (cpl:def-cram-function go-round () (exe:perform (desig:a motion (type going))))
+        """)
+    assert code == 1

@@ -328,7 +328,10 @@ class Fingerprinter:
         """Global variables whose baseline value reaches nothing that can change."""
         inert = set()
         for key, value in globals_.items():
-            _, free = self.shape_of(value)
+            try:
+                _, free = self.shape_of(value)
+            except _Cycle:  # a circular list (#1=(a . #1#)): not inert, fingerprinted per state
+                continue
             if not free:
                 inert.add(key)
         return inert

@@ -22,7 +22,7 @@ import difflib
 from collections.abc import Iterable, Iterator
 
 from cram_sfi.diagnostics import Diagnostic, error, warning
-from cram_sfi.lisp.data import NIL, Cons, Symbol, cl_symbol, list_items
+from cram_sfi.lisp.data import NIL, QUASIQUOTE, Cons, Symbol, cl_symbol, list_items
 from cram_sfi.lisp.errors import LispError
 from cram_sfi.machine.language import is_fbound
 
@@ -30,6 +30,9 @@ _LAMBDA = cl_symbol("LAMBDA")
 _QUOTE = cl_symbol("QUOTE")
 _OR_AND_NOT = (cl_symbol("OR"), cl_symbol("AND"), cl_symbol("NOT"))
 _COUNTER_USES = ("DO-RETRY", "RESET-COUNTER", "GET-COUNTER")
+# Code that runs where it is expanded, not where it is written: a backquote template, a macro.
+_TEMPLATES = (QUASIQUOTE, cl_symbol("DEFMACRO"), cl_symbol("MACROLET"),
+              cl_symbol("DEFINE-COMPILER-MACRO"))
 
 
 def load_notes(image, forms: Iterable[object]) -> list[Diagnostic]:
@@ -176,18 +179,22 @@ class _SourceWalker:
     def walk(self, top: object) -> None:
         # (form, retry counters in scope or None where a user macro may bind unseen ones)
         stack: list[tuple[object, frozenset | None]] = [(top, frozenset())]
+        seen: set[int] = set()  # #1=(... #1#) makes a source form circular
         while stack:
             form, counters = stack.pop()
-            if not isinstance(form, Cons):
+            if not isinstance(form, Cons) or id(form) in seen:
                 continue
+            seen.add(id(form))
             head = form.car
             if head is _QUOTE:
                 continue
+            if head in _TEMPLATES:
+                counters = None  # expanded elsewhere, under counters not visible here
             role = self.roles.get(head) if isinstance(head, Symbol) else None
             if role == "failure-handling":
                 self._check_clauses(_second(form), form)
             elif role == "handler-case":
-                self._check_clauses(list_items_or_empty(_rest(_rest(form))), form)
+                self._check_clauses(_rest(_rest(form)), form)
             elif role == "handler-bind":
                 self._check_clauses(_second(form), form)
             elif role == "retry-counters":
