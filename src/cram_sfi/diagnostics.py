@@ -5,7 +5,8 @@ A `Diagnostic` is data; stages append them, the CLI prints them. Printed form:
 
 Codes used by the reader and loader:
 - `reader-error`: the text is not readable Lisp (unbalanced parentheses, bad token, `#.`, ...).
-- `unreadable-file`: the file cannot be opened or is not UTF-8 text.
+- `unreadable-file`: the file cannot be opened or is not UTF-8 text (then at the line and
+  column of the first byte that is not).
 - `missing-path`: a path given on the command line does not exist.
 - `asd-error`: an `.asd` file has no usable `defsystem`, a component is malformed or missing, or
   systems depend on each other in a cycle.
