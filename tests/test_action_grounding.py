@@ -127,9 +127,14 @@ def test_check_action_follows_actions_the_grounded_plan_performs(capsys):
         ("COMMON-FAIL:PERCEPTION-OBJECT-NOT-FOUND", (19, 2))]
 
 
-def test_check_action_of_a_type_no_rule_grounds_reports_the_reference_failure(capsys):
-    assert findings(check_action(capsys, "dancing")) == \
-        [("EXE:DESIGNATOR-REFERENCE-FAILURE", None)]
+def test_check_action_of_a_type_no_rule_grounds_is_an_error_naming_the_known_types(capsys):
+    # Analysing it would analyse nothing but the reference failure (performing such an
+    # action signals it: the eval tests above).
+    code = main(["check", str(SYSTEM), "--action", "dancing", "--quiet"])
+    err = capsys.readouterr().err
+    assert code == 2
+    assert "no action-grounding rule or model plan performs actions of type dancing" in err
+    assert "[unknown-action]" in err
 
 
 def test_check_action_gives_the_designator_the_properties_the_rules_read():

@@ -95,7 +95,7 @@ def test_an_assumed_global_keeps_an_assigned_value():
 def test_a_variable_of_a_built_in_substitute_nobody_defines_is_assumed():
     result = evaluate_source("cpl:*no-such-cpl-variable*")
     assert result.incomplete_reasons == ["unknown global variables assumed to have any value: "
-                                         "CRAM-LANGUAGE:*NO-SUCH-CPL-VARIABLE*"]
+                                         "CPL:*NO-SUCH-CPL-VARIABLE*"]
 
 
 def test_an_unbound_variable_of_loaded_code_is_unbound_as_in_sbcl():
