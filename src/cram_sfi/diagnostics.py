@@ -5,7 +5,8 @@ A `Diagnostic` is data; stages append them, the CLI prints them. Printed form:
 
 Codes used by the reader and loader:
 - `reader-error`: the text is not readable Lisp (unbalanced parentheses, bad token, `#.`, ...).
-- `unreadable-file`: the file cannot be opened or is not UTF-8 text.
+- `unreadable-file`: the file cannot be opened or is not UTF-8 text (then at the line and
+  column of the first byte that is not).
 - `missing-path`: a path given on the command line does not exist.
 - `asd-error`: an `.asd` file has no usable `defsystem`, a component is malformed or missing, or
   systems depend on each other in a cycle.
@@ -25,10 +26,30 @@ Codes used by the reader and loader:
 - `no-lisp-files`: a directory given on the command line holds no .lisp file.
 - `unknown-operator`: a top-level form is headed by an operator nobody defined, of a package
   of code that is not loaded (it may be a macro): the form is skipped (a warning).
+- `unknown-load-outcome`: a top-level form whose outcome depends on code that is not loaded
+  (loading it forked over values of unknown shape): its effects are left out (a warning).
+- `not-lisp-file`: a file given on the command line is not a Lisp source (.lisp, .lsp, .cl)
+  nor an .asd file.
+- `not-external`: `pkg:name` where `name` is not external in the package `pkg` (SBCL's reader
+  rejects it; cram-sfi warns, with the closest external name, and goes on).
+
+Load-time notes (explorer/notes.py, as SBCL's compiler notes):
+- `undefined-operator`: an operator nobody defines called with binding forms (a misspelt macro).
+- `undefined-failure-class`: a handler's type names no condition class or type.
+- `undefined-retry-counter`: `do-retry`, `reset-counter` or `get-counter` of a counter no
+  enclosing `with-retry-counters` binds.
+- `undefined-function` (a note): a function the sources call that nobody defines.
+- `compile-error` (a warning): a form that compiles into an error (signalled when reached).
+- `unused-model-entry` (a warning): a model file's entry names a function the sources neither
+  define nor call, or a plan they do not define.
 
 Codes used by the analysis:
 - `model-error`: a model file (cram-sfi.toml) is not valid TOML or does not fit the schema.
 - `load-error`: a top-level form of the plan sources signalled while being loaded.
+- `unknown-plan`, `ambiguous-plan`: `--plan NAME` names no loaded function, or several.
+- `unknown-action`: `--action TYPE` names an action type no grounding rule or model plan
+  performs.
+- `no-plans`: `--all-plans`, and the sources define no def-cram-function.
 """
 
 from __future__ import annotations

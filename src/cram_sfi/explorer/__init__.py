@@ -22,7 +22,7 @@ from cram_sfi.lisp.data import (
 from cram_sfi.loader.model import Resolution
 from cram_sfi.loader.systems import NO_SEARCH, SystemSearch
 from cram_sfi.machine.image import Image
-from cram_sfi.machine.machine import RunResult
+from cram_sfi.machine.machine import RunResult, display_name
 from cram_sfi.machine.nodes import TopLevelForms
 from cram_sfi.machine.state import empty_state
 from cram_sfi.solver import Solver
@@ -32,9 +32,16 @@ __all__ = ["Exploration", "Explorer", "Limits", "Session", "evaluate_source"]
 
 @dataclass(frozen=True)
 class Outcome:
-    kind: str           # "value" | "condition" | "incomplete"
-    printed: str
+    kind: str           # "value" | "condition" | "unbounded" | "incomplete"
+    printed: str        # a condition by its class's full name: COMMON-LISP:TYPE-ERROR
     result: RunResult | None = field(default=None, compare=False, hash=False)
+    # As reports show it, when that differs: the class with its package's shortest name
+    # (CL:TYPE-ERROR), as check names it.
+    label: str | None = field(default=None, compare=False, hash=False)
+
+    @property
+    def shown(self) -> str:
+        return self.label or self.printed
 
 
 
@@ -86,10 +93,19 @@ class Session:
     def use_model(self, path: str | None) -> None:
         """The default model extended by the user's model file (after loading the sources,
         whose failure types it may name)."""
+        from cram_sfi.explorer.notes import model_entry_notes, undefined_function_notes
         from cram_sfi.model import load_model
         from cram_sfi.model.runtime import install_model
 
-        install_model(self.image, load_model(self.image, path))
+        model = load_model(self.image, path)
+        if path is not None:  # the user's own entries: what the default model does not have
+            default = load_model(self.image)
+            entries = [symbol for symbol in model.functions if symbol not in default.functions]
+            plans = [mapping.function for kind, mapping in model.plans.items()
+                     if kind not in default.plans]
+            self.warnings.extend(model_entry_notes(self.image, entries, plans, path))
+        install_model(self.image, model)
+        self.warnings.extend(undefined_function_notes(self.image))
 
     def load_text(self, text: str, filename: str) -> None:
         """Load the forms of a text (a prelude file) as `load` would; errors raise."""
@@ -129,6 +145,11 @@ class Session:
         finally:
             self.image.compiler_options(file_compilation=False, user_code=False)
         loaded.preloaded_packages = preloaded
+        if not compile_only:  # only loading compiles everything (and defines the classes)
+            from cram_sfi.explorer.notes import load_notes
+
+            loaded.diagnostics.extend(load_notes(self.image, (
+                top.form for source in loaded.files for top in source.forms)))
         self.warnings = [d for d in loaded.diagnostics if d.severity != "error"]
         self.plan_names = [d.name for d in loaded.definitions if d.kind == "plan"]
         return loaded
@@ -398,14 +419,23 @@ def condition_name(condition: object) -> str:
 
 
 def to_outcome(result: RunResult, registry: PackageRegistry) -> Outcome:
+    """What one result of an evaluation is, named as check names it (a package's shortest
+    name)."""
     from cram_sfi.lisp.printer import prin1_to_string
     from cram_sfi.machine.structures import printable
+    from cram_sfi.machine.values import ConditionObject
 
     if result.kind == "value":
         value = printable(result.state.heap.__getitem__, result.value, registry.cl_user)
         return Outcome("value", prin1_to_string(value, registry.cl_user, pretty=False), result)
     if result.kind == "escaped":
-        return Outcome("condition", condition_name(result.condition), result)
+        condition = result.condition
+        label = display_name(condition.cls.name) if isinstance(condition, ConditionObject) \
+            else None
+        return Outcome("condition", condition_name(condition), result, label)
+    if result.kind == "cycle":
+        return Outcome("unbounded", "a state recurs on its own path: under the worst case the "
+                                    "evaluation repeats forever", result)
     return Outcome("incomplete", result.reason, result)
 
 
@@ -430,7 +460,7 @@ def evaluate_in_session(session: Session, expression: str, assume_unknown: bool 
     forms = read_toplevel(expression, filename, session.registry)
     globals_before = dict(session.image.assumed_globals)
     exploration = session.run(TopLevelForms(tuple(forms)))
-    assumed = sorted(symbol.qualified_name() for symbol, count in
+    assumed = sorted(display_name(symbol) for symbol, count in
                      session.image.assumed_globals.items()
                      if count > globals_before.get(symbol, 0))
     return evaluation_result(session, exploration, assume_unknown, assumed)
@@ -452,10 +482,10 @@ def evaluation_result(session: Session, exploration: Exploration, assume_unknown
 
 def _function_label(name: object) -> str:
     if isinstance(name, Symbol):
-        return name.qualified_name()
+        return display_name(name)
     if isinstance(name, tuple):
         kind, symbol = name
         if kind == "CLASS":
-            return f"class {symbol.qualified_name()}"
-        return f"({kind} {symbol.qualified_name()})"
+            return f"class {display_name(symbol)}"
+        return f"({kind} {display_name(symbol)})"
     return str(name)
