@@ -16,7 +16,8 @@ DOCS = ROOT / "docs" / "report.md"
 PLAN_FIELDS = {"plan", "kind", "verdict", "incomplete_reasons", "findings",
                "unknown_functions", "assumed_globals", "assumed_predicates",
                "assumed_designators", "stats"}
-FINDING_FIELDS = {"kind", "failure", "origin", "handlers", "paths", "arguments", "witness"}
+FINDING_FIELDS = {"kind", "failure", "origin", "handlers", "paths", "arguments", "witness",
+                  "repeats_from"}
 STATS_FIELDS = {"paths", "states", "cache_hits", "paths_represented", "solver_calls",
                 "z3_calls", "steps", "seconds"}
 

@@ -6,13 +6,16 @@ a state seen before is not explored again, since everything after it was already
 successors of a fork are looked up only every few forks: they differ from each other by
 the outcome just chosen and almost never meet a state seen before (under 1 % of the hits on
 the example plans), while a fingerprint costs more than running to the next fork; looking up
-one in every few still ends a cycle that passes no checkpoint.
+one in every few still ends a cycle that passes no checkpoint. A loop that runs long without
+forking stops at a checkpoint now and then too (machine.Machine.jumped), so that a loop that
+comes back to the same state is found to be a cycle, and a long path honours the time limit.
 
 The search keeps the graph of explored states (tree edges to successors, and an alias edge
 from a cache hit to the state it repeats), so it can say exactly how many paths an
-exploration without the cache would take, and how many of them end in each result. A hit on
-a state's own ancestor is a cycle: under the worst case the plan can repeat forever (an
-unbounded retry), reported instead of looped.
+exploration without the cache would take, and how many of them end in each result, and which
+of those paths is each finding's shortest witness (witnesses.py). A hit on a state's own
+ancestor is a cycle: under the worst case the plan can repeat forever (an unbounded retry, or
+a loop that never ends), reported instead of looped.
 """
 
 from __future__ import annotations
@@ -35,6 +38,8 @@ class Limits:
     search: str = "dfs"               # "dfs" | "bfs"
     cache: bool = True                # the state cache (off: the paper's right-hand columns)
     forks_between_lookups: int = 4    # fork successors not looked up in a row
+    # of the time limit, the seconds kept for building the report (witnesses)
+    reporting_reserve: float = 0.1
 
 
 DEFAULT_LIMITS = Limits()
@@ -53,6 +58,9 @@ class Exploration:
     solver_z3_calls: int = 0
     cache_hits: int = 0
     paths_represented: int = 0   # paths an exploration without the state cache would take
+    # the explored graph, to find each finding's shortest witness (witnesses.Witnesses)
+    witnesses: object = field(default=None, repr=False)
+    deadline: float | None = None  # time.monotonic() by which the report must be built
 
     @property
     def complete(self) -> bool:
@@ -60,8 +68,9 @@ class Exploration:
 
 
 @dataclass(slots=True)
-class _GraphNode:
+class GraphNode:
     parent: int | None
+    length: int                     # witness steps (trace events) of the node's state
     children: list[int] = field(default_factory=list)
     alias: int | None = None        # a cache hit: this node stands for that node's future
     result: int | None = None       # index into Exploration.results (a path ended here)
@@ -86,7 +95,12 @@ class Explorer:
         return exploration
 
     def _explore(self, initial: State, stop_at_first: bool, started: float) -> Exploration:
+        from cram_sfi.explorer.witnesses import Witnesses
+
         exploration = Exploration()
+        limit = self.limits.time_limit
+        if limit is not None:
+            exploration.deadline = started + limit
         queries, z3_calls = self.solver.stats.queries, self.solver.stats.z3_calls
         search = _Search(self, exploration, stop_at_first, started)
         try:
@@ -94,8 +108,27 @@ class Explorer:
         finally:
             exploration.solver_queries = self.solver.stats.queries - queries
             exploration.solver_z3_calls = self.solver.stats.z3_calls - z3_calls
-            search.count_paths()
+            order = search.count_paths()
+            exploration.witnesses = Witnesses(self, initial, search.graph, exploration.results,
+                                              search.result_lengths, order)
         return exploration
+
+    def run_state(self, state: State, max_steps: int, in_time=lambda: True
+                  ) -> tuple[RunResult, int]:
+        """Run a state until its path ends, forks or checkpoints, in slices of steps so that
+        a long path honours the time limit (`in_time`); the result and the steps taken."""
+        steps = 0
+        while True:
+            machine = Machine(self.image, self.solver, state)
+            machine.checkpoints = self.limits.cache
+            result = machine.run(max(1, min(_SLICE_STEPS, max_steps - steps)))
+            steps += machine.steps
+            if result.kind != "budget" or steps >= max_steps or not in_time():
+                return result, steps
+            state = result.state
+
+
+_SLICE_STEPS = 200_000  # steps run between two looks at the clock
 
 
 @contextmanager
@@ -119,9 +152,13 @@ class _Search:
         self.limits = explorer.limits
         self.exploration = exploration
         self.stop_at_first = stop_at_first
-        self.graph: list[_GraphNode] = []
+        self.graph: list[GraphNode] = []
+        self.result_lengths: list[int] = []  # witness steps of each result's state
         self.seen: dict[tuple, int] = {}
         self.started = started
+        limits = self.limits
+        self.stop_at = None if limits.time_limit is None else \
+            started + limits.time_limit * (1 - limits.reporting_reserve)
 
     def run(self, initial: State) -> None:
         from cram_sfi.explorer.cache import Fingerprinter
@@ -131,7 +168,8 @@ class _Search:
         fingerprint = Fingerprinter(initial.globals, self.explorer.image).fingerprint \
             if self.limits.cache else None
         # (state, graph node, fork successors since the last lookup on this path)
-        worklist: deque[tuple[State, int, int]] = deque([(initial, self.add_node(None), 0)])
+        worklist: deque[tuple[State, int, int]] = deque(
+            [(initial, self.add_node(None, _events_since(initial.trace, None)[0]), 0)])
         depth_first = self.limits.search == "dfs"
         exploration = self.exploration
         while worklist:
@@ -146,15 +184,14 @@ class _Search:
             exploration.states += 1
             if self.explorer.on_progress is not None and exploration.states % 500 == 0:
                 self.explorer.on_progress(exploration)
-            machine = Machine(self.explorer.image, self.explorer.solver, state)
-            machine.checkpoints = self.limits.cache
-            result = machine.run(max(1, self.limits.max_steps - exploration.steps))
-            exploration.steps += machine.steps
-            successors = self.record(result, node, unchecked)
+            result, steps = self.explorer.run_state(
+                state, self.limits.max_steps - exploration.steps, self.in_time)
+            exploration.steps += steps
+            successors = self.record(result, node, unchecked, state)
             worklist.extend(reversed(successors) if depth_first else successors)
 
-    def add_node(self, parent: int | None) -> int:
-        self.graph.append(_GraphNode(parent))
+    def add_node(self, parent: int | None, length: int) -> int:
+        self.graph.append(GraphNode(parent, length))
         if parent is not None:
             self.graph[parent].children.append(len(self.graph) - 1)
         return len(self.graph) - 1
@@ -167,7 +204,10 @@ class _Search:
             return False
         self.exploration.cache_hits += 1
         if self.is_ancestor(earlier, node):
-            self.add_result(RunResult("cycle", state), node)
+            # its value: how many of the last witness steps repeat
+            repeated = self.graph[node].length - self.graph[earlier].length
+            self.add_result(RunResult("cycle", state, value=repeated), node,
+                            self.graph[node].length)
         else:
             self.graph[node].alias = earlier
         return True
@@ -180,27 +220,44 @@ class _Search:
             current = self.graph[current].parent
         return False
 
-    def record(self, result: RunResult, node: int, unchecked: int) -> list[tuple[State, int, int]]:
+    def record(self, result: RunResult, node: int, unchecked: int, ran: State
+               ) -> list[tuple[State, int, int]]:
         kind = result.kind
         if kind == "fork":
             unchecked = (unchecked + 1) % (self.limits.forks_between_lookups + 1)
-            return [(successor, self.add_node(node), unchecked)
-                    for successor in result.successors]
+            return [(successor, self.add_node(node, self.length_after(node, ran, successor)),
+                     unchecked) for successor in result.successors]
         if kind == "checkpoint":
-            return [(result.state, self.add_node(node), 0)]
+            return [(result.state, self.add_node(node, self.length_after(node, ran,
+                                                                         result.state)), 0)]
         if kind == "budget":
-            self.exploration.incomplete_reasons.append(
-                f"step limit reached ({self.limits.max_steps} steps)")
+            if self.in_time():
+                self.exploration.incomplete_reasons.append(
+                    f"step limit reached ({self.limits.max_steps} steps)")
+            else:
+                self.exploration.incomplete_reasons.append(self.time_reason())
         elif kind != "infeasible":
-            self.add_result(result, node)
+            self.add_result(result, node, self.length_after(node, ran, result.state))
             if kind == "incomplete":
                 self.exploration.incomplete_reasons.append(result.reason)
         return []
 
-    def add_result(self, result: RunResult, node: int) -> None:
+    def add_result(self, result: RunResult, node: int, length: int) -> None:
         self.graph[node].result = len(self.exploration.results)
         self.exploration.results.append(result)
+        self.result_lengths.append(length)
         self.exploration.paths += 1
+
+    def length_after(self, node: int, ran: State, reached: State) -> int:
+        """The witness steps of `reached`, a state the run of `node`'s state `ran` reached."""
+        added, from_start = _events_since(reached.trace, ran.trace)
+        return added if from_start else self.graph[node].length + added
+
+    def in_time(self) -> bool:
+        return self.stop_at is None or time.monotonic() < self.stop_at
+
+    def time_reason(self) -> str:
+        return f"time limit reached ({self.limits.time_limit:g} s)"
 
     def out_of_budget(self) -> bool:
         limits, exploration = self.limits, self.exploration
@@ -209,27 +266,29 @@ class _Search:
             reason = f"step limit reached ({limits.max_steps} steps)"
         elif exploration.states >= limits.max_states:
             reason = f"state limit reached ({limits.max_states} states)"
-        elif limits.time_limit is not None and \
-                time.monotonic() - self.started > limits.time_limit:
-            reason = f"time limit reached ({limits.time_limit:g} s)"
+        elif not self.in_time():
+            reason = self.time_reason()
         if reason is not None:
             exploration.incomplete_reasons.append(reason)
         return reason is not None
 
     # -- counting the paths the cache stands for ------------------------------------------------
 
-    def count_paths(self) -> None:
-        """How many root-to-end paths of the unfolded tree reach each result."""
-        reaching = self.paths_reaching()
+    def count_paths(self) -> list[int]:
+        """How many root-to-end paths of the unfolded tree reach each result; the nodes in a
+        topological order."""
+        reaching, order = self.paths_reaching()
         multiplicities = [0] * len(self.exploration.results)
         for index, node in enumerate(self.graph):
             if node.result is not None:
                 multiplicities[node.result] = reaching[index]
         self.exploration.multiplicities = multiplicities
         self.exploration.paths_represented = sum(multiplicities)
+        return order
 
-    def paths_reaching(self) -> list[int]:
-        """Forward counts over the graph, in a topological order (Kahn's algorithm)."""
+    def paths_reaching(self) -> tuple[list[int], list[int]]:
+        """Forward counts over the graph, and the order they were made in: a topological
+        order (Kahn's algorithm)."""
         graph = self.graph
         incoming = [0] * len(graph)
         for node in graph:
@@ -239,15 +298,29 @@ class _Search:
         if graph:
             reaching[0] = 1
         ready = [index for index, count in enumerate(incoming) if count == 0]
+        order = []
         while ready:
             index = ready.pop()
+            order.append(index)
             for target in self.edges(graph[index]):
                 reaching[target] += reaching[index]
                 incoming[target] -= 1
                 if incoming[target] == 0:
                     ready.append(target)
-        return reaching
+        return reaching, order
 
     @staticmethod
-    def edges(node: _GraphNode) -> list[int]:
+    def edges(node: GraphNode) -> list[int]:
         return node.children + ([node.alias] if node.alias is not None else [])
+
+
+def _events_since(chain: object, older: object) -> tuple[int, bool]:
+    """How many events the trace `chain` has before it reaches `older` (a trace it grew
+    from), and False when it does not reach it (then: all its events)."""
+    count = 0
+    while chain is not older:
+        if chain is None:
+            return count, True
+        chain = chain[1]
+        count += 1
+    return count, False

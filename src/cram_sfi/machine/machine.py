@@ -80,6 +80,7 @@ class Machine:
         self.solver = solver
         self.steps = 0
         self.checkpoints = False  # stop at checkpoints, so the explorer can look them up
+        self.jumps = 0  # `go`s done by this run
         self.load(state)
 
     # -- registers ------------------------------------------------------------------------------
@@ -154,6 +155,14 @@ class Machine:
         """A point where states often meet again (after a handler exits, a task returns)."""
         if self.checkpoints:
             raise _Stop(RunResult("checkpoint", self.snapshot()))
+
+    def jumped(self) -> None:
+        """A `go` was done: a loop may be running. Every so many in one run, a checkpoint, so
+        that a loop back at a state it was in before is found (a cycle: it can run forever)
+        and a loop that runs long without forking does not go unnoticed by the explorer."""
+        self.jumps += 1
+        if self.jumps % _JUMPS_BETWEEN_CHECKPOINTS == 0:
+            self.checkpoint()
 
     def stop_infeasible(self) -> None:
         """This path contradicts an assumption: it is no execution at all."""
@@ -414,7 +423,8 @@ class Machine:
         left_handler = False
         while frame is not target:
             if type(frame) is SignalResume:
-                left_handler = self.note_handler_exit(frame, action.description) or left_handler
+                left_handler = self.note_handler_exit(
+                    frame, action.description, getattr(action, "place", None)) or left_handler
             if type(frame) is UnwindProtectFrame:
                 self.kont = UnwindResume(target, action, frame.next)
                 self.env = frame.env
@@ -448,43 +458,64 @@ class Machine:
     # -- the witness: what happened to failures -------------------------------------------------
 
     def note_signal(self, condition: object) -> None:
-        """The first signal of a condition on this path is its origin: the current site."""
+        """The first signal of a condition on this path is its origin: the current site. A
+        handler of the analysed code that signals the condition it took again (`(cpl:fail
+        e)`) re-signals it: a step of the witness too."""
         if condition in self.histories:
+            if self._in_user_handler_for(condition):
+                self.record(TraceEvent("signal", (_resignalled_text, condition),
+                                       _site_span(self.site), condition))
             return
         span = _site_span(self.site)
         self.histories = self.histories.set(condition, (span, ()))
         self.record(TraceEvent("signal", (_signalled_text, condition), span, condition))
 
+    def _in_user_handler_for(self, condition: object) -> bool:
+        frame = self.kont
+        while frame is not None and frame is not HALT:
+            if type(frame) is SignalResume and frame.condition is condition:
+                return user_function_span(frame.handler()) is not None
+            frame = frame.next
+        return False
+
     def note_handler(self, condition: object, type_spec: object, handler: object) -> None:
         span = user_function_span(handler)
         if span is None:
             return
-        origin, handlers = self.histories.get(condition, (None, ()))
-        if not handlers or handlers[-1] != span:
-            self.histories = self.histories.set(condition, (origin, (*handlers, span)))
         self.record(TraceEvent("handler", (_handler_text, type_spec, condition), span,
                                condition))
 
-    def note_handler_exit(self, frame: SignalResume, how: str) -> bool:
-        """Record how a handler of the analysed code ended; False for other handlers."""
+    def note_handler_exit(self, frame: SignalResume, how: str, place=None) -> bool:
+        """Record how a handler of the analysed code ended; False for other handlers. One
+        that declines is one more handler the condition passed through (its history)."""
         span = user_function_span(frame.handler())
         if span is None:
             return False
-        raised = self._raised_in_handler(frame.condition)
-        if raised is not None:
+        condition = frame.condition
+        raised = self._raised_in_handler(condition)
+        if raised is condition:
+            how = f"re-signals {_condition_label(raised)}"
+        elif raised is not None:
             how = f"raises {_condition_label(raised)}"
-        self.record(TraceEvent("handler-exit", f"the handler {how}", span, frame.condition))
+        elif how == "declines":
+            origin, handlers = self.histories.get(condition, (None, ()))
+            if not handlers or handlers[-1] != span:
+                self.histories = self.histories.set(condition, (origin, (*handlers, span)))
+        self.record(TraceEvent("handler-exit", f"the handler {how}", span, condition, place))
         return True
 
     def _raised_in_handler(self, condition: object) -> object | None:
-        """The condition first signalled since a handler took `condition`, if any."""
+        """The condition first signalled since a handler took `condition`, if any (itself,
+        when the handler re-signalled it)."""
         raised = None
         chain = self.trace
         while chain is not None:
             event, chain = chain
             if event.kind == "handler" and event.subject is condition:
                 return raised
-            if event.kind == "signal" and event.subject is not condition:
+            if event.kind == "signal" and (event.subject is not condition
+                                           or event.message[0] is _resignalled_text):
+                # (signal events are worded by a function: their message is a tuple)
                 raised = event.subject
         return None
 
@@ -521,6 +552,9 @@ class Machine:
             self.kont = RestoreDynamic(dyn, self.kont)
 
 
+# Loops in plans and in the code they call run a few times between forks; one that has not
+# forked after this many `go`s in a run may be one that never ends.
+_JUMPS_BETWEEN_CHECKPOINTS = 1000
 _PRINT_PRETTY = cl_symbol("*PRINT-PRETTY*")
 _STATE_FIELDS = State._fields  # each is also a register of the machine
 _STATE_REGISTERS = operator.attrgetter(*_STATE_FIELDS)
@@ -546,7 +580,37 @@ def _condition_label(condition: object) -> str:
 
 
 def _signalled_text(condition: object) -> str:
-    return f"{_condition_label(condition)} is signalled"
+    message = condition_message(condition)
+    shown = f" ({_quoted(message)})" if message else ""
+    return f"{_condition_label(condition)} is signalled{shown}"
+
+
+def condition_message(condition: object) -> str | None:
+    """What a condition made with a format control says (`(cpl:fail "no ~a" x)`), as
+    `princ` of it would say it; None for others."""
+    from cram_sfi.lisp.data import iter_list
+    from cram_sfi.machine.builtins.format import format_to_string
+    from cram_sfi.machine.conditions import FORMAT_ARGUMENTS, FORMAT_CONTROL
+
+    if not isinstance(condition, ConditionObject):
+        return None
+    control = condition.slots.get(FORMAT_CONTROL)
+    if type(control) is not str:
+        return None
+    try:
+        return format_to_string(control, list(iter_list(condition.slots.get(FORMAT_ARGUMENTS,
+                                                                             NIL))),
+                                pretty=False)
+    except (LispError, TypeError, ValueError):  # arguments that do not fit the control
+        return None
+
+
+def _quoted(text: str) -> str:
+    return '"' + text.replace("\\", "\\\\").replace('"', '\\"') + '"'
+
+
+def _resignalled_text(condition: object) -> str:
+    return f"{_condition_label(condition)} is signalled again"
 
 
 def _handler_text(type_spec: object, condition: object) -> str:

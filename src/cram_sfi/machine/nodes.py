@@ -731,16 +731,17 @@ class Go(Node):
 
     def eval(self, m) -> None:
         frame = self.tagbody.value_in(m)
-        m.exit_to(frame, GoTo(frame, self.index))
+        m.exit_to(frame, GoTo(frame, self.index, getattr(self.form, "pos", None)))
 
 
 class GoTo:
-    __slots__ = ("frame", "index")
+    __slots__ = ("frame", "index", "place")
     description = "retries"  # in failure handling, a go back into a tagbody is a retry
 
-    def __init__(self, frame: TagbodyFrame, index: int):
+    def __init__(self, frame: TagbodyFrame, index: int, place=None):
         self.frame = frame
         self.index = index
+        self.place = place  # where the `go` is (the `cpl:retry` it was written as)
 
     def finish(self, m) -> None:
         frame = self.frame
@@ -749,6 +750,7 @@ class GoTo:
         m.dyn = frame.dyn
         m.handlers = frame.handlers
         frame.node.run_from(m, frame, self.index)
+        m.jumped()
 
 
 class CatchFrame(ExitPoint):

@@ -25,6 +25,8 @@ class TraceEvent:
     span: object = None  # data.Span of the source form, when known
     # the condition a signal or handler event is about; the symbolic value an inject returned
     subject: object = None
+    # a second source position: the `go` (the `cpl:retry`) of a handler that retries
+    place: object = None
 
     @property
     def text(self) -> str:

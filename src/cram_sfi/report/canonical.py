@@ -54,6 +54,7 @@ def finding_report(finding: Finding) -> dict:
         "handlers": [h.as_json() for h in finding.handlers],
         "paths": finding.paths,
         "arguments": finding.arguments,
+        "repeats_from": finding.repeats_from,
         "witness": [{"step": event.kind, "text": event.text,
                      "location": _location(Location.of(event.span))}
                     for event in finding.witness],
@@ -74,9 +75,10 @@ def render_json(document: dict) -> str:
 
 
 def exit_code(document: dict) -> int:
-    """0 all proven, 1 a failure escapes, 3 nothing escaped but something is incomplete."""
+    """0 all proven, 1 a failure escapes (or a plan can run forever), 3 nothing escaped but
+    something is incomplete."""
     verdicts = {plan["verdict"] for plan in document["plans"]}
-    if "escapes" in verdicts:
+    if verdicts & {"escapes", "non-terminating"}:
         return 1
     if "incomplete" in verdicts:
         return 3

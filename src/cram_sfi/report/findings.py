@@ -19,6 +19,7 @@ from cram_sfi.machine.values import ConditionObject
 
 ESCAPED_FAILURE = "escaped-failure"
 UNBOUNDED_RETRY = "unbounded-retry"
+NON_TERMINATION = "non-termination"
 
 
 @dataclass(frozen=True)
@@ -40,26 +41,27 @@ class Location:
 
 @dataclass
 class Finding:
-    kind: str                           # escaped-failure | unbounded-retry
-    failure: str                        # PACKAGE:NAME
+    kind: str                           # escaped-failure | unbounded-retry | non-termination
+    failure: str | None                 # PACKAGE:NAME (None for a loop that never ends)
     origin: Location | None
     handlers: tuple[Location, ...]
     paths: int = 0
     witness: list[TraceEvent] = field(default_factory=list)
     arguments: dict[str, str] = field(default_factory=dict)
+    repeats_from: int | None = None     # a cycle's: the first witness step that repeats
 
     def key(self) -> tuple:
         return (self.kind, self.failure, self.origin, self.handlers)
 
     def sort_key(self) -> tuple:
         origin = self.origin or Location("", 0, 0)
-        return (origin.file, origin.line, origin.column, self.failure, self.kind,
+        return (origin.file, origin.line, origin.column, self.failure or "", self.kind,
                 tuple((h.file, h.line, h.column) for h in self.handlers))
 
 
 @dataclass
 class Verdict:
-    verdict: str                        # escapes | proven | incomplete
+    verdict: str                        # escapes | non-terminating | proven | incomplete
     findings: list[Finding]
     incomplete_reasons: list[str]
 
@@ -68,31 +70,25 @@ def classify(analysis, solver) -> Verdict:
     """The findings and the verdict of one plan's exploration."""
     exploration = analysis.exploration
     findings: dict[tuple, Finding] = {}
-    witness_states: dict[tuple, object] = {}  # the path of each finding's shortest witness
+    produced_by: dict[tuple, list[int]] = {}  # finding -> the results that are it
     multiplicities = exploration.multiplicities or [1] * len(exploration.results)
-    for result, paths in zip(exploration.results, multiplicities, strict=True):
+    for index, (result, paths) in enumerate(zip(exploration.results, multiplicities,
+                                                strict=True)):
         if result.kind == "escaped":
             finding = _finding_for(result.condition, result.state.histories)
         elif result.kind == "cycle":
-            finding = _cycle_finding(result.state)
+            finding = _cycle_finding(result.state, result.value)
         else:
             continue
-        events = linked_items(result.state.trace)
-        known = findings.get(finding.key())
-        if known is None or len(events) < len(known.witness):
-            finding.paths = known.paths if known else 0
-            finding.witness = events
-            findings[finding.key()] = known = finding
-            witness_states[finding.key()] = result.state
+        known = findings.setdefault(finding.key(), finding)
         known.paths += max(paths, 1)
-    for key, state in witness_states.items():  # one model per finding, not per witness tried
-        model = solver.z3_model(state.path)
-        assigned = {decl.name(): model[decl] for decl in model.decls()} if model is not None \
-            else {}
-        findings[key].arguments = _argument_values(assigned, state, analysis.arguments)
-        findings[key].witness = [_with_values(event, model, assigned, state.heap)
-                                 for event in findings[key].witness]
+        produced_by.setdefault(finding.key(), []).append(index)
+    ordered = sorted(findings.values(), key=Finding.sort_key)
+    unfinished = _build_witnesses(ordered, produced_by, exploration, analysis, solver)
     reasons = list(dict.fromkeys(exploration.incomplete_reasons))
+    if unfinished:
+        reasons.append(f"reporting stopped at the time limit: {unfinished} of "
+                       f"{len(ordered)} witnesses not built")
     if analysis.unknown_calls and not getattr(analysis, "assume_unknown", False):
         reasons.append("unknown functions assumed to return any value: "
                        + ", ".join(analysis.unknown_calls))
@@ -105,9 +101,51 @@ def classify(analysis, solver) -> Verdict:
                        "values: " + ", ".join(predicates))
     if analysis.stopped_at_first:
         reasons.append("stopped at the first finding (--first)")
-    ordered = sorted(findings.values(), key=Finding.sort_key)
-    verdict = "escapes" if ordered else ("incomplete" if reasons else "proven")
-    return Verdict(verdict, ordered, reasons)
+    return Verdict(_verdict(ordered, reasons), ordered, reasons)
+
+
+def _verdict(findings: list[Finding], reasons: list[str]) -> str:
+    if any(finding.kind != NON_TERMINATION for finding in findings):
+        return "escapes"
+    if findings:
+        return "non-terminating"
+    return "incomplete" if reasons else "proven"
+
+
+def _build_witnesses(findings: list[Finding], produced_by: dict[tuple, list[int]],
+                     exploration, analysis, solver) -> int:
+    """Give each finding its witness (witnesses.py: the shortest path, the same with and
+    without the cache) with concrete values from one solver model of that path; how many
+    could not be built before the exploration's deadline."""
+    import time
+
+    deadline = exploration.deadline
+    unfinished = 0
+    for finding in findings:
+        result = None
+        if deadline is None or time.monotonic() < deadline:
+            result = _shortest(exploration, produced_by[finding.key()], deadline)
+        if result is None:
+            unfinished += 1
+            continue
+        state = result.state
+        finding.witness = linked_items(state.trace)
+        if result.kind == "cycle":
+            finding.repeats_from = max(0, len(finding.witness) - result.value)
+        model = solver.z3_model(state.path)
+        assigned = {decl.name(): model[decl] for decl in model.decls()} if model is not None \
+            else {}
+        finding.arguments = _argument_values(assigned, model, state, analysis.arguments)
+        finding.witness = [_with_values(event, model, assigned, state.heap)
+                           for event in finding.witness]
+    return unfinished
+
+
+def _shortest(exploration, results: list[int], deadline: float | None):
+    witnesses = exploration.witnesses
+    if witnesses is None:  # an exploration made by hand: the first result that is it
+        return exploration.results[results[0]]
+    return witnesses.shortest(results, deadline)
 
 
 def _finding_for(condition: object, histories) -> Finding:
@@ -156,44 +194,91 @@ def _earlier(location: Location | None, than: Location | None) -> bool:
         (than.file, than.line, than.column)
 
 
-def _cycle_finding(state) -> Finding:
-    """A state that repeats one on its own path: the last handler exit closed the loop."""
+def _cycle_finding(state, repeated: int) -> Finding:
+    """A state that repeats one on its own path (`repeated`: how many of the last witness
+    steps repeat). A handler that retries in the repeating steps makes it an unbounded retry
+    of the failure that handler took, at the `cpl:retry` (the last such retry); else it is a
+    loop that never ends, at the innermost loop running there."""
     chain = state.trace
-    while chain is not None:
+    for _ in range(repeated):
         event, chain = chain
-        if event.kind == "handler-exit":
+        if event.kind == "handler-exit" and event.place is not None:
             name = display_name(event.subject.cls.name) \
                 if isinstance(event.subject, ConditionObject) else "UNKNOWN"
-            return Finding(UNBOUNDED_RETRY, name, Location.of(event.span), ())
-    return Finding(UNBOUNDED_RETRY, "UNKNOWN", None, ())
+            return Finding(UNBOUNDED_RETRY, name, Location.of(event.place), ())
+    return Finding(NON_TERMINATION, None, Location.of(_running_loop(state)), ())
 
 
-def _argument_values(assigned: dict[str, object], state, names: dict[str, str]
+def _running_loop(state):
+    """Where the innermost `tagbody` running in the state (a loop expands into one) is."""
+    from cram_sfi.machine.nodes import HALT, TagbodyFrame
+
+    frame = state.kont
+    while frame is not None and frame is not HALT:
+        if type(frame) is TagbodyFrame:
+            span = getattr(frame.node.form, "pos", None)
+            if span is not None:
+                return span
+        frame = frame.next
+    return getattr(getattr(state.site, "form", None), "pos", None)
+
+
+def _argument_values(assigned: dict[str, object], model, state, names: dict[str, str]
                      ) -> dict[str, str]:
     """Concrete values for the plan's symbolic arguments on the witness path (`assigned`: the
-    variables its model gives a value; "a designator" for one the path assumed to be a
-    designator)."""
+    variables its model gives a value), as a Lisp user reads them ("3", "NIL", ":LEFT", "a
+    non-NIL value"); "a designator" for one the path assumed to be a designator, "any value"
+    for one the path does not constrain."""
     from cram_sfi.model.assumed_designators import designator_of_variable
 
+    constants = {decl.name(): decl() for decl in model.decls() if decl.arity() == 0} \
+        if model is not None else {}
     values = {}
     for variable, parameter in names.items():
-        value = assigned.get(variable)
         if designator_of_variable(state.heap, variable) not in (None, NIL):
             values[parameter] = "a designator"
+        elif variable in assigned and variable in constants:
+            values[parameter] = _lisp_text(constants[variable], model)
         else:
-            values[parameter] = str(value) if value is not None else "any value"
+            values[parameter] = "any value"
     return values
+
+
+def _lisp_text(term: z3.ExprRef, model: z3.ModelRef) -> str:
+    """A term's value in the model as Lisp prints it: a number, T or NIL, the literal an
+    opaque object equals, else "a non-NIL value" (never the solver's name of a value)."""
+    from cram_sfi.lisp.printer import prin1_to_string
+    from cram_sfi.solver.terms import LITERALS, OBJECT_SORT, TRUTHY
+
+    if term.sort() == OBJECT_SORT:
+        for constant, value in LITERALS.values():
+            if z3.is_true(model.eval(term == constant, model_completion=True)):
+                return prin1_to_string(value, pretty=False)
+        truthy = z3.is_true(model.eval(TRUTHY(term), model_completion=True))
+        return "a non-NIL value" if truthy else "NIL"
+    value = model.eval(term, model_completion=True)
+    if z3.is_bool(value):
+        return "T" if z3.is_true(value) else "NIL"
+    if z3.is_int_value(value):
+        return str(value.as_long())
+    if z3.is_rational_value(value):
+        fraction = value.as_fraction()
+        return str(fraction.numerator) if fraction.denominator == 1 else \
+            f"{fraction.numerator}/{fraction.denominator}"
+    if z3.is_algebraic_value(value):
+        return value.approx(12).as_decimal(12).rstrip("?")
+    return "any value"
 
 
 def _with_values(event: TraceEvent, model: z3.ModelRef | None, assigned: dict[str, object],
                  heap) -> TraceEvent:
     """An inject step that returned a symbolic value, with that value on the witness path
-    ("returns 3", "returns NIL", "returns a non-NIL value (VALUE!2)", "returns any value
-    (VALUE!4)" where the path does not care) in place of the value's name; other steps as
-    they are."""
+    ("returns 3", "returns NIL", "returns :LEFT", "returns a non-NIL value (VALUE!2)",
+    "returns any value (VALUE!4)" where the path does not care) in place of the value's
+    name; other steps as they are."""
     from cram_sfi.lisp.printer import prin1_to_string
     from cram_sfi.model.assumed_designators import designator_of_variable
-    from cram_sfi.solver.terms import TRUTHY, Sym
+    from cram_sfi.solver.terms import Sym
 
     value = event.subject
     if event.kind != "inject" or type(value) is not Sym or model is None:
@@ -202,13 +287,9 @@ def _with_values(event: TraceEvent, model: z3.ModelRef | None, assigned: dict[st
         shown = f"a designator ({value.name})"
     elif value.fresh and value.name not in assigned:
         shown = f"any value ({value.name})"
-    elif value.sort in ("int", "real"):
-        shown = str(model.eval(value.term, model_completion=True))
-    elif value.sort == "bool":
-        shown = "T" if z3.is_true(model.eval(value.term, model_completion=True)) else "NIL"
-    elif z3.is_true(model.eval(TRUTHY(value.term), model_completion=True)):
-        shown = f"a non-NIL value ({value.name})"
     else:
-        shown = "NIL"
+        shown = _lisp_text(value.term, model)
+        if shown == "a non-NIL value":
+            shown = f"a non-NIL value ({value.name})"
     return replace(event,
                    message=event.text.replace(prin1_to_string(value, pretty=False), shown))

@@ -56,17 +56,24 @@ def rule_id(finding: dict) -> str:
     """The failure type; another kind of finding than an escape is prefixed by its kind."""
     if finding["kind"] == "escaped-failure":
         return finding["failure"]
+    if finding["failure"] is None:  # a loop that never ends
+        return f"{finding['kind']}/"
     return f"{finding['kind']}/{finding['failure']}"
 
 
 def _rule(identifier: str) -> dict:
     kind, _, failure = identifier.rpartition("/")
     kind = kind or "escaped-failure"
+    short, full = f"{failure} can escape the plan", \
+        f"Under the worst case, a failure of type {failure} can leave the analysed plan ({kind})."
+    if not failure:
+        short, full = "The plan can run forever", \
+            "Under the worst case, a loop of the analysed plan can come back to a state it " \
+            "was in, and run forever (non-termination)."
     return {
         "id": identifier,
-        "shortDescription": {"text": f"{failure} can escape the plan"},
-        "fullDescription": {"text": f"Under the worst case, a failure of type {failure} can "
-                                    f"leave the analysed plan ({kind})."},
+        "shortDescription": {"text": short},
+        "fullDescription": {"text": full},
         "defaultConfiguration": {"level": "error"},
         "properties": {"tags": ["cram-sfi", kind]},
     }
@@ -96,7 +103,8 @@ def _result(plan: dict, finding: dict, index: dict[str, int]) -> dict:
 
 
 def _message(plan: dict, finding: dict) -> str:
-    text = f"{finding['failure']} escapes {plan['plan']}"
+    text = f"{finding['failure']} escapes {plan['plan']}" if finding["failure"] else \
+        f"{plan['plan']} can run forever"
     handlers = len(finding["handlers"])
     if handlers:
         text += f", through {handlers} handler{'s' if handlers != 1 else ''}"

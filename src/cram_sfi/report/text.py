@@ -46,6 +46,8 @@ def _where(location: dict | None) -> str:
 def _headline(plan: dict, finding: dict) -> str:
     if finding["kind"] == "unbounded-retry":
         return f"{finding['failure']} can be retried forever in {plan['plan']}"
+    if finding["kind"] == "non-termination":
+        return f"{plan['plan']} can run forever: this loop comes back to a state it was in"
     return f"{finding['failure']} escapes {plan['plan']}"
 
 
@@ -65,7 +67,9 @@ def _print_finding(console: Console, plan: dict, finding: dict) -> None:
         values = ", ".join(f"{name} = {value}" for name, value in finding["arguments"].items())
         console.print(f"  arguments: {values}")
     console.print(f"  witness (shortest of {_plural(finding['paths'], 'path')}):")
-    for step in finding["witness"]:
+    for number, step in enumerate(finding["witness"]):
+        if number == finding.get("repeats_from"):
+            console.print("    then, over and over:")
         console.print(f"    {_where(step['location'])}: {step['text']}")
 
 
@@ -73,7 +77,8 @@ def _summary(document: dict) -> Table:
     table = Table(title="cram-sfi check", title_justify="left", show_edge=False)
     for column in ("plan", "verdict", "findings", "paths", "states", "time"):
         table.add_column(column, justify="left" if column in ("plan", "verdict") else "right")
-    styles = {"escapes": "red", "proven": "green", "incomplete": "yellow"}
+    styles = {"escapes": "red", "non-terminating": "red", "proven": "green",
+              "incomplete": "yellow"}
     for plan in document["plans"]:
         stats = plan["stats"]
         table.add_row(plan["plan"], Text(plan["verdict"], style=styles[plan["verdict"]]),
