@@ -330,7 +330,14 @@ def to_outcome(result: RunResult, registry: PackageRegistry) -> Outcome:
         return Outcome("value", prin1_to_string(value, registry.cl_user, pretty=False), result)
     if result.kind == "escaped":
         return Outcome("condition", condition_name(result.condition), result)
+    if result.kind == "cycle":
+        return Outcome("incomplete", RUNS_FOREVER, result)
     return Outcome("incomplete", result.reason, result)
+
+
+# The outcome of a path that came back to a state it was in.
+RUNS_FOREVER = "can run forever: it comes back to a state it was in (a retry without a bound, " \
+    "or a loop that never ends)"
 
 
 @dataclass
@@ -366,6 +373,8 @@ def evaluation_result(session: Session, exploration: Exploration, assume_unknown
                       if result.state is not None
                       for name in result.state.unknown_functions})
     reasons = list(dict.fromkeys(exploration.incomplete_reasons))
+    if any(result.kind == "cycle" for result in exploration.results):
+        reasons.append(RUNS_FOREVER)
     if unknown and not assume_unknown:
         reasons.append("unknown functions assumed to return any value: " + ", ".join(unknown))
     if assumed_globals and not assume_unknown:

@@ -131,7 +131,7 @@ class Witnesses:
         def in_time() -> bool:
             return deadline is None or time.monotonic() < deadline
 
-        for index, position in path[:-1]:
+        for _node, position in path[:-1]:
             if position < 0:  # a cache hit: the same state as the one it repeats
                 continue
             result, _ = self.explorer.run_state(state, self.explorer.limits.max_steps, in_time)
