@@ -5,8 +5,9 @@ A plan is one to three `cpl:def-cram-function`s without parameters built from mo
 `cpl:with-failure-handling` forms with 1-4 clauses (some `(or ...)` clauses, over the failure
 types the body can raise, their parents such as `common-fail:low-level-failure` or
 `cpl:plan-failure`, and a few others), `cpl:with-retry-counters` with budgets 0-3 and handlers
-that retry under `(cpl:do-retry name (cpl:retry))`, `(return ...)`, signal a high-level failure
-or fall through (decline), recovery performs inside handlers, `unwind-protect` forms whose
+that retry under `(cpl:do-retry name (cpl:retry))`, `(return ...)`, signal a high-level failure,
+signal the failure they took again (`(cpl:fail e)`, only with `resignal=True`) or fall through
+(decline), recovery performs inside handlers, `unwind-protect` forms whose
 cleanups perform, high-level `cpl:fail`s, and calls from a function to the ones defined after
 it (so no recursion). Every `cpl:retry` is guarded by `do-retry`, so every plan ends under
 every fault schedule. The first function, `plan-0`, is the root.
@@ -215,6 +216,7 @@ class Budget:
     counters: int = MAX_COUNTERS
     calls: int = MAX_CALLS
     next_counter: int = 0
+    resignal: bool = False  # handlers may end by signalling their condition again
 
 
 @dataclass
@@ -236,8 +238,9 @@ class Context:
 
 # -- the grammar ----------------------------------------------------------------------------------
 
-def generate_plan(chooser: Chooser, max_performs: int = 6, max_retries: int = 3) -> Plan:
-    budget = Budget(performs=max_performs, max_retries=max_retries)
+def generate_plan(chooser: Chooser, max_performs: int = 6, max_retries: int = 3,
+                  resignal: bool = False) -> Plan:
+    budget = Budget(performs=max_performs, max_retries=max_retries, resignal=resignal)
     count = chooser.integer(1, 3)
     callees: dict[str, frozenset[str]] = {}
     functions = []
@@ -353,6 +356,8 @@ def ending(context: Context) -> Ending:
     kinds = ["decline", "return", "return-value", "fail"]
     if context.counters:
         kinds += ["retry", "retry", "retry"]
+    if context.budget.resignal:
+        kinds += ["resignal"]
     kind = chooser.choice(kinds)
     if kind == "fail":
         failure = chooser.choice(HIGH_LEVEL_FAILURES)
@@ -361,7 +366,8 @@ def ending(context: Context) -> Ending:
     if kind != "retry":
         return Ending(kind)
     counter = chooser.choice(context.counters).name
-    then = chooser.choice(["decline", "fail", "return"])
+    then = chooser.choice(["decline", "fail", "return"]
+                          + ["resignal"] * context.budget.resignal)
     if then == "fail":
         failure = chooser.choice(HIGH_LEVEL_FAILURES)
         context.raised.add(failure)
@@ -370,14 +376,15 @@ def ending(context: Context) -> Ending:
 
 
 @st.composite
-def plans(draw, max_performs: int = 6, max_retries: int = 3) -> Plan:
+def plans(draw, max_performs: int = 6, max_retries: int = 3, resignal: bool = False) -> Plan:
     """Hypothesis strategy: random plans of the shape described in the module docstring."""
-    return generate_plan(DrawChooser(draw), max_performs, max_retries)
+    return generate_plan(DrawChooser(draw), max_performs, max_retries, resignal)
 
 
-def generate(seed: int, max_performs: int = 6, max_retries: int = 3) -> Plan:
+def generate(seed: int, max_performs: int = 6, max_retries: int = 3,
+             resignal: bool = False) -> Plan:
     """The same plan for the same seed."""
-    return generate_plan(RandomChooser(seed), max_performs, max_retries)
+    return generate_plan(RandomChooser(seed), max_performs, max_retries, resignal)
 
 
 # -- rendering ------------------------------------------------------------------------------------
@@ -454,6 +461,8 @@ def ending_text(end: Ending) -> list[str]:
         return ["(return :recovered)"]
     if end.kind == "fail":
         return [f"(cpl:fail '{qualified(end.failure)})"]
+    if end.kind == "resignal":
+        return ["(cpl:fail e)"]
     if end.kind == "decline":
         return [f'(roslisp:ros-warn ({PACKAGE}) "declining ~a" e)']
     return [f"(cpl:do-retry {end.counter} (cpl:retry))", *ending_text(end.then)]
