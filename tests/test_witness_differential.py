@@ -30,8 +30,8 @@ from hypothesis import HealthCheck, Phase, assume, given, settings
 
 from cpl_shim.harness import SHIM_DIR, run_sbcl, sbcl_path
 from cram_sfi.explorer.check import CheckOptions, check
-from worst_case_plans import PACKAGE, PARENTS, Plan, plans
 from test_state_cache import motion_failures
+from worst_case_plans import PACKAGE, PARENTS, Plan, plans
 
 PLANS = int(os.environ.get("CRAM_SFI_WITNESS_PLANS", "50"))
 SLOW_PLANS = 500

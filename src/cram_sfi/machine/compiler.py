@@ -256,7 +256,8 @@ class Compiler:
                 kind, value = local
                 if kind == "macro":
                     return self.compile(self.run_expander(value, form, scope), scope)
-                return n.LocalCall(value, self.compile_args(form, scope), form)
+                local_call = n.UserLocalCall if self.user_code else n.LocalCall
+                return local_call(value, self.compile_args(form, scope), form)
             expansion = self.expand_global_macro(form, scope)
             if expansion is not None:
                 return self.compile(expansion, scope)

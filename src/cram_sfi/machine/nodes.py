@@ -294,6 +294,18 @@ class LocalCall(Node):
         m.apply(self.function.value_in(m), args, self)
 
 
+class UserLocalCall(LocalCall):
+    """A call of a local function written in the analysed sources: the path's current call
+    site, as a UserCall is (`(cpl:retry)` calls the local function RETRY: a retry is
+    reported there)."""
+
+    __slots__ = ()
+
+    def call(self, m, args: tuple) -> None:
+        m.site = self
+        m.apply(self.function.value_in(m), args, self)
+
+
 def evaluate_arguments(m, node, done: tuple, start: int) -> None:
     """Evaluate node.args[start:] left to right after `done`, then call node.call(m, args)."""
     args = node.args
@@ -731,7 +743,10 @@ class Go(Node):
 
     def eval(self, m) -> None:
         frame = self.tagbody.value_in(m)
-        m.exit_to(frame, GoTo(frame, self.index, getattr(self.form, "pos", None)))
+        # where it was written: a `go` a macro made (`(cpl:retry)` calls a local function
+        # that does it) stands at the call of the analysed code being run
+        m.exit_to(frame, GoTo(frame, self.index, getattr(getattr(m.site, "form", None), "pos",
+                                                         None)))
 
 
 class GoTo:
@@ -741,7 +756,7 @@ class GoTo:
     def __init__(self, frame: TagbodyFrame, index: int, place=None):
         self.frame = frame
         self.index = index
-        self.place = place  # where the `go` is (the `cpl:retry` it was written as)
+        self.place = place  # where the `go` was done (the `cpl:retry` call)
 
     def finish(self, m) -> None:
         frame = self.frame
