@@ -48,3 +48,15 @@ def test_unknown_function_note_counts_its_calls():
 def test_colour_only_when_asked():
     assert "\x1b[" not in render_text(a_document())
     assert "\x1b[" in render_text(a_document(), colour=True)
+
+
+def test_non_termination_headline_says_the_plan_can_run_forever():
+    text = render_text(a_document(kind="non-termination", failure=None, repeats_from=0))
+    assert text.splitlines()[0] == "plans.lisp:3:2: error: P:PLAN can run forever: this loop " \
+        "comes back to a state it was in [non-termination]"
+
+
+def test_the_repeating_part_of_a_cycles_witness_is_marked():
+    lines = render_text(a_document(kind="unbounded-retry", repeats_from=0)).splitlines()
+    assert lines[lines.index("    then, over and over:") + 1] == \
+        "    plans.lisp:3:2: COMMON-FAIL:X is signalled"

@@ -128,7 +128,7 @@ class Explorer:
             state = result.state
 
 
-_SLICE_STEPS = 200_000  # steps run between two looks at the clock
+_SLICE_STEPS = 20_000  # steps run between two looks at the clock
 
 
 @contextmanager

@@ -113,8 +113,10 @@ class Witnesses:
                 path.append((index, -1))
                 index = node.alias
                 continue
-            position = next(position for position, child in enumerate(node.children)
-                            if child in marked and self._tight(index, child))
+            position = next((position for position, child in enumerate(node.children)
+                             if child in marked and self._tight(index, child)), None)
+            if position is None:  # not reached from the root (the graph has a cycle)
+                return [(target, -1) for target in sorted(targets)[:1]]
             path.append((index, position))
             index = node.children[position]
         path.append((index, -1))

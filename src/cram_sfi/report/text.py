@@ -71,6 +71,8 @@ def _print_finding(console: Console, plan: dict, finding: dict) -> None:
         if number == finding.get("repeats_from"):
             console.print("    then, over and over:")
         console.print(f"    {_where(step['location'])}: {step['text']}")
+    if finding.get("repeats_from") == len(finding["witness"]):
+        console.print("    then, over and over, the loop (with no step of a witness in it)")
 
 
 def _summary(document: dict) -> Table:
