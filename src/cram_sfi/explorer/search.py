@@ -117,12 +117,13 @@ class Explorer:
                   ) -> tuple[RunResult, int]:
         """Run a state until its path ends, forks or checkpoints, in slices of steps so that
         a long path honours the time limit (`in_time`); the result and the steps taken."""
-        steps = 0
+        steps = jumps = 0
         while True:
             machine = Machine(self.image, self.solver, state)
             machine.checkpoints = self.limits.cache
+            machine.jumps = jumps  # one run, in slices: a loop's `go`s count over them all
             result = machine.run(max(1, min(_SLICE_STEPS, max_steps - steps)))
-            steps += machine.steps
+            steps, jumps = steps + machine.steps, machine.jumps
             if result.kind != "budget" or steps >= max_steps or not in_time():
                 return result, steps
             state = result.state
