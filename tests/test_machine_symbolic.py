@@ -128,7 +128,8 @@ def test_a_symbolic_value_reaching_a_concrete_only_builtin_makes_the_path_incomp
 
 
 def test_the_step_limit_makes_an_endless_loop_incomplete():
-    result = evaluate_source("(loop)", limits=Limits(max_steps=10_000))
+    # (a loop that comes back to the same state, like (loop), is found to run forever)
+    result = evaluate_source("(let ((i 0)) (loop (incf i)))", limits=Limits(max_steps=10_000))
     assert not result.complete
     assert "step limit" in result.incomplete_reasons[0]
 
