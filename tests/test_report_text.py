@@ -74,3 +74,15 @@ def test_assumed_designators_are_listed_as_in_json():
          "location": {"file": "plans.lisp", "line": 4, "column": 6}}]))
     assert "note: P:PLAN: argument ?OBJECT was assumed to be a designator (first used as one " \
            "at plans.lisp:4:6)" in text.splitlines()
+
+
+def test_non_termination_headline_says_the_plan_can_run_forever():
+    text = render_text(a_document(kind="non-termination", failure=None, repeats_from=0))
+    assert text.splitlines()[0] == "plans.lisp:3:2: error: P:PLAN can run forever: this loop " \
+        "comes back to a state it was in [non-termination]"
+
+
+def test_the_repeating_part_of_a_cycles_witness_is_marked():
+    lines = render_text(a_document(kind="unbounded-retry", repeats_from=0)).splitlines()
+    assert lines[lines.index("    then, over and over:") + 1] == \
+        "    plans.lisp:3:2: COMMON-FAIL:X is signalled"
