@@ -30,8 +30,8 @@ from functools import partial
 import immutables
 
 from cram_sfi.lisp.data import Char, Cons, LispVector, Span, Symbol
-from cram_sfi.machine.nodes import Node, TagbodyFrame
-from cram_sfi.machine.shapes import ApplyAgain, CallAgain, shape_of_variable
+from cram_sfi.machine.nodes import Apply, Node, TagbodyFrame
+from cram_sfi.machine.shapes import CallAgain, shape_of_variable
 from cram_sfi.machine.state import State
 from cram_sfi.machine.values import Closure, ConditionObject, Location
 from cram_sfi.model.assumed_designators import designator_of_variable
@@ -45,7 +45,7 @@ _BY_IDENTITY = frozenset({"Builtin", "LambdaInfo",
                           "ConditionClass", "StandardClass", "StructureClass", "BuiltInClass",
                           "Method", "GenericFunction", "Scope", "Package", "function",
                           "builtin_function_or_method", "method", "Image", "Halt"})
-_CALLS_AGAIN = frozenset({CallAgain, ApplyAgain})
+_CALLS_AGAIN = frozenset({CallAgain, Apply})
 _ATOM_TYPES = (int, float, str, bool, type(None), Symbol, Span, Fraction, Char)
 # Leaves worth remembering by identity: symbolic values (printing their term is costly) and
 # objects as lasting as the program (memoising passing numbers and strings would keep them all)

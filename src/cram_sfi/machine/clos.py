@@ -32,6 +32,7 @@ from cram_sfi.lisp.data import (
 from cram_sfi.machine.builtins.numbers import FIXNUM_LIMIT
 from cram_sfi.machine.builtins.random_states import RandomState
 from cram_sfi.machine.builtins.registry import LispError
+from cram_sfi.machine.nodes import Apply
 from cram_sfi.machine.shapes import SHAPES, NeedsShape, is_opaque, shaped, take_shape
 from cram_sfi.machine.streams import LispStream
 from cram_sfi.machine.values import (
@@ -388,8 +389,6 @@ def _dispatch(generic: GenericFunction, m, args, node) -> None:
         if is_opaque(arg):
             cases = _dispatch_cases(m.image, generic, position)
             if cases:
-                from cram_sfi.machine.compiler import Apply
-
                 need = NeedsShape(arg, "INSTANCE", _label(generic.name), cases)
                 take_shape(m, need, Apply(m.image.functions[generic.name], args), m.heap)
                 return

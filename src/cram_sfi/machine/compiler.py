@@ -86,20 +86,6 @@ class SkippedForm(n.Node):
         m.mv = None
 
 
-class Apply(n.Node):
-    """Apply a function value to argument values (used to run macro expanders)."""
-
-    __slots__ = ("function", "args")
-
-    def __init__(self, function: object, args: tuple):
-        self.function = function
-        self.args = args
-        self.form = None
-
-    def eval(self, m) -> None:
-        m.apply(self.function, self.args)
-
-
 def _sym(name: str) -> Symbol:
     return cl_symbol(name)
 

@@ -249,9 +249,8 @@ class Image:
 
         Heap effects are kept (an expander may count in a global); a condition that escapes is
         raised as ExpansionError, a fork or limit as IncompletePath."""
-        from cram_sfi.machine.compiler import Apply
         from cram_sfi.machine.machine import Machine
-        from cram_sfi.machine.nodes import HALT
+        from cram_sfi.machine.nodes import HALT, Apply
 
         state = m.snapshot(node=Apply(function, args), kont=HALT, env=(), handlers=None,
                            mv=None)

@@ -22,6 +22,7 @@ from cram_sfi.machine.builtins.registry import (
 )
 from cram_sfi.machine.nodes import (
     HALT,
+    Apply,
     CatchFrame,
     Frame,
     Node,
@@ -33,7 +34,6 @@ from cram_sfi.machine.nodes import (
 )
 from cram_sfi.machine.shapes import (
     SHAPES,
-    ApplyAgain,
     CallAgain,
     NeedsShape,
     needed_shape,
@@ -398,7 +398,7 @@ class Machine:
                 self.apply(known, args, node)
                 return
             take_shape(self, NeedsShape(function, "FUNCTION", "FUNCALL"),
-                       ApplyAgain(function, args), self.heap)
+                       Apply(function, args), self.heap)
         else:
             raise LispError("TYPE-ERROR", "not a function designator", DATUM=function,
                             EXPECTED_TYPE=self.image.cl("FUNCTION"))
@@ -466,7 +466,7 @@ class Machine:
                 shape_class = needed_shape(name, position)
                 if shape_class is not None:
                     take_shape(self, NeedsShape(arg, shape_class, name),
-                               ApplyAgain(function, args), self.heap)
+                               Apply(function, args), self.heap)
                     return True
         return False
 

@@ -248,6 +248,22 @@ class If(Node):
 # ---------------------------------------------------------------------------------------------
 # Calls
 
+class Apply(Node):
+    """Applies a function value to argument values: to run a macro expander, or to call a
+    function again once a value of unknown shape it was given has taken one (so the state
+    cache describes it by its function and arguments, not by identity)."""
+
+    __slots__ = ("function", "args")
+
+    def __init__(self, function: object, args: tuple):
+        self.function = function
+        self.args = args
+        self.form = None
+
+    def eval(self, m) -> None:
+        m.apply(self.function, self.args)
+
+
 class Call(Node):
     """(name arg...) for a global function `name`."""
 

@@ -24,7 +24,8 @@ from cram_sfi.lisp.data import (
 from cram_sfi.machine.builtins.numbers import number_subtypep, number_type_of
 from cram_sfi.machine.builtins.registry import LispError
 from cram_sfi.machine.constant_forms import is_constant_form
-from cram_sfi.machine.shapes import ApplyAgain, NeedsShape, is_opaque, shaped, take_shape
+from cram_sfi.machine.nodes import Apply
+from cram_sfi.machine.shapes import NeedsShape, is_opaque, shaped, take_shape
 from cram_sfi.machine.streams import LispStream
 from cram_sfi.machine.symbolic import numeric_type_condition
 from cram_sfi.machine.values import Closure, ConditionObject, NativeFunction
@@ -524,7 +525,7 @@ def check_destructuring(m, args, node) -> None:
             return
         else:
             shape_class = "LIST" if count < maximum else "NULL"
-        again = ApplyAgain(m.image.functions[impl_symbol("%CHECK-DESTRUCTURING")], args)
+        again = Apply(m.image.functions[impl_symbol("%CHECK-DESTRUCTURING")], args)
         take_shape(m, NeedsShape(tail, shape_class, "DESTRUCTURING-BIND"), again, m.heap)
         return
     too_short = count < minimum

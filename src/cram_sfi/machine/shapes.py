@@ -339,17 +339,3 @@ class CallAgain(Node):
     def eval(self, m) -> None:
         m.call_builtin(self.builtin, self.args)
 
-
-class ApplyAgain(Node):
-    """Applies a function value again, once the value of unknown shape that stood for the
-    function has taken one."""
-
-    __slots__ = ("function", "args")
-
-    def __init__(self, function: object, args: tuple):
-        self.function = function
-        self.args = args
-        self.form = None
-
-    def eval(self, m) -> None:
-        m.apply(self.function, self.args)
