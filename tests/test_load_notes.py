@@ -232,3 +232,14 @@ def test_a_circular_source_form_is_walked_once(capsys, tmp_path):
         (cpl:def-cram-function go-round () (exe:perform (desig:a motion (type going))))
         """)
     assert code == 1
+
+
+def test_a_handler_class_read_in_a_package_using_one_of_a_system_not_loaded_is_a_warning(
+        capsys, tmp_path):
+    plans = PLANS.replace("(:use :cl)", "(:use :cl :tf-library-not-loaded)") \
+        .replace("(defpackage :typo-plans",
+                 "(tf-library-not-loaded::touch)\n(defpackage :typo-plans")
+    code, err = check(capsys, tmp_path, plans.format(handler="transform-stamped-error"))
+    assert code == 3
+    assert "warning: a handler for TYPO-PLANS::TRANSFORM-STAMPED-ERROR, which names no " \
+           "condition class or type (its package uses TF-LIBRARY-NOT-LOADED" in err

@@ -224,7 +224,13 @@ class _SourceWalker:
     def _undefined_class(self, name: Symbol, span) -> None:
         hint = _suggestion(name, self.condition_names)
         message = f"a handler for {written(name)}, which names no condition class or type"
-        if hint or self._defined_by_the_sources(name.package):
+        missing = self._used_missing_package(name.package)
+        if missing is not None and not hint:
+            self.notes.append(warning(
+                "undefined-failure-class", f"{message} (its package uses {missing.name}, "
+                f"which is defined nowhere: is the system that defines it loaded?); paths "
+                f"reaching the handler are incomplete", span))
+        elif hint or self._defined_by_the_sources(name.package):
             self.notes.append(error("undefined-failure-class", message + hint, span))
         elif not name.package.placeholder:  # a package of cram-sfi's substitutes
             self.notes.append(warning(
@@ -236,6 +242,12 @@ class _SourceWalker:
                 "undefined-failure-class", f"{message} (its package is defined nowhere: is "
                 f"the system that defines it loaded?); paths reaching the handler are "
                 f"incomplete", span))
+
+    @staticmethod
+    def _used_missing_package(package):
+        """A package `package` uses that nothing defines (a system not loaded): a symbol read
+        in `package` may well have been meant as that package's."""
+        return next((used for used in package.use_list if used.placeholder), None)
 
     def _defined_by_the_sources(self, package) -> bool:
         return not package.placeholder and package not in self.image.builtin_packages

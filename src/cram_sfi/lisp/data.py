@@ -65,7 +65,7 @@ class Package:
     """A Common Lisp package: internal and external symbols, used packages, nicknames."""
 
     __slots__ = ("name", "nicknames", "use_list", "internal", "external", "shadowed",
-                 "placeholder")
+                 "placeholder", "substitute")
 
     def __init__(self, name: str, nicknames: Iterable[str] = ()):
         self.name = name
@@ -77,6 +77,9 @@ class Package:
         # Made by the reader for a `pkg:sym` read before any defpackage of `pkg`: the first
         # defpackage that names it (by name or nickname) takes it over.
         self.placeholder = False
+        # One of cram-sfi's own (a substitute for a package of code not loaded): its exports
+        # may lack some of the real package's.
+        self.substitute = False
 
     def find_symbol(self, name: str) -> Symbol | None:
         """The symbol accessible here under `name`: own, then inherited from used packages."""

@@ -648,14 +648,19 @@ class Reader(SharpSignSyntax):
         exported = package.external.get(name) is symbol
         if external and not exported and package not in _LOCKED_PACKAGES:
             if not package.placeholder:
-                self.diagnostics.append(self._not_external(package, name, start))
+                note = self._not_external(package, name, start)
+                if note is not None:
+                    self.diagnostics.append(note)
             package.export(symbol)
         return symbol
 
-    def _not_external(self, package: Package, name: str, start: int) -> Diagnostic:
-        """SBCL's reader rejects `pkg:name` when `name` is not external in `pkg`; we go on
-        (cram-sfi's substitutes of CRAM's packages may lack an export), but say so."""
+    def _not_external(self, package: Package, name: str, start: int) -> Diagnostic | None:
+        """SBCL's reader rejects `pkg:name` when `name` is not external in `pkg`; we go on,
+        but say so. Of a cram-sfi substitute, only when a close external name suggests a typo:
+        the substitute may lack an export the real package has (None: no note)."""
         close = difflib.get_close_matches(name, sorted(package.external), n=1, cutoff=0.8)
+        if package.substitute and not close:
+            return None
         hint = f"; did you mean {package.name}:{close[0]}?" if close else ""
         return warning("not-external", f"{name} is not an external symbol of the package "
                        f"{package.name} (SBCL's reader rejects "
