@@ -86,11 +86,12 @@ def test_eval_of_an_unbounded_retry_says_it_can_repeat_forever(capsys, tmp_path)
                       " (cpl:retry)))\n"
                       "    (exe:perform (desig:a motion (type going)))))\n")
     code, out, _ = run(capsys, "eval", str(source), "--format", "json", "--expr", "(again)")
-    outcomes = json.loads(out)["outcomes"]
-    assert {"kind": "unbounded", "printed": "a state recurs on its own path: under the worst "
-                                            "case the evaluation repeats forever"} in outcomes
-    assert all(outcome["printed"] for outcome in outcomes)
-    assert code == 0
+    report = json.loads(out)
+    forever = "can run forever: it comes back to a state it was in (a retry without a bound, " \
+              "or a loop that never ends)"
+    assert {"kind": "incomplete", "printed": forever} in report["outcomes"]
+    assert report["complete"] is False and report["incomplete_reasons"] == [forever]
+    assert code == 3
 
 
 def test_eval_uses_the_model_file_beside_the_sources(capsys, tmp_path):

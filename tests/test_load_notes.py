@@ -243,3 +243,4 @@ def test_a_handler_class_read_in_a_package_using_one_of_a_system_not_loaded_is_a
     assert code == 3
     assert "warning: a handler for TYPO-PLANS::TRANSFORM-STAMPED-ERROR, which names no " \
            "condition class or type (its package uses TF-LIBRARY-NOT-LOADED" in err
+

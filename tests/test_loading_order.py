@@ -122,8 +122,8 @@ def test_the_check_report_lists_assumed_globals(tmp_path, capsys):
     assert plan["verdict"] == "escapes"
 
 
-def test_an_instance_of_a_class_over_a_library_not_loaded_is_any_value():
-    result = evaluate_source("(defclass world (bullet:bt-world) ()) (make-instance 'world)")
-    assert [o.kind for o in result.outcomes] == ["value"]
-    assert result.incomplete_reasons == [
-        "unknown functions assumed to return any value: class BULLET:BT-WORLD"]
+def test_an_instance_of_a_class_over_a_library_not_loaded_is_an_instance_of_it():
+    result = evaluate_source("(defclass world (bullet:bt-world) ((name :initarg :name)))"
+                             "(slot-value (make-instance 'world :name :kitchen) 'name)")
+    assert [(o.kind, o.printed) for o in result.outcomes] == [("value", ":KITCHEN")]
+    assert result.complete

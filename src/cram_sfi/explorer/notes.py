@@ -104,11 +104,20 @@ def _undefined_operators(image, walker: _SourceWalker) -> list[Diagnostic]:
         hint = _suggestion(name, fbound)
         if binding_forms:
             walker.flagged.update(id(argument) for argument in binding_forms)
-            notes.append(error(
-                "undefined-operator",
-                f"{written(name)} is not defined as a macro or function, and its arguments "
-                f"are binding forms (a misspelt macro?){hint}", form.pos))
+            message = f"{written(name)} is not defined as a macro or function, and its " \
+                      f"arguments are binding forms (a misspelt macro?){hint}"
+            package = name.package
+            if hint or package is None or not (package.placeholder or package.substitute):
+                notes.append(error("undefined-operator", message, form.pos))
+            else:  # a macro of code not loaded, or one cram-sfi's substitute lacks
+                notes.append(warning("undefined-operator", f"{message}; its package "
+                                     f"{package.name} is {_not_loaded(package)}", form.pos))
     return notes
+
+
+def _not_loaded(package) -> str:
+    return "defined nowhere (a system not loaded?)" if package.placeholder \
+        else "cram-sfi's substitute, which may lack it"
 
 
 def undefined_function_notes(image) -> list[Diagnostic]:
