@@ -159,3 +159,14 @@ def test_a_type_error_names_the_shape_its_type_takes():
     assert shape_class_of_type("(UNSIGNED-BYTE 4)") == "INTEGER"
     assert shape_class_of_type("DOUBLE-FLOAT") == "NUMBER"
     assert shape_class_of_type("STRING") is None
+
+
+
+def test_a_value_found_eql_to_a_float_is_that_float():
+    assert values("(let ((x (unknown))) (if (eql x 1.5) (if (= (+ x 1) 2.5) :yes :no) :other))") \
+        == {":YES", ":OTHER"}
+
+
+def test_a_value_found_eql_to_a_float_is_no_integer():
+    assert outcomes("(let ((x (unknown))) (if (eql x 1.5) (nth x '(a b)) :other))") \
+        == {("condition", "COMMON-LISP:TYPE-ERROR"), ("value", ":OTHER")}

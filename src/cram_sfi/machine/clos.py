@@ -33,7 +33,7 @@ from cram_sfi.machine.builtins.numbers import FIXNUM_LIMIT
 from cram_sfi.machine.builtins.random_states import RandomState
 from cram_sfi.machine.builtins.registry import LispError
 from cram_sfi.machine.nodes import Apply
-from cram_sfi.machine.shapes import SHAPES, NeedsShape, is_opaque, shaped, take_shape
+from cram_sfi.machine.shapes import NeedsShape, shaped_arguments, take_shape
 from cram_sfi.machine.streams import LispStream
 from cram_sfi.machine.values import (
     Closure,
@@ -43,7 +43,7 @@ from cram_sfi.machine.values import (
     NativeFunction,
     SlotSpec,
 )
-from cram_sfi.solver.terms import Sym
+from cram_sfi.solver.terms import Sym, is_opaque
 
 
 @dataclass(eq=False)
@@ -383,8 +383,7 @@ def generic_function(image, name: object) -> GenericFunction:
 
 
 def _dispatch(generic: GenericFunction, m, args, node) -> None:
-    if m.heap.get(SHAPES) is not None:
-        args = tuple(shaped(m.heap, arg) for arg in args)
+    args = shaped_arguments(m.heap, args)
     for position, arg in enumerate(args):
         if is_opaque(arg):
             cases = _dispatch_cases(m.image, generic, position)

@@ -33,11 +33,11 @@ from cram_sfi.machine.nodes import (
     UnwindResume,
 )
 from cram_sfi.machine.shapes import (
-    SHAPES,
     CallAgain,
     NeedsShape,
     needed_shape,
     shaped,
+    shaped_arguments,
     shaped_deeply,
     take_shape,
 )
@@ -50,7 +50,7 @@ from cram_sfi.machine.values import (
     Location,
     NativeFunction,
 )
-from cram_sfi.solver.terms import Sym, fresh_symbol
+from cram_sfi.solver.terms import Sym, fresh_symbol, is_opaque
 
 _POSITION = re.compile(r":[0-9]+:[0-9]+")  # a file:line:col in a reason
 
@@ -392,7 +392,7 @@ class Machine:
                 self.call_primitive(implementation, args, node)
         elif kind is Symbol:
             self.call_global(function, args, node)
-        elif kind is Sym and function.sort == "object" and function.fresh:
+        elif kind is Sym and is_opaque(function):
             known = shaped(self.heap, function)
             if known is not function:
                 self.apply(known, args, node)
@@ -410,8 +410,7 @@ class Machine:
         if count < builtin.min_args or (builtin.max_args is not None and count > builtin.max_args):
             raise _arity_error(builtin.symbol_name, count)
         heap = self.heap
-        if SHAPES in heap:
-            args = tuple(shaped(heap, arg) for arg in args)
+        args = shaped_arguments(heap, args)
         try:
             for arg in args:
                 if type(arg) is Sym:
@@ -461,8 +460,7 @@ class Machine:
         (a sequence is taken to be a list). True: the path forks to call it again."""
         name = function.info.name.name
         for position, arg in enumerate(args):
-            if type(arg) is Sym and arg.sort == "object" and arg.fresh \
-                    and shaped(self.heap, arg) is arg:
+            if is_opaque(arg) and shaped(self.heap, arg) is arg:
                 shape_class = needed_shape(name, position)
                 if shape_class is not None:
                     take_shape(self, NeedsShape(arg, shape_class, name),

@@ -25,12 +25,12 @@ from cram_sfi.machine.builtins.numbers import number_subtypep, number_type_of
 from cram_sfi.machine.builtins.registry import LispError
 from cram_sfi.machine.constant_forms import is_constant_form
 from cram_sfi.machine.nodes import Apply
-from cram_sfi.machine.shapes import NeedsShape, is_opaque, shaped, take_shape
+from cram_sfi.machine.shapes import NeedsShape, shaped, take_shape
 from cram_sfi.machine.streams import LispStream
 from cram_sfi.machine.symbolic import numeric_type_condition
 from cram_sfi.machine.values import Closure, ConditionObject, NativeFunction
 from cram_sfi.reader.readtable import Readtable
-from cram_sfi.solver.terms import Sym
+from cram_sfi.solver.terms import Sym, is_opaque
 
 PRIMITIVES: dict[str, object] = {}
 

@@ -37,6 +37,7 @@ from __future__ import annotations
 import functools
 import re
 from dataclasses import dataclass
+from fractions import Fraction
 from importlib import resources
 
 import immutables
@@ -96,11 +97,6 @@ TAILS = _TailsKey()
 _NO_SHAPES: immutables.Map = immutables.Map()
 
 
-def is_opaque(value: object) -> bool:
-    """An opaque symbolic object of its own (a lone variable), which may take a shape."""
-    return type(value) is Sym and value.sort == "object" and value.fresh
-
-
 def shaped(heap: immutables.Map, value: object) -> object:
     """`value` as this path knows it: the shape of an opaque value that has one, else itself."""
     if type(value) is Sym and value.fresh:
@@ -110,6 +106,13 @@ def shaped(heap: immutables.Map, value: object) -> object:
             if known is not None and known.value is not None:
                 return known.value
     return value
+
+
+def shaped_arguments(heap: immutables.Map, args: tuple) -> tuple:
+    """The arguments of a call as this path knows them (see `shaped`)."""
+    if SHAPES not in heap:
+        return args
+    return tuple(shaped(heap, arg) for arg in args)
 
 
 def shaped_deeply(heap: immutables.Map, value: object) -> object:
@@ -247,14 +250,12 @@ def shape_constraint(value: Sym, case: str, shape: object, involved: bool) -> Sy
     if involved:
         sample = _SAMPLES.get(case, shape) if type(case) is str else shape
         for predicate, test in TYPE_PREDICATES.values():
-            if sample is not None:
-                clauses.append(predicate(term) if test(sample) else z3.Not(predicate(term)))
+            clauses.append(predicate(term) if test(sample) else z3.Not(predicate(term)))
         for literal, literal_value in LITERALS.values():
             if case in ("REAL", "INTEGER") and _is_number(literal_value):
-                clauses.append(z3.Implies(term == literal,
-                                          shape.term == _number_term(literal_value, shape)))
+                clauses.append(z3.Implies(term == literal, _eql_number(shape, literal_value)))
                 variables |= shape.variables
-            elif case != "NIL" and sample is not None:
+            elif case != "NIL":
                 clauses.append(term != literal)
     condition = clauses[0] if len(clauses) == 1 else z3.And(*clauses)
     return Sym(condition, "bool", frozenset(variables))
@@ -264,12 +265,13 @@ def _is_number(value: object) -> bool:
     return isinstance(value, int | float) and not isinstance(value, bool)
 
 
-def _number_term(number: int | float, shape: Sym) -> z3.ExprRef:
-    from fractions import Fraction
-
-    if shape.sort == "int":
-        return z3.IntVal(int(number)) if float(number).is_integer() else z3.BoolVal(False)
-    return z3.RealVal(Fraction(number))
+def _eql_number(shape: Sym, number: int | float) -> z3.BoolRef:
+    """'The numeric shape is eql to `number`': an integer shape only to an integer, a real
+    one (a float) only to a float, as EQL compares types too."""
+    if (shape.sort == "int") != isinstance(number, int):
+        return z3.BoolVal(False)
+    return shape.term == (z3.IntVal(number) if shape.sort == "int"
+                          else z3.RealVal(Fraction(number)))
 
 
 def with_shape(heap: immutables.Map, value: Sym, shape: object, place: Shape,

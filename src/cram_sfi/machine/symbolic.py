@@ -18,7 +18,7 @@ from cram_sfi.machine.builtins.predicates import ATOMIC_TYPES, NUMBER_TYPES
 from cram_sfi.machine.builtins.registry import Builtin, LispError, Values
 from cram_sfi.machine.shapes import NeedsShape, needed_shape
 from cram_sfi.machine.values import IncompletePath
-from cram_sfi.solver.terms import TRUTHY, Atom, Sym, literal, type_predicate
+from cram_sfi.solver.terms import TRUTHY, Atom, Sym, is_opaque, literal, type_predicate
 
 # Builtins that never look inside their arguments.
 STRUCTURAL = frozenset({
@@ -107,7 +107,7 @@ def _ask_for_shapes(name: str, args: tuple) -> None:
     """A value of unknown shape passed where the function needs a list, a number, ... takes
     that shape (the function then runs on it)."""
     for position, arg in enumerate(args):
-        if type(arg) is Sym and arg.sort == "object" and arg.fresh:
+        if is_opaque(arg):
             shape_class = needed_shape(name, position)
             if shape_class is not None:
                 raise NeedsShape(arg, shape_class, name)
@@ -141,7 +141,7 @@ def _decided_for_designator(m, builtin: Builtin, args: tuple) -> object | None:
 def _numeric(value: object) -> tuple[z3.ExprRef, frozenset[str], str]:
     """(term, variables, sort) of a number, concrete or symbolic."""
     if type(value) is Sym:
-        if value.sort == "object" and value.fresh:
+        if is_opaque(value):
             raise NeedsShape(value, "NUMBER")
         if value.sort not in ("int", "real"):
             raise LispError("TYPE-ERROR", "not a number", DATUM=value)

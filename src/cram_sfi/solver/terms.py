@@ -106,6 +106,12 @@ class Sym:
 _VARIABLE_MAKERS = {"int": z3.Int, "real": z3.Real, "bool": z3.Bool}
 
 
+def is_opaque(value: object) -> bool:
+    """An opaque symbolic object of its own (a fresh variable): a value nothing is known of,
+    which may take a shape (machine/shapes.py)."""
+    return type(value) is Sym and value.sort == "object" and value.fresh
+
+
 def fresh_symbol(sort: str, name: str) -> Sym:
     return Sym(None, sort, frozenset([name]), name, literal=sort in ("bool", "object"),
                fresh=True)

@@ -24,7 +24,7 @@ from typing import Protocol
 from cram_sfi.lisp.data import COMMON_LISP, NIL, Symbol
 from cram_sfi.lisp.errors import LispError
 from cram_sfi.machine.builtins.heap_arrays import HeapArray
-from cram_sfi.solver.terms import Sym
+from cram_sfi.solver.terms import is_opaque
 
 
 class HeapArgument(LispError):
@@ -48,7 +48,7 @@ def type_error(datum: object, expected_type: str) -> Exception:
     of unknown shape, instead: the request that it take a shape of that type (see
     machine/shapes.py), or, for a type no shape is made for, the end of the path as
     incomplete (the value may well be of that type: an error would be a false finding)."""
-    if type(datum) is Sym and datum.sort == "object" and datum.fresh:
+    if is_opaque(datum):
         from cram_sfi.machine.shapes import NeedsShape, shape_class_of_type
         from cram_sfi.machine.values import IncompletePath
 
@@ -74,7 +74,7 @@ def _unknown_end(datum: object) -> object:
     tail = datum
     while type(tail) is Cons:
         tail = tail.cdr
-    return tail if type(tail) is Sym and tail.sort == "object" and tail.fresh else datum
+    return tail if is_opaque(tail) else datum
 
 
 def plain_type_error(datum: object, expected_type: str) -> LispError:
