@@ -14,7 +14,7 @@ from hypothesis import strategies as st
 from cram_sfi.cli import main
 from cram_tree import cram_root
 
-FUZZ_SETTINGS = settings(max_examples=25, deadline=None,
+FUZZ_SETTINGS = settings(max_examples=25, deadline=None, derandomize=True, database=None,
                          suppress_health_check=[HealthCheck.function_scoped_fixture,
                                                 HealthCheck.too_slow])
 

@@ -207,10 +207,7 @@ def define_class(image, form: Cons, thunks: tuple) -> Symbol:
             default_initargs = tuple(_pairs(list(iter_list(option.cdr))))
     parents = tuple(_superclass(image, p) for p in parent_names)
     for parent in parents:
-        if isinstance(parent, BuiltInClass):
-            raise LispError("SIMPLE-ERROR", f"The class {_label(parent.name)} was specified as "
-                            f"a superclass of the class {_label(name)}, but the metaclass "
-                            f"{parent.metaclass} is not compatible with STANDARD-CLASS.")
+        _check_superclass(parent, name)
     cls = StandardClass(name, parents or (_standard_object(image),), tuple(slots),
                         default_initargs=default_initargs)
     cls.precedence = _precedence(cls)
@@ -223,6 +220,17 @@ def define_class(image, form: Cons, thunks: tuple) -> Symbol:
             generic_function(image, reader).add(
                 Method("primary", (name,), _native(reader, partial(_read_slot, spec.name))))
     return name
+
+
+def _check_superclass(parent, name: Symbol) -> None:
+    """A standard class cannot inherit from a built-in class or a structure (SBCL's
+    INVALID-SUPERCLASS, an error)."""
+    metaclass = _metaclass(parent)
+    if metaclass in (None, "STANDARD-CLASS"):
+        return
+    raise LispError("SIMPLE-ERROR", f"The class {_label(parent.name)} was specified as "
+                    f"a superclass of the class {_label(name)}, but the metaclass "
+                    f"{metaclass} is not compatible with STANDARD-CLASS.")
 
 
 def _standard_object(image) -> StandardClass:

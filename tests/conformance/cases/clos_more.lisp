@@ -209,3 +209,7 @@
 
 ;;; case: a-built-in-class-is-no-superclass-of-a-standard-class
 (handler-case (progn (defclass bic-table (hash-table) ()) :made) (error () :error))
+
+;;; case: a-structure-is-no-superclass-of-a-standard-class
+(defstruct sic-point x)
+(handler-case (progn (defclass sic-point-class (sic-point) ()) :made) (error () :error))
