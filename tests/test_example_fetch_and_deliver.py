@@ -207,17 +207,18 @@ def test_thirteen_distinct_failure_types(model):
     assert len({f for entry in atomic.values() for f in entry["failures"]}) == 13
 
 
-def test_seven_reasoning_subroutines(model):
-    from cram_sfi.model import DEFAULT_MODEL
+def test_seven_reasoning_subroutines():
+    from cram_sfi.explorer import Session
 
-    default = tomllib.loads(DEFAULT_MODEL.read_text())["functions"]
-    reasoning = {name for table in (default, model["functions"])
-                 for name, entry in table.items() if entry.get("reasoning")}
-    assert reasoning == {"desig:reference", "desig:next-solution", "cram-tf:robot-current-pose",
-                         "fd-reasoning:check-navigating-collisions",
-                         "fd-reasoning:check-picking-up-collisions",
-                         "fd-reasoning:check-placing-collisions",
-                         "fd-reasoning:check-environment-collisions"}
+    session = Session()
+    session.load_paths([str(EXAMPLE / "fetch-and-deliver.asd")])
+    session.use_model(str(EXAMPLE / "cram-sfi.toml"))
+    reasoning = {symbol.qualified_name() for symbol, entry in session.image.model.functions.items()
+                 if entry.reasoning}
+    assert reasoning == {"CRAM-DESIGNATORS:REFERENCE", "CRAM-DESIGNATORS:NEXT-SOLUTION",
+                         "CRAM-TF:ROBOT-CURRENT-POSE",
+                         *(f"FETCH-AND-DELIVER-REASONING:CHECK-{kind}-COLLISIONS"
+                           for kind in ("NAVIGATING", "PICKING-UP", "PLACING", "ENVIRONMENT"))}
 
 
 def test_eight_high_level_and_four_low_level_action_types(model):

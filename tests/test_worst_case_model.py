@@ -308,3 +308,24 @@ def test_a_plan_mapping_needs_a_function(tmp_path):
 def test_invalid_toml_is_an_error_with_its_line(tmp_path):
     (error,) = model_errors('[motions.going\n', tmp_path)
     assert ":1: error: invalid TOML" in error
+
+
+def test_a_function_of_a_package_nobody_defines_is_an_error_in_the_users_model(tmp_path):
+    (error,) = model_errors('[functions."no-such-plans::go"]\n', tmp_path)
+    assert ":1: error: 'no-such-plans::go': no package NO-SUCH-PLANS is defined by the " \
+           "loaded sources" in error
+
+
+def test_the_default_models_entries_for_systems_not_loaded_are_left_out(tmp_path):
+    session = session_with("", None, tmp_path)
+    names = {symbol.qualified_name() for symbol in session.image.model.functions}
+    assert "CRAM-DESIGNATORS:REFERENCE" in names
+    assert not any(name.startswith("CRAM-PR2-PROJECTION:") for name in names)
+
+
+def test_the_default_model_makes_the_projections_drive_an_atomic_action(tmp_path):
+    session = session_with("(defpackage :cram-pr2-projection (:nicknames :pr2-proj) (:use :cl))"
+                           "(defun pr2-proj::drive (target) (error \"the Bullet world\"))",
+                           None, tmp_path)
+    assert sorted(outcomes_in(session, "(pr2-proj::drive :pose)")) == [
+        "CRAM-COMMON-FAILURES:NAVIGATION-POSE-UNREACHABLE", "NIL"]

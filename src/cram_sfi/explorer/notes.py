@@ -22,9 +22,9 @@ import difflib
 from collections.abc import Iterable, Iterator
 
 from cram_sfi.diagnostics import Diagnostic, error, warning
-from cram_sfi.lisp.data import NIL, QUASIQUOTE, Cons, Symbol, cl_symbol, list_items
-from cram_sfi.lisp.errors import LispError
+from cram_sfi.lisp.data import QUASIQUOTE, Cons, Symbol, cl_symbol, list_items
 from cram_sfi.machine.language import is_fbound
+from cram_sfi.machine.types import names_type
 
 _LAMBDA = cl_symbol("LAMBDA")
 _QUOTE = cl_symbol("QUOTE")
@@ -224,11 +224,7 @@ class _SourceWalker:
                     self._undefined_class(name, clause.pos or form.pos)
 
     def _is_type(self, name: Symbol) -> bool:
-        try:
-            self.image.typep(None, NIL, name)
-        except LispError:
-            return False
-        return True
+        return names_type(self.image, name)
 
     def _undefined_class(self, name: Symbol, span) -> None:
         hint = _suggestion(name, self.condition_names)

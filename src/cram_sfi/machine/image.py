@@ -160,25 +160,36 @@ class Image:
         self.functions[name] = function
 
     def assumable_global(self, symbol: Symbol) -> bool:
-        """Whether an unbound global variable belongs to code that is not loaded, so that its
-        value is assumed: its package was never defined (a system not found) or is one of
-        cram-sfi's substitutes. A variable of loaded code that is unbound is unbound."""
-        if symbol in self.unknown_globals:
-            return True
-        package = symbol.package
-        return package is not None and (package.placeholder or package in self.builtin_packages)
+        """Whether an unbound global variable may belong to code that is not loaded, so that
+        its value is assumed (see packages_not_loaded_for). A variable of loaded code that is
+        unbound is unbound."""
+        return symbol in self.unknown_globals or bool(self.packages_not_loaded(symbol))
 
     def packages_not_loaded_for(self, operator: Symbol) -> list:
         """The packages of code that is not loaded which could define `operator`, an operator
-        nobody defined: its own package if that package was never defined (a system not found)
-        or is a substitute's, else the never-defined packages its package uses (whose exports
-        are unknown: the symbol could be one of them). Empty: `operator` is simply undefined."""
+        nobody defined. Empty: `operator` is simply undefined."""
         from cram_sfi.machine.language import is_fbound
 
-        package = operator.package
-        if package is None or is_fbound(self, operator):
+        if is_fbound(self, operator):
             return []
-        if self.assumable_global(operator):
+        return self.packages_not_loaded(operator)
+
+    def packages_not_loaded(self, symbol: Symbol) -> list:
+        """The packages of code that is not loaded that `symbol` could belong to: its own
+        package if it is a substitute's, else packages_never_defined."""
+        package = symbol.package
+        if package in self.builtin_packages:
+            return [package]
+        return self.packages_never_defined(symbol)
+
+    def packages_never_defined(self, symbol: Symbol) -> list:
+        """The packages nobody defined (of systems not found) that `symbol` could belong to:
+        its own, else those its package uses (whose exports are unknown: reading a name they
+        export interned it in the using package, where SBCL would have found theirs)."""
+        package = symbol.package
+        if package is None:
+            return []
+        if package.placeholder:
             return [package]
         return [used for used in package.use_list if used.placeholder]
 

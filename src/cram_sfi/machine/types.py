@@ -53,15 +53,32 @@ def typep(image, m, value: object, spec: object) -> bool:
         return isinstance(value, ConditionObject) and value.cls.is_subclass_of(cls)
     if spec is FUNCTION or spec is COMPILED_FUNCTION:
         return isinstance(value, Closure | NativeFunction)
+    answer = _defined_typep(image, value, spec)
+    if answer is None and isinstance(spec, Symbol) and not isinstance(value, ConditionObject) \
+            and image.packages_never_defined(spec):
+        # A data type of a system not found (cl-transforms:pose): a class nobody defined, so
+        # no value the path knows is of it (an opaque value's test is a choice, above). A
+        # condition stays unknown: the system may name a failure type of its own for one
+        # (a handler's test is then incomplete). A substitute's types are all known.
+        answer = False
+    if answer is None:
+        raise LispError("SIMPLE-ERROR", f"unknown type specifier {_name(spec)}")
+    return answer
+
+
+def _defined_typep(image, value: object, spec: object) -> bool | None:
+    """typep of a built-in type or a class; None when `spec` names neither."""
     from cram_sfi.machine.builtins.predicates import builtin_typep
 
     answer = builtin_typep(value, spec)
-    if answer is None:
-        answer = image.extra_typep(value, spec)
-    if answer is None:
-        name = spec.qualified_name() if isinstance(spec, Symbol) else repr(spec)
-        raise LispError("SIMPLE-ERROR", f"unknown type specifier {name}")
-    return answer
+    return image.extra_typep(value, spec) if answer is None else answer
+
+
+def names_type(image, name: Symbol) -> bool:
+    """Whether someone defined `name` as a type: a class, a condition class, a DEFTYPE or a
+    built-in type (typep also takes the name of a type of a system not found)."""
+    return name in (T, NIL, FUNCTION, COMPILED_FUNCTION) or name in image.type_expanders \
+        or name in image.condition_classes or _defined_typep(image, NIL, name) is not None
 
 
 def expand_type(image, m, spec: object) -> object:

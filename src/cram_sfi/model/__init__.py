@@ -80,9 +80,12 @@ _ENTRY_KEYS = {
 class ModelReader:
     """Reads one model file against the loaded image (for symbols and condition classes)."""
 
-    def __init__(self, path: str, image):
+    def __init__(self, path: str, image, only_loaded_packages: bool = False):
+        """`only_loaded_packages`: an entry naming a package nobody defined is left out (the
+        default model covers CRAM systems a user may not load), not an error."""
         self.path = path
         self.image = image
+        self.only_loaded_packages = only_loaded_packages
         self.text = Path(path).read_text() if Path(path).exists() else None
         self.errors: list[Diagnostic] = []
 
@@ -184,6 +187,12 @@ class ModelReader:
     def _symbol(self, text: str, section: str, name: str, key: str | None = None):
         from cram_sfi.reader import Reader, ReaderError
 
+        package_name, colon, _ = text.partition(":")
+        if colon and package_name and self.image.registry.find(package_name.upper()) is None:
+            if not self.only_loaded_packages:
+                self._error(f"{text!r}: no package {package_name.upper()} is defined by the "
+                            f"loaded sources", section, name, key)
+            return None
         try:
             symbol = Reader(text, self.path, self.image.registry).read()
         except ReaderError:
@@ -249,7 +258,7 @@ def find_model_file(paths: list[str]) -> str | None:
 
 
 def load_model(image, user_model: str | None = None) -> Model:
-    model = ModelReader(str(DEFAULT_MODEL), image).read()
+    model = ModelReader(str(DEFAULT_MODEL), image, only_loaded_packages=True).read()
     if user_model is not None:
         model = model.extended_by(ModelReader(user_model, image).read())
     return model
