@@ -329,3 +329,30 @@ def test_the_default_model_makes_the_projections_drive_an_atomic_action(tmp_path
                            None, tmp_path)
     assert sorted(outcomes_in(session, "(pr2-proj::drive :pose)")) == [
         "CRAM-COMMON-FAILURES:NAVIGATION-POSE-UNREACHABLE", "NIL"]
+
+
+WORLD_FACTS = """\
+(defpackage :world-facts (:use :cl :cram-prolog))
+(in-package :world-facts)
+(def-fact-group holding (in-hand)
+  (<- (in-hand ?object) (fail)))
+(defun holding () (prolog:prolog '(in-hand ?object)))
+"""
+
+
+def test_a_predicate_the_world_answers_has_no_solution_or_one_of_unknown_values(tmp_path):
+    session = session_with(WORLD_FACTS, '[predicates."world-facts::in-hand"]\n', tmp_path)
+    (one, none) = sorted(outcomes_in(session, "(world-facts::holding)"))
+    assert none == "NIL"
+    assert one.startswith("(((WORLD-FACTS::?OBJECT . #<SYMBOLIC OBJECT")
+
+
+def test_without_a_model_entry_a_predicate_is_answered_by_its_rules(tmp_path):
+    session = session_with(WORLD_FACTS, None, tmp_path)
+    assert outcomes_in(session, "(world-facts::holding)") == ["NIL"]
+
+
+def test_the_default_model_makes_cram_occasions_facts_of_the_world(tmp_path):
+    session = session_with("(defpackage :cram-plan-occasions-events (:nicknames :cpoe) "
+                           "(:use :cl) (:export #:object-in-hand))", None, tmp_path)
+    assert len(outcomes_in(session, "(prolog:prolog '(cpoe:object-in-hand ?o))")) == 2

@@ -3,7 +3,8 @@
 The model is declared in TOML (see docs/model.md): `[motions.TYPE]` and `[actions.TYPE]` make
 performing a designator of that kind and type atomic; `[functions."pkg::name"]` replaces a
 function by its worst case (an atomic action at the user's cut-off, or a reasoning
-subroutine); `[plans.TYPE]` maps an action type to the plan that performs it. The default
+subroutine); `[predicates."pkg:name"]` makes a Prolog predicate a fact of the world (any
+solution or none); `[plans.TYPE]` maps an action type to the plan that performs it. The default
 model for CRAM's own packages ships in `default.toml`; a user's `cram-sfi.toml` (or `--model`)
 extends and overrides it, entry by entry.
 """
@@ -56,11 +57,14 @@ class Model:
     functions: dict[Symbol, WorstCase] = field(default_factory=dict)
     plans: dict[str, PlanMapping] = field(default_factory=dict)
     files: list[str] = field(default_factory=list)
+    # Prolog predicates whose answers are the world's: a goal of one has no solution, or one
+    # with its unbound arguments bound to fresh unknown values (their rules are not run).
+    predicates: dict[Symbol, str] = field(default_factory=dict)  # symbol -> entry label
 
     def extended_by(self, other: Model) -> Model:
         return Model({**self.motions, **other.motions}, {**self.actions, **other.actions},
                      {**self.functions, **other.functions}, {**self.plans, **other.plans},
-                     self.files + other.files)
+                     self.files + other.files, {**self.predicates, **other.predicates})
 
     def atomic_designator(self, kind: str, type_name: str | None) -> WorstCase | None:
         table = {"MOTION": self.motions, "ACTION": self.actions}.get(kind)
@@ -74,6 +78,7 @@ _ENTRY_KEYS = {
     "actions": {"failures"},
     "functions": {"failures", "result", "min", "max", "per-designator", "reasoning"},
     "plans": {"function", "arguments", "keywords"},
+    "predicates": set(),
 }
 
 
@@ -124,6 +129,11 @@ class ModelReader:
             mapping = self._plan(name, entry)
             if mapping is not None:
                 model.plans[name.upper()] = mapping
+            return
+        if section == "predicates":
+            symbol = self._symbol(name, section, name)
+            if symbol is not None:
+                model.predicates[symbol] = f"predicate {name}"
             return
         worst = self._worst_case(section, name, entry)
         if worst is None:

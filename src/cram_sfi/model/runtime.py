@@ -9,7 +9,7 @@ from __future__ import annotations
 
 from functools import partial
 
-from cram_sfi.lisp.data import NIL, Cons, Symbol, T, keyword
+from cram_sfi.lisp.data import NIL, Cons, Symbol, T, impl_symbol, keyword, lisp_list
 from cram_sfi.machine.builtins.registry import LispError
 from cram_sfi.machine.machine import Primitive, display_name
 from cram_sfi.machine.nodes import Const, Node, UserCall
@@ -34,6 +34,7 @@ from cram_sfi.solver.terms import Sym
 ACTION = keyword("ACTION")
 MOTION = keyword("MOTION")
 TYPE = keyword("TYPE")
+WORLD_PREDICATES = impl_symbol("WORLD-PREDICATES")  # the Prolog engine asks it
 
 
 class SignalFailure(Node):
@@ -89,6 +90,9 @@ def install_model(image, model: Model) -> None:
     """Replace the functions the model declares by their worst case (for an action
     designator, reference and next-solution run its grounding rules first, as CRAM's)."""
     image.model = model
+    world_predicates = lisp_list(list(model.predicates))
+    image.functions[WORLD_PREDICATES] = NativeFunction(WORLD_PREDICATES, Primitive(
+        WORLD_PREDICATES.name, lambda m, args, node: _return(m, world_predicates), 0, 0))
     for symbol, worst in model.functions.items():
         call = partial(call_worst_case, worst, symbol)
         by_rules = _RESOLVED_BY_RULES.get(symbol.qualified_name())

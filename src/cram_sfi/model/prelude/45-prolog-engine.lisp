@@ -227,7 +227,9 @@ group declares are defined from then on, even with no rule."
       (error "PROLOG: ~s is not a goal (predicate argument...)" goal))
     (let ((rules (sfi-impl::%assoc (car goal) (sfi-impl::rule-index)))
           (lisp-handler (sfi-impl::%assoc (car goal) (sfi-impl::prolog-handlers))))
-      (cond (lisp-handler (prove-with-lisp-handler goal (cdr lisp-handler) (cdr rules)
+      (cond ((member (car goal) (sfi-impl::world-predicates) :test #'eq)
+             (prove-anyhow goal bindings success))
+            (lisp-handler (prove-with-lisp-handler goal (cdr lisp-handler) (cdr rules)
                                                    bindings success))
             (rules (prove-with-rules goal (cdr rules) bindings success))
             (t (let ((handler (builtin-handler (car goal))))
@@ -359,7 +361,10 @@ engine does)."
               do (funcall success (cut:lazy-car rest)))
         (prove-with-rules goal rules bindings success))))
 
-;;; The worst case for a predicate nobody defines
+;;; The worst case for a predicate nobody defines, and for one the model says is a fact of
+;;; the world (SFI-IMPL::WORLD-PREDICATES, installed with the model)
+
+(defun sfi-impl::world-predicates () '())
 
 (defvar sfi-impl::*assumed-predicates* '()
   "The predicates this path assumed under the worst case (no rule and no builtin defines
