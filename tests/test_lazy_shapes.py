@@ -77,6 +77,14 @@ def test_destructuring_an_unknown_value_with_an_optional_element_forks_on_its_le
         == {":NONE", "#<SYMBOLIC UNKNOWN-LIST.car!4>"}
 
 
+def test_destructuring_an_unknown_value_takes_a_pattern_longer_than_the_walk_bound():
+    names = " ".join(f"e{i}" for i in range(MAX_LENGTH + 8))
+    (first_and_last,) = values(f"(destructuring-bind ({names}) (unknown-grounding) "
+                               f"(declare (ignorable {names})) (list e0 e{MAX_LENGTH + 7}))")
+    first, last = first_and_last.strip("()").split("> ")
+    assert first.startswith("#<SYMBOLIC UNKNOWN-GROUNDING.car") and first + ">" != last
+
+
 def test_funcall_of_an_unknown_value_calls_an_unknown_function():
     result = evaluated("(funcall (unknown-callback) 1 2)")
     assert result.complete and [o.kind for o in result.outcomes] == ["value"]

@@ -356,3 +356,9 @@ def test_the_default_model_makes_cram_occasions_facts_of_the_world(tmp_path):
     session = session_with("(defpackage :cram-plan-occasions-events (:nicknames :cpoe) "
                            "(:use :cl) (:export #:object-in-hand))", None, tmp_path)
     assert len(outcomes_in(session, "(prolog:prolog '(cpoe:object-in-hand ?o))")) == 2
+
+
+def test_a_motion_declared_to_return_a_designator_returns_one_nothing_is_known_of(tmp_path):
+    session = session_with("", '[motions.seeing]\nresult = "designator"\n', tmp_path)
+    assert outcomes_in(session, "(let ((seen (exe:perform (desig:a motion (type seeing))))) "
+                                "(list (listp seen) (desig:designator-p seen)))") == ["(NIL T)"]

@@ -526,7 +526,9 @@ def check_destructuring(m, args, node) -> None:
         else:
             shape_class = "LIST" if count < maximum else "NULL"
         again = Apply(m.image.functions[impl_symbol("%CHECK-DESTRUCTURING")], args)
-        take_shape(m, NeedsShape(tail, shape_class, "DESTRUCTURING-BIND"), again, m.heap)
+        need = NeedsShape(tail, shape_class, "DESTRUCTURING-BIND",
+                          length=minimum if maximum is NIL else maximum)
+        take_shape(m, need, again, m.heap)
         return
     too_short = count < minimum
     too_long = maximum is not NIL and (count > maximum or tail is not NIL)

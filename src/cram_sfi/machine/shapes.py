@@ -54,15 +54,19 @@ MAX_LENGTH = 4    # so does a lazily made list longer than this (see the docstri
 
 class NeedsShape(Exception):
     """Raised where an operation needs `value` (an opaque object) to be of `shape_class`
-    ("LIST", "CONS", "SEQUENCE", "NUMBER", "INTEGER" or "FUNCTION"); `operation` names it."""
+    ("LIST", "CONS", "SEQUENCE", "NUMBER", "INTEGER" or "FUNCTION"); `operation` names it.
+    `length` is how long a lazily made list may grow for it: an operation that knows how many
+    elements it needs (a destructuring pattern) walks no further, so MAX_LENGTH, the bound of
+    open-ended walks, is not its bound."""
 
     def __init__(self, value: Sym, shape_class: str, operation: str = "",
-                 cases: tuple = ()):
+                 cases: tuple = (), length: int = MAX_LENGTH):
         super().__init__(f"{operation}: an unknown value needs the shape of a {shape_class}")
         self.value = value
         self.shape_class = shape_class
         self.operation = operation
         self.cases = cases or _CASES[shape_class]  # "INSTANCE": given by the dispatch
+        self.length = max(length, MAX_LENGTH)
 
 
 @dataclass(frozen=True, slots=True)
@@ -308,9 +312,9 @@ def take_shape(m, need: NeedsShape, retry, heap: immutables.Map) -> None:
     if place.depth >= MAX_DEPTH:
         raise IncompletePath(f"{operation} needs the shape of a value {place.depth} levels "
                              f"deep in lazily made structure (the bound is {MAX_DEPTH})")
-    if place.position > MAX_LENGTH:
+    if place.position > need.length:
         raise IncompletePath(f"{operation} needs the rest of a lazily made list after "
-                             f"{place.position} elements (the bound is {MAX_LENGTH})")
+                             f"{place.position} elements (the bound is {need.length})")
     involved = value.name in m.path.domains or value.name in m.path.complex_variables
     successors = []
     for case in need.cases:

@@ -74,8 +74,8 @@ class Model:
 
 
 _ENTRY_KEYS = {
-    "motions": {"failures"},
-    "actions": {"failures"},
+    "motions": {"failures", "result"},
+    "actions": {"failures", "result"},
     "functions": {"failures", "result", "min", "max", "per-designator", "reasoning"},
     "plans": {"function", "arguments", "keywords"},
     "predicates": set(),

@@ -209,13 +209,26 @@ def designator_p(m, value: object) -> None:
     m.fork_outcomes([yes, _snapshot(m, NIL)])
 
 
-def _assume(m, value: Sym, condition: Sym) -> AssumedDesignator:
+def unknown_designator(m, base: str) -> Sym:
+    """A fresh value that is a designator nothing is known of (what a motion the model says
+    returns a designator gave back): a fact of the model, not an assumption on the input."""
+    value = m.fresh("object", base)
+    _designate(m, value, _designator_condition(m, value))
+    return value
+
+
+def _designate(m, value: Sym, condition: Sym) -> AssumedDesignator:
     m.path = m.path.add(condition)
     links = m.allocate(Links())
     description = m.allocate(Description())
     designator = AssumedDesignator(UNKNOWN_KIND, NIL, keyword("A"), links, value, description,
                                    value.name)
     m.heap = m.heap.set(DesignatorOf(value), designator)
+    return designator
+
+
+def _assume(m, value: Sym, condition: Sym) -> AssumedDesignator:
+    designator = _designate(m, value, condition)
     span = _site_span(m)
     label = base_name(value.name)
     recorded = m.globals.get(ASSUMED, ())

@@ -345,7 +345,8 @@ def _perform_as(m, designator: Designator, kind: Symbol, type_name: str | None,
     model: Model = m.image.model
     worst = model.atomic_designator(kind.name, type_name)
     if worst is not None:
-        inject(m, worst, designator, call, f"perform {kind.name.lower()} {_lower(type_name)}")
+        inject(m, worst, designator, call, f"perform {kind.name.lower()} {_lower(type_name)}",
+               performed=True)
         return
     if kind is ACTION and type_name in model.plans:
         _call_plan(m, model.plans[type_name], designator, call)
@@ -517,8 +518,10 @@ def call_worst_case(worst: WorstCase, symbol: Symbol, m, args, node) -> None:
            else symbol.qualified_name().lower())
 
 
-def inject(m, worst: WorstCase, argument: object, call: Node | None, label: str) -> None:
-    """Fork into every outcome the worst case allows."""
+def inject(m, worst: WorstCase, argument: object, call: Node | None, label: str,
+           performed: bool = False) -> None:
+    """Fork into every outcome the worst case allows (`performed`: `argument` is the
+    designator performed, whose result is no successor of it)."""
     span = _span(call)
     if worst.per_designator and isinstance(argument, Designator):
         known = links(m, argument).data
@@ -526,11 +529,12 @@ def inject(m, worst: WorstCase, argument: object, call: Node | None, label: str)
             _return(m, known)
             return
     before = m.heap
-    values = _success_values(m, worst, argument)
-    with_successor = m.heap  # a new successor joins the chain only where it is the result
+    values = _success_values(m, worst, argument, performed)
+    with_successor = m.heap  # a new designator exists only where it is the result
     outcomes = []
     for value in values:
-        m.heap = with_successor if isinstance(value, Designator) else before
+        m.heap = before if value is NIL or type(value) is Sym and worst.result == "any" \
+            else with_successor
         outcomes.append(_success_state(m, worst, argument, value, label, span))
     m.heap = before
     for failure in worst.failures:
@@ -541,10 +545,13 @@ def inject(m, worst: WorstCase, argument: object, call: Node | None, label: str)
     m.fork_outcomes(outcomes)
 
 
-def _success_values(m, worst: WorstCase, argument: object) -> list[object]:
+def _success_values(m, worst: WorstCase, argument: object, performed: bool) -> list[object]:
     result = worst.result
     if result == "nil":
         return [NIL]
+    if result in ("designator", "designator-or-nil") and performed:
+        designator = assumed.unknown_designator(m, "RESULT")
+        return [designator] if result == "designator" else [designator, NIL]
     if result in ("designator", "designator-or-nil"):
         designator = _next_designator(m, argument)
         return [designator] if result == "designator" else [designator, NIL]
