@@ -212,6 +212,19 @@ def test_a_retry_counter_in_a_macro_template_is_no_error(capsys, tmp_path):
     assert "undefined-retry-counter" not in err
 
 
+def test_handler_clauses_spliced_into_a_template_are_not_checked(capsys, tmp_path):
+    _code, err = check(capsys, tmp_path, """\
+        (defpackage :typo-plans (:use :cl))
+        (in-package :typo-plans)
+        (defmacro ignoring ((&rest conditions) &body body)
+          `(handler-case (progn ,@body)
+             ,@(loop for condition in conditions collect `(,condition (c) (values nil c)))))
+        (cpl:def-cram-function quietly ()
+          (ignoring (error) (exe:perform (desig:a motion (type going)))))
+        """)
+    assert "undefined-failure-class" not in err
+
+
 def test_a_misspelt_class_in_handler_case_is_an_error(capsys, tmp_path):
     code, err = check(capsys, tmp_path, """\
         (defpackage :typo-plans (:use :cl))

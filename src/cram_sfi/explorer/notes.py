@@ -22,7 +22,15 @@ import difflib
 from collections.abc import Iterable, Iterator
 
 from cram_sfi.diagnostics import Diagnostic, error, warning
-from cram_sfi.lisp.data import QUASIQUOTE, Cons, Symbol, cl_symbol, list_items
+from cram_sfi.lisp.data import (
+    QUASIQUOTE,
+    UNQUOTE,
+    UNQUOTE_SPLICING,
+    Cons,
+    Symbol,
+    cl_symbol,
+    list_items,
+)
 from cram_sfi.machine.language import is_fbound
 from cram_sfi.machine.types import names_type
 
@@ -217,8 +225,8 @@ class _SourceWalker:
 
     def _check_clauses(self, clauses: object, form: Cons) -> None:
         for clause in list_items_or_empty(clauses):
-            if not isinstance(clause, Cons):
-                continue
+            if not isinstance(clause, Cons) or clause.car in (UNQUOTE, UNQUOTE_SPLICING):
+                continue  # in a backquote template, `,@clauses` are computed where it expands
             for name in _type_names(clause.car):
                 if not self._is_type(name):
                     self._undefined_class(name, clause.pos or form.pos)
