@@ -1,6 +1,6 @@
 """Designators nothing is known of: an opaque symbolic value the plan uses as a designator.
 
-The analysed plan's arguments are fully symbolic (CPL.md section 5) and a reasoning subroutine
+The analysed plan's arguments are fully symbolic (docs/semantics.md) and a reasoning subroutine
 may return anything, so they are opaque values. Real plans take designators as arguments and
 read them (`desig:desig-prop-value`, `desig:reference`, `exe:perform` ...). An opaque value
 that the plan uses as a designator is taken to BE one: an assumption about the plan's input,

@@ -1,4 +1,4 @@
-"""The Lisp reader: plan files as text -> Lisp data with source spans (CPL.md section 1)."""
+"""The Lisp reader: plan files as text -> Lisp data with source spans."""
 
 from cram_sfi.reader.errors import ReaderError
 from cram_sfi.reader.features import DEFAULT_FEATURES, feature_name

@@ -1,4 +1,4 @@
-"""The Lisp reader: text -> forms, each with its source span (CPL.md section 1).
+"""The Lisp reader: text -> forms, each with its source span.
 
 The syntax is a readtable's (the standard one unless the caller gives another, see
 readtable.py). A list read from source carries `pos` (its span) on its first cons and `car_pos`

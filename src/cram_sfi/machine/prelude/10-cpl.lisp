@@ -1,6 +1,6 @@
-;;;; The CRAM Planning Language, written from CPL.md over the machine's Common Lisp core.
-;;;; Failure handling is handler-bind, retries are tagbody/go, tasks hide their callers'
-;;;; handlers: the semantics of sections 2 and 3 of CPL.md come out by construction.
+;;;; The CRAM Planning Language over the machine's Common Lisp core (docs/semantics.md states
+;;;; its rules). Failure handling is handler-bind, retries are tagbody/go, tasks hide their
+;;;; callers' handlers: the semantics come out by construction.
 
 (defpackage :cram-language
   (:nicknames :cpl :cpl-impl :cram-language-implementation)

@@ -1,4 +1,4 @@
-;;;; CRAM's failure hierarchy (CPL.md section 6), in CRAM's own package names.
+;;;; CRAM's failure hierarchy (docs/semantics.md), in CRAM's own package names.
 
 (defpackage :cram-common-failures
   (:nicknames :common-fail)

@@ -1,4 +1,4 @@
-;;;; A Prolog interpreter for CRAM's fact groups (R20), written from CPL.md in the machine's
+;;;; A Prolog interpreter for CRAM's fact groups (docs/semantics.md), written in the machine's
 ;;;; Lisp, so that LISP-FUN can call any plan code (symbolic values and forks included).
 ;;;;
 ;;;; Terms are Lisp data; a symbol whose name starts with ? is a variable (? and ?_ are
