@@ -137,6 +137,29 @@ def test_check_action_of_a_type_no_rule_grounds_is_an_error_naming_the_known_typ
     assert "[unknown-action]" in err
 
 
+NESTED_RULES = """
+(defpackage :opening-plans (:use :cl :cram-prolog))
+(in-package :opening-plans)
+(def-fact-group opening-actions (desig:action-grounding)
+  (<- (desig:action-grounding ?action (open-it ?handle))
+    (spec:property ?action (:type :opening))
+    (spec:property ?action (:location ?location))
+    (desig:desig-prop ?location (:in ?handle))))
+(cpl:def-cram-function open-it (?handle)
+  (exe:perform (desig:an action (type pulling) (handle ?handle))))
+"""
+
+
+def test_check_action_leaves_out_inputs_no_grounding_rule_accepts(capsys, tmp_path):
+    # A location without :in is no opening action: no finding at the analysed perform. The
+    # plan's own perform of an action nothing grounds is a finding at its position.
+    (tmp_path / "plans.lisp").write_text(NESTED_RULES)
+    main(["check", str(tmp_path / "plans.lisp"), "--action", "opening", "--format", "json",
+          "--quiet"])
+    [report] = json.loads(capsys.readouterr().out)["plans"]
+    assert findings(report) == [("EXE:DESIGNATOR-REFERENCE-FAILURE", (10, 2))]
+
+
 def test_check_action_gives_the_designator_the_properties_the_rules_read():
     session = Session()
     session.load_paths([str(SYSTEM)])

@@ -89,7 +89,6 @@ DELIVERING_FINDINGS = [
     *[finding for finding in PLACING_FINDINGS if finding[0] != "TIDY-FAIL:PLACEMENT-FAILED"],
 ]
 TRANSPORTING_FINDINGS = [
-    ("EXE:DESIGNATOR-REFERENCE-FAILURE", None, ()),
     ("CL:SIMPLE-ERROR", "tidy_fetch_deliver/src/transporting.lisp:22:2", ()),
     (f"{CF}OBJECT-UNFETCHABLE", "tidy_fetch_deliver/src/transporting.lisp:6:23", ()),
     *[finding for finding in FETCHING_FINDINGS

@@ -144,9 +144,13 @@ def _sort_of(declared: object) -> str:
 
 
 class PerformSymbolicAction(Node):
-    """Performs an action designator of one type whose other properties are symbolic."""
+    """Performs an action designator of one type whose other properties are symbolic. The
+    analysed input is a designator the type's grounding rules accept: a path on which none
+    accepts it is no run of the action's plan (CRAM's perform would signal
+    DESIGNATOR-REFERENCE-FAILURE before any plan runs), so it is left out."""
 
     __slots__ = ("action_type", "names")
+    analysed_input = True   # read by perform (the model's runtime) when nothing grounds it
 
     def __init__(self, action_type: str, names: dict[str, str]):
         self.action_type = action_type
@@ -163,7 +167,7 @@ class PerformSymbolicAction(Node):
             properties.append(lisp_list([key, value]))
         designator = make_designator(m, keyword("ACTION"), lisp_list(properties), keyword("A"))
         perform = m.image.registry.find("CRAM-EXECUTIVE").intern("PERFORM")
-        m.call_global(perform, (designator,), None)
+        m.call_global(perform, (designator,), self)
 
 
 def _action_property_keys(image, action_type: str) -> list[Symbol]:

@@ -462,6 +462,8 @@ def _perform_grounding(designator: Designator, call: Node | None, m, grounding: 
     from cram_sfi.lisp.data import iter_list
 
     if grounding is NIL:
+        if getattr(call, "analysed_input", False):
+            m.stop_infeasible()  # an input outside the analysed action type's domain
         _reference_failure(m, designator, call)
         return
     if not (isinstance(grounding, Cons) and isinstance(grounding.car, Symbol)):
