@@ -178,3 +178,44 @@ def test_a_value_found_eql_to_a_float_is_that_float():
 def test_a_value_found_eql_to_a_float_is_no_integer():
     assert outcomes("(let ((x (unknown))) (if (eql x 1.5) (nth x '(a b)) :other))") \
         == {("condition", "COMMON-LISP:TYPE-ERROR"), ("value", ":OTHER")}
+
+
+# -- hash tables -------------------------------------------------------------------------------
+
+def test_an_unknown_hash_table_has_the_key_with_any_value_or_not():
+    assert values("""(multiple-value-bind (value found) (gethash "torso" (unknown-table))
+                       (if found (if (eq value (unknown-table)) :same :stored) :absent))""") \
+        == {":SAME", ":STORED", ":ABSENT"}
+
+
+def test_an_unknown_hash_table_answers_a_key_the_same_each_time():
+    assert values("""(let ((table (unknown-table)))
+                       (list (eq (gethash :a table) (gethash :a table))
+                             (eq (nth-value 1 (gethash :a table))
+                                 (nth-value 1 (gethash :a table)))))""") == {"(T T)"}
+
+
+def test_an_unknown_hash_table_keeps_what_is_stored_and_removed():
+    assert values("""(let ((table (unknown-table)))
+                       (setf (gethash :a table) 1)
+                       (remhash :b table)
+                       (list (gethash :a table) (nth-value 1 (gethash :b table))))""") \
+        == {"(1 NIL)"}
+
+
+def test_counting_an_unknown_hash_table_is_incomplete_at_its_position():
+    result = evaluated("(hash-table-count (unknown-table))")
+    assert not result.complete
+    assert any("HASH-TABLE-COUNT of a hash table whose entries are unknown" in reason
+               for reason in result.incomplete_reasons)
+
+
+def test_a_key_of_unknown_value_may_be_any_stored_key():
+    assert values("""(let ((table (make-hash-table)))
+                       (setf (gethash 1 table) :one)
+                       (if (nth-value 1 (gethash (unknown-key) table)) :found :absent))""") \
+        == {":FOUND", ":ABSENT"}
+
+
+def test_a_key_of_unknown_value_is_in_no_empty_table():
+    assert values("(nth-value 1 (gethash (unknown-key) (make-hash-table)))") == {"NIL"}

@@ -281,7 +281,7 @@ class Fingerprinter:
         if kind is LispVector:
             return item.items
         if kind.__name__ == "HashContents":
-            return tuple(sorted(item.entries.values(), key=lambda entry: entry[0]))
+            return (*sorted(item.entries.values(), key=lambda entry: entry[0]), item.guessed)
         read = self.fields.get(kind)
         if read is None:
             read = self.fields[kind] = _slot_reader(kind)

@@ -11,7 +11,8 @@ on each:
 - a sequence: NIL or a cons, as for a list;
 - a number (`+`, `<`, `atan`, ...): a fresh real; an integer (`nth`, `ash`, ...): a fresh
   integer;
-- a function (`funcall`): a function nobody defined (any result, like an unknown function).
+- a function (`funcall`): a function nobody defined (any result, like an unknown function);
+- a hash table (`gethash`, ...): a table whose entries are unknown (builtins/hash_tables.py).
 
 Which shape an argument needs is what SBCL declares for it (argument_shapes.txt, recorded
 from SBCL by tools/record-argument-shapes.lisp); a builtin that finds an unknown value where it
@@ -183,7 +184,8 @@ def needed_shape(function_name: str, position: int) -> str | None:
 
 _LIST_SHAPES = ("NIL", "CONS")
 _CASES = {"LIST": _LIST_SHAPES, "NULL": ("NIL",), "SEQUENCE": _LIST_SHAPES, "CONS": ("CONS",),
-          "NUMBER": ("REAL",), "INTEGER": ("INTEGER",), "FUNCTION": ("FUNCTION",)}
+          "NUMBER": ("REAL",), "INTEGER": ("INTEGER",), "FUNCTION": ("FUNCTION",),
+          "HASH-TABLE": ("HASH-TABLE",)}
 
 
 _INTEGER_TYPES = frozenset({"INTEGER", "UNSIGNED-BYTE", "FIXNUM", "BIT", "SIGNED-BYTE",
@@ -222,6 +224,11 @@ def make_shape(m, value: Sym, case: str, place: Shape) -> tuple[object, dict[str
         return m.fresh("int", f"{label}.integer"), {}
     if case == "FUNCTION":
         return m.image.unknown_function_value(label), {}
+    if case == "HASH-TABLE":
+        from cram_sfi.lisp.data import cl_symbol
+        from cram_sfi.machine.builtins.hash_tables import OPEN_CONTENTS, HashTable
+
+        return HashTable(m.allocate(OPEN_CONTENTS), cl_symbol("EQUAL")), {}
     if type(case) is tuple:  # ("INSTANCE", a class or None)
         from cram_sfi.machine.clos import Instance, unknown_subclass
 

@@ -27,6 +27,13 @@ STRUCTURAL = frozenset({
     "SFI-IMPL:PUTHASH", "SFI-IMPL:LOG-MESSAGE",
 })
 
+# Builtins that take symbolic values themselves (a key of unknown value; a table of unknown
+# shape asks for one: machine/builtins/hash_tables.py).
+HANDLES_SYMBOLIC = frozenset({
+    "GETHASH", "REMHASH", "CLRHASH", "HASH-TABLE-COUNT", "HASH-TABLE-SIZE", "HASH-TABLE-TEST",
+    "SFI-IMPL:HASH-TABLE-PAIRS",
+})
+
 # Builtins that store one argument (by position) without looking at it: a symbolic value there
 # is stored as it is.
 STORED_ARGUMENT = {
@@ -52,9 +59,8 @@ def negate(condition: Sym) -> Sym:
 
 def call_symbolic(m, builtin: Builtin, args: tuple) -> None:
     name = builtin.symbol_name
-    if name in STRUCTURAL or _only_stored_symbolic(name, args):
-        m.value = builtin.function(m, *args) if builtin.context else builtin.function(*args)
-        m.mv = None
+    if name in STRUCTURAL or name in HANDLES_SYMBOLIC or _only_stored_symbolic(name, args):
+        _deliver(m, builtin.function(m, *args) if builtin.context else builtin.function(*args))
         return
     if name in _DECIDED_FOR_DESIGNATORS:
         decided = _decided_for_designator(m, builtin, args)
@@ -70,7 +76,10 @@ def call_symbolic(m, builtin: Builtin, args: tuple) -> None:
         _ask_for_shapes(name, args)
         raise IncompletePath(f"a symbolic value reached {name}, which only takes concrete "
                              "values")
-    result = implementation(*args)
+    _deliver(m, implementation(*args))
+
+
+def _deliver(m, result: object) -> None:
     if type(result) is Values:
         m.value, m.mv = result.items[0], result.items
     else:

@@ -4,6 +4,13 @@ The contents are a persistent `HashContents`, so a forked machine state sees its
 Each entry sits in a numbered slot, and iteration (`sfi-impl:hash-table-pairs`) follows the slot
 numbers. Like SBCL, a new key takes the slot most recently freed by `remhash`, else the next new
 one, and `clrhash` starts over; so iteration order is SBCL's insertion-with-reuse order.
+
+A value of unknown shape that reaches a hash-table operation takes the shape of an *open*
+table (machine/shapes.py): one whose entries are unknown. Looking up a key it has no entry for
+gives any value and a present-p nothing is known of, recorded so that the same key gives the
+same answer on the rest of the path; storing and removing are as in any table. A key of
+unknown value may be any stored key: its lookup gives any value too (a table with no entries
+excepted). Iterating over an open table, or counting it, ends the path as incomplete.
 """
 
 from __future__ import annotations
@@ -36,6 +43,8 @@ from cram_sfi.machine.builtins.registry import (
     type_error,
 )
 from cram_sfi.machine.builtins.strings import char_equal_fold
+from cram_sfi.machine.values import IncompletePath
+from cram_sfi.solver.terms import Sym
 
 
 @dataclass(frozen=True, slots=True)
@@ -51,31 +60,51 @@ class HashTable:
 
 @dataclass(frozen=True, slots=True)
 class HashContents:
-    """entries: normalised key -> (slot, key, value); free_slots: freed slots, last freed first."""
+    """entries: normalised key -> (slot, key, value); free_slots: freed slots, last freed first.
+    guessed: for an open table (entries unknown), None otherwise: normalised key -> (value,
+    present-p) as the path first looked it up (present-p NIL: known to be absent)."""
 
     entries: immutables.Map
     free_slots: tuple[int, ...]
     next_slot: int
+    guessed: immutables.Map | None = None
 
     def with_entry(self, normal_key: object, key: object, value: object) -> HashContents:
+        guessed = self._forget(normal_key)
         existing = self.entries.get(normal_key)
         if existing is not None:
             return HashContents(self.entries.set(normal_key, (existing[0], key, value)),
-                                self.free_slots, self.next_slot)
+                                self.free_slots, self.next_slot, guessed)
         if self.free_slots:
             slot, free_slots, next_slot = self.free_slots[0], self.free_slots[1:], self.next_slot
         else:
             slot, free_slots, next_slot = self.next_slot, (), self.next_slot + 1
         return HashContents(self.entries.set(normal_key, (slot, key, value)), free_slots,
-                            next_slot)
+                            next_slot, guessed)
 
     def without_entry(self, normal_key: object) -> HashContents:
+        guessed = self.guessed
+        if guessed is not None:  # known to be absent now
+            guessed = guessed.set(normal_key, (NIL, NIL))
+        if normal_key not in self.entries:
+            return HashContents(self.entries, self.free_slots, self.next_slot, guessed)
         slot = self.entries[normal_key][0]
         return HashContents(self.entries.delete(normal_key), (slot, *self.free_slots),
-                            self.next_slot)
+                            self.next_slot, guessed)
+
+    def with_guess(self, normal_key: object, value: object, present: object) -> HashContents:
+        return HashContents(self.entries, self.free_slots, self.next_slot,
+                            self.guessed.set(normal_key, (value, present)))
+
+    def _forget(self, normal_key: object) -> immutables.Map | None:
+        guessed = self.guessed
+        if guessed is None or normal_key not in guessed:
+            return guessed
+        return guessed.delete(normal_key)
 
 
 EMPTY_CONTENTS = HashContents(immutables.Map(), (), 0)
+OPEN_CONTENTS = HashContents(immutables.Map(), (), 0, immutables.Map())
 
 
 # --- key normalisation: equal keys under the table's test give equal Python keys -------------
@@ -197,21 +226,54 @@ def make_custom_hash_table(ctx: BuiltinContext, test: object) -> HashTable:
 def gethash(ctx: BuiltinContext, key: object, table: object, default: object = NIL) -> Values:
     """(gethash key table &optional default) => value, present-p."""
     _require_table(table)
+    if _is_symbolic_key(key):
+        return _symbolic_lookup(ctx, table, default)
     normal_key = _normaliser(table, "SFI-IMPL:CUSTOM-GETHASH")(key)
     return _lookup(ctx, table, normal_key, default)
 
 
 def _lookup(ctx: BuiltinContext, table: HashTable, normal_key: object, default: object):
-    entry = _contents(ctx, table).entries.get(normal_key)
-    if entry is None:
+    contents = _contents(ctx, table)
+    entry = contents.entries.get(normal_key)
+    if entry is not None:
+        return Values((entry[2], T))
+    if contents.guessed is None:
         return Values((default, NIL))
-    return Values((entry[2], T))
+    guess = contents.guessed.get(normal_key)
+    if guess is None:
+        guess = (ctx.fresh("object", "gethash"), ctx.fresh("bool", "present"))
+        ctx.heap_set(table.location, contents.with_guess(normal_key, *guess))
+    return Values((default, NIL)) if guess[1] is NIL else Values(guess)
+
+
+def _symbolic_lookup(ctx: BuiltinContext, table: HashTable, default: object) -> Values:
+    """A key of unknown value may be any of the table's keys, or none (any value)."""
+    contents = _contents(ctx, table)
+    if contents.guessed is None and not contents.entries:
+        return Values((default, NIL))
+    return Values((ctx.fresh("object", "gethash"), ctx.fresh("bool", "present")))
+
+
+def _is_symbolic_key(key: object) -> bool:
+    """A value of unknown value, or a list holding one (an EQUAL key)."""
+    pending = [key]
+    while pending:
+        item = pending.pop()
+        if type(item) is Sym:
+            return True
+        if type(item) is Cons:
+            pending += (item.car, item.cdr)
+    return False
 
 
 @builtin("SFI-IMPL:PUTHASH", context=True)
 def puthash(ctx: BuiltinContext, key: object, table: object, value: object) -> object:
     """(setf (gethash key table) value) => value."""
     _require_table(table)
+    if _is_symbolic_key(key) and (_contents(ctx, table).entries or
+                                  _contents(ctx, table).guessed is not None):
+        raise IncompletePath("a key of unknown value stored in a hash table that has entries "
+                             "(it may replace any of them)")
     return _store(ctx, table, _normaliser(table, "SFI-IMPL:CUSTOM-PUTHASH")(key), key, value)
 
 
@@ -224,15 +286,24 @@ def _store(ctx: BuiltinContext, table: HashTable, normal_key: object, key: objec
 @builtin("REMHASH", context=True)
 def remhash(ctx: BuiltinContext, key: object, table: object) -> object:
     _require_table(table)
+    if _is_symbolic_key(key):
+        if _contents(ctx, table).entries or _contents(ctx, table).guessed is not None:
+            raise IncompletePath("a key of unknown value removed from a hash table that has "
+                                 "entries (it may remove any of them)")
+        return NIL
     return _remove(ctx, table, _normaliser(table, "SFI-IMPL:CUSTOM-REMHASH")(key))
 
 
 def _remove(ctx: BuiltinContext, table: HashTable, normal_key: object) -> object:
     contents = _contents(ctx, table)
-    if normal_key not in contents.entries:
+    if normal_key in contents.entries:
+        ctx.heap_set(table.location, contents.without_entry(normal_key))
+        return T
+    if contents.guessed is None:
         return NIL
-    ctx.heap_set(table.location, contents.without_entry(normal_key))
-    return T
+    present = _lookup(ctx, table, normal_key, NIL).items[1]
+    ctx.heap_set(table.location, _contents(ctx, table).without_entry(normal_key))
+    return present
 
 
 # The entries of a table with a Lisp test, by the identity of the key stored (the Lisp code
@@ -261,7 +332,15 @@ def clrhash(ctx: BuiltinContext, table: object) -> HashTable:
 
 @builtin("HASH-TABLE-COUNT", context=True)
 def hash_table_count(ctx: BuiltinContext, table: object) -> int:
-    return len(_contents(ctx, _require_table(table)).entries)
+    return len(_known_contents(ctx, _require_table(table), "HASH-TABLE-COUNT").entries)
+
+
+def _known_contents(ctx: BuiltinContext, table: HashTable, operation: str) -> HashContents:
+    """The contents of a table whose every entry is known (an open table's are not)."""
+    contents = _contents(ctx, table)
+    if contents.guessed is not None:
+        raise IncompletePath(f"{operation} of a hash table whose entries are unknown")
+    return contents
 
 
 @builtin("HASH-TABLE-P")
@@ -277,8 +356,8 @@ def hash_table_test(table: object) -> Symbol:
 @builtin("SFI-IMPL:HASH-TABLE-PAIRS", context=True)
 def hash_table_pairs(ctx: BuiltinContext, table: object) -> object:
     """A fresh list of (key . value), in iteration order (for MAPHASH, LOOP, ...)."""
-    entries = sorted(_contents(ctx, _require_table(table)).entries.values(),
-                     key=lambda entry: entry[0])
+    contents = _known_contents(ctx, _require_table(table), "iterating")
+    entries = sorted(contents.entries.values(), key=lambda entry: entry[0])
     return lisp_list(Cons(key, value) for _, key, value in entries)
 
 
@@ -289,7 +368,8 @@ _DEFAULT_SIZE = 7
 
 @builtin("HASH-TABLE-SIZE", context=True)
 def hash_table_size(ctx: BuiltinContext, table: object) -> int:
-    return max(_DEFAULT_SIZE, len(_contents(ctx, _require_table(table)).entries))
+    contents = _known_contents(ctx, _require_table(table), "HASH-TABLE-SIZE")
+    return max(_DEFAULT_SIZE, len(contents.entries))
 
 
 @builtin("HASH-TABLE-REHASH-SIZE")
