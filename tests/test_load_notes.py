@@ -182,6 +182,21 @@ def test_a_model_entry_naming_a_function_nobody_defines_or_calls_is_a_warning(ca
            "TYPO-PLANS::DISTANCE-TO? [unused-model-entry]" in err
 
 
+def test_a_model_predicate_nothing_mentions_is_a_warning(capsys, tmp_path):
+    (tmp_path / "cram-sfi.toml").write_text('[predicates."typo-plans::object-in-hnd"]\n'
+                                            '[predicates."typo-plans::object-in-hand"]\n')
+    _code, err = check(capsys, tmp_path, """\
+        (defpackage :typo-plans (:use :cl))
+        (in-package :typo-plans)
+        (cpl:def-cram-function holding () (prolog:prolog '(object-in-hand ?object)))
+        """)
+    model = tmp_path / "cram-sfi.toml"
+    assert f'{model}: warning: [predicates."typo-plans::object-in-hnd"] names a predicate ' \
+           "the sources never mention; did you mean TYPO-PLANS::OBJECT-IN-HAND? " \
+           "[unused-model-entry]" in err
+    assert '"typo-plans::object-in-hand"]' not in err
+
+
 def test_a_handler_for_a_class_a_substitute_package_lacks_is_a_warning(capsys, tmp_path):
     code, err = check(capsys, tmp_path, PLANS.format(handler="desig:no-such-failure-at-all"))
     assert code == 3

@@ -105,7 +105,8 @@ class Session:
             entries = [symbol for symbol in model.functions if symbol not in default.functions]
             plans = [mapping.function for kind, mapping in model.plans.items()
                      if kind not in default.plans]
-            self.warnings.extend(model_entry_notes(self.image, entries, plans, path))
+            self.warnings.extend(model_entry_notes(self.image, entries, plans, path,
+                                                   model.unmentioned_predicates))
         install_model(self.image, model)
         self.warnings.extend(undefined_function_notes(self.image))
 

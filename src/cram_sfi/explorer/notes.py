@@ -13,7 +13,8 @@ file:line:col, with a did-you-mean where a close name exists.
 - `compile-error` (warning): any other form that compiles into an error (it signals
   PROGRAM-ERROR when reached, as in SBCL).
 - `unused-model-entry` (warning, `model_entry_notes`): a model file's entry names a function
-  the sources neither define nor call, or a plan they do not define (a misspelt name?).
+  the sources neither define nor call, a plan they do not define, or a predicate they never
+  mention (a misspelt name?).
 """
 
 from __future__ import annotations
@@ -147,7 +148,7 @@ def undefined_function_notes(image) -> list[Diagnostic]:
 
 
 def model_entry_notes(image, functions: list[Symbol], plans: list[Symbol],
-                      model_file: str) -> list[Diagnostic]:
+                      model_file: str, predicates: list[Symbol] = ()) -> list[Diagnostic]:
     """Warnings for the model file's entries that name nothing of the loaded sources (before
     the model is installed: its functions replace the sources')."""
     fbound = [key for key in (*image.functions, *image.macros) if isinstance(key, Symbol)]
@@ -164,6 +165,13 @@ def model_entry_notes(image, functions: list[Symbol], plans: list[Symbol],
             notes.append(warning(
                 "unused-model-entry", f"a [plans] entry calls {written(symbol).lower()}, which "
                 f"the sources do not define{_suggestion(symbol, fbound)}", file=model_file))
+    for symbol in predicates:
+        package = symbol.package
+        known = [*package.external.values(), *package.internal.values()] if package else []
+        notes.append(warning(
+            "unused-model-entry", f"[predicates.\"{written(symbol).lower()}\"] names a "
+            f"predicate the sources never mention{_suggestion(symbol, known)}",
+            file=model_file))
     return notes
 
 

@@ -60,11 +60,14 @@ class Model:
     # Prolog predicates whose answers are the world's: a goal of one has no solution, or one
     # with its unbound arguments bound to fresh unknown values (their rules are not run).
     predicates: dict[Symbol, str] = field(default_factory=dict)  # symbol -> entry label
+    # Predicates of the file whose names nothing loaded mentions (a misspelt name?)
+    unmentioned_predicates: list[Symbol] = field(default_factory=list)
 
     def extended_by(self, other: Model) -> Model:
         return Model({**self.motions, **other.motions}, {**self.actions, **other.actions},
                      {**self.functions, **other.functions}, {**self.plans, **other.plans},
-                     self.files + other.files, {**self.predicates, **other.predicates})
+                     self.files + other.files, {**self.predicates, **other.predicates},
+                     other.unmentioned_predicates)
 
     def atomic_designator(self, kind: str, type_name: str | None) -> WorstCase | None:
         table = {"MOTION": self.motions, "ACTION": self.actions}.get(kind)
@@ -131,9 +134,12 @@ class ModelReader:
                 model.plans[name.upper()] = mapping
             return
         if section == "predicates":
+            mentioned = self._mentioned(name)
             symbol = self._symbol(name, section, name)
             if symbol is not None:
                 model.predicates[symbol] = f"predicate {name}"
+                if not mentioned:
+                    model.unmentioned_predicates.append(symbol)
             return
         worst = self._worst_case(section, name, entry)
         if worst is None:
@@ -193,6 +199,16 @@ class ModelReader:
             self._error(f"'{key}' must be a list of strings", section, name, key)
             return []
         return value
+
+    def _mentioned(self, text: str) -> bool:
+        """Whether the loaded code has read the symbol `text` names (reading it here interns
+        it). Only a plain `pkg:name` or `pkg::name` is looked up; anything else counts."""
+        package_name, _, name = text.rpartition(":")
+        package_name = package_name.rstrip(":")
+        if "|" in text or "\\" in text or not package_name:
+            return True
+        package = self.image.registry.find(package_name.upper())
+        return package is None or package.find_symbol(name.upper()) is not None
 
     def _symbol(self, text: str, section: str, name: str, key: str | None = None):
         from cram_sfi.reader import Reader, ReaderError
