@@ -34,6 +34,23 @@ def test_a_variable_unifies_with_an_atom():
     assert solutions("(equal ?x 1)") == "(((?X . 1)))"
 
 
+def test_a_symbolic_atom_unifies_with_a_constant_where_the_path_says_they_are_equal():
+    assert sorted(outcomes("(let ((x (sfi:sym-value))) "
+                           "(length (prolog:prolog `(equal (a ,x) (a :cup)))))")) == ["0", "1"]
+
+
+def test_a_symbolic_atom_deep_in_a_term_is_compared_after_the_rest_unified():
+    assert sorted(outcomes("(let ((x (sfi:sym-value))) "
+                           "(prolog:prolog `(equal (?y (b ,x)) (1 (b :cup)))))")) \
+        == ["(((?Y . 1)))", "NIL"]
+
+
+def test_a_rule_renamed_apart_keeps_the_callers_variables_apart():
+    assert solutions("(and (same ?x 1) (same ?y 2))",
+                     "(prolog:def-fact-group same (same) (prolog:<- (same ?x ?x)))") \
+        == "(((?X . 1) (?Y . 2)))"
+
+
 def test_nested_lists_unify_element_by_element():
     assert solutions("(equal (a (?x (c ?y))) (a (b (c d))))") == "(((?X . B) (?Y . D)))"
 

@@ -29,6 +29,7 @@ from cram_sfi.model.designators import (
     newest_effective,
     set_links,
 )
+from cram_sfi.model.prolog_terms import TERM_FUNCTIONS
 from cram_sfi.solver.terms import Sym
 
 ACTION = keyword("ACTION")
@@ -55,7 +56,7 @@ class SignalFailure(Node):
 def install_runtime(image) -> None:
     """Designator functions and exe:perform (before any user code is loaded)."""
     desig = image.registry.find("CRAM-DESIGNATORS")
-    for name, (function, low, high) in _DESIGNATOR_FUNCTIONS.items():
+    for name, (function, low, high) in {**_DESIGNATOR_FUNCTIONS, **TERM_FUNCTIONS}.items():
         package, _, symbol_name = name.rpartition(":")
         symbol = (desig.intern(symbol_name) if package == "DESIG"
                   else image.symbol_for(name))

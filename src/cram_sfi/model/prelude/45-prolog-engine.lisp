@@ -41,14 +41,12 @@
   (let ((name (symbol-name variable)))
     (or (string= name "?") (string= name "?_"))))
 
+;;; WALK, INSTANTIATE and RENAMED are native (model/prolog_terms.py): they run for every rule a
+;;; goal is tried against, and take terms apart only (a symbolic value is an atom of a term).
+
 (defun walk (term bindings)
   "TERM, or what the variable TERM is bound to, followed through variables."
-  (loop while (variable-p term)
-        do (let ((binding (sfi-impl::%assoc term bindings)))
-             (if binding
-                 (setq term (cdr binding))
-                 (return))))
-  term)
+  (sfi-impl::%walk term bindings))
 
 (defun bind (variable value bindings)
   (if (anonymous-p variable)
@@ -57,10 +55,7 @@
 
 (defun instantiate (term bindings)
   "TERM with every bound variable replaced by its value, recursively."
-  (let ((term (walk term bindings)))
-    (if (plain-consp term)
-        (cons (instantiate (car term) bindings) (instantiate (cdr term) bindings))
-        term)))
+  (sfi-impl::%instantiate term bindings))
 
 (defun term-variables (term &optional found)
   "The named variables of TERM, in order of first occurrence, after FOUND."
@@ -74,8 +69,16 @@
 ;;; Unification
 
 (defun unify (x y bindings)
-  "BINDINGS extended so that X and Y are equal, or :NO-MATCH. Variables are tested first:
-comparing a symbolic value with anything is a question for the machine."
+  "BINDINGS extended so that X and Y are equal, or :NO-MATCH (native, but for a comparison
+of symbolic values: the machine's question)."
+  (let ((unified (sfi-impl::%unify x y bindings)))
+    (if (eq unified :symbolic)
+        (unify-in-lisp x y bindings)
+        unified)))
+
+(defun unify-in-lisp (x y bindings)
+  "UNIFY in the machine's Lisp. Variables are tested first: comparing a symbolic value with
+anything is a question for the machine."
   (let ((x (walk x bindings))
         (y (walk y bindings)))
     (cond ((variable-p x)
@@ -87,10 +90,10 @@ comparing a symbolic value with anything is a question for the machine."
           (t :no-match))))
 
 (defun unify-conses (x y bindings)
-  (let ((bindings (unify (car x) (car y) bindings)))
+  (let ((bindings (unify-in-lisp (car x) (car y) bindings)))
     (if (eq bindings :no-match)
         :no-match
-        (unify (cdr x) (cdr y) bindings))))
+        (unify-in-lisp (cdr x) (cdr y) bindings))))
 
 (defun renaming-for (variables)
   "A new variable for each of VARIABLES: a rule is renamed apart per use."
@@ -98,11 +101,7 @@ comparing a symbolic value with anything is a question for the machine."
 
 (defun renamed (term renaming)
   "TERM with the variables of RENAMING replaced by their new ones."
-  (cond ((plain-consp term) (cons (renamed (car term) renaming) (renamed (cdr term) renaming)))
-        ((plain-symbolp term)
-         (let ((pair (sfi-impl::%assoc term renaming)))
-           (if pair (cdr pair) term)))
-        (t term)))
+  (sfi-impl::%renamed term renaming))
 
 ;;; The rule table. It is kept as the value of functions, not of special variables: functions
 ;;; live in the image, shared by every state, so the table is not part of any state (nor of
