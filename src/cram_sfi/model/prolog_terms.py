@@ -14,12 +14,14 @@ are anonymous. Bindings are an alist ((variable . value) ...), newest first.
 
 from __future__ import annotations
 
-from cram_sfi.lisp.data import Cons, Symbol, keyword
+from cram_sfi.lisp.data import NIL, Cons, Symbol, iter_list, keyword, lisp_list
 from cram_sfi.machine.builtins.predicates import is_equal
 from cram_sfi.solver.terms import Sym
 
 NO_MATCH = keyword("NO-MATCH")
 SYMBOLIC = keyword("SYMBOLIC")
+UNFILTERED = keyword("UNFILTERED")
+TYPE = keyword("TYPE")
 
 
 def is_variable(term: object) -> bool:
@@ -60,6 +62,11 @@ def instantiate(term: object, bindings: object) -> object:
         first = instantiate(cell.car, bindings)
         result = cell if first is cell.car and result is cell.cdr else Cons(first, result)
     return result
+
+
+def renaming_for(variables: object) -> object:
+    """A new (uninterned) variable for each of VARIABLES: a rule is renamed apart per use."""
+    return lisp_list(Cons(variable, Symbol(variable.name)) for variable in iter_list(variables))
 
 
 def renamed(term: object, renaming: object) -> object:
@@ -136,6 +143,44 @@ def _bind(variable: Symbol, value: object, bindings: object) -> object:
     return Cons(Cons(variable, value), bindings)
 
 
+def rules_of_type(rules: object, goal: object, bindings: object) -> object:
+    """The rules of RULES (the engine's entries: (variables type-guard barrier head goal...))
+    that a goal whose first argument is a designator of known properties may match: a rule
+    guarded by a type none of its properties can be is left out (the engine's
+    EXCLUDED-BY-TYPE-P, for all rules at once). :UNFILTERED where the first argument is no
+    such designator (the engine then asks rule by rule)."""
+    from cram_sfi.model.designators import Designator
+
+    argument = goal.cdr.car if type(goal) is Cons and type(goal.cdr) is Cons else None
+    designator = walk(argument, bindings)
+    if type(designator) is not Designator:
+        return UNFILTERED
+    properties = list(iter_list(designator.properties))
+    kept = [rule for rule in iter_list(rules) if not _excluded(_guard(rule), properties)]
+    return lisp_list(kept)
+
+
+def _guard(rule: object) -> object:
+    return rule.cdr.car if type(rule) is Cons and type(rule.cdr) is Cons else NIL
+
+
+def _excluded(guard: object, properties: list) -> bool:
+    return guard is not NIL and all(_other_property(prop, guard) for prop in properties)
+
+
+def _other_property(prop: object, guard: object) -> bool:
+    """PROP is plainly not (:type GUARD): another key, or another type (symbols only)."""
+    if type(prop) is not Cons:
+        return False
+    key = prop.car
+    if type(key) is not Symbol or is_variable(key):
+        return False
+    if key is not TYPE:
+        return True
+    value = prop.cdr.car if type(prop.cdr) is Cons else NIL
+    return type(value) is Symbol and not is_variable(value) and value is not guard
+
+
 def _primitive(function):
     def call(m, args, node) -> None:
         m.value = function(*args)
@@ -147,6 +192,8 @@ def _primitive(function):
 TERM_FUNCTIONS = {
     "SFI-IMPL:%WALK": (_primitive(walk), 2, 2),
     "SFI-IMPL:%INSTANTIATE": (_primitive(instantiate), 2, 2),
+    "SFI-IMPL:%RENAMING-FOR": (_primitive(renaming_for), 1, 1),
     "SFI-IMPL:%RENAMED": (_primitive(renamed), 2, 2),
     "SFI-IMPL:%UNIFY": (_primitive(unify), 3, 3),
+    "SFI-IMPL:%RULES-OF-TYPE": (_primitive(rules_of_type), 3, 3),
 }

@@ -97,7 +97,7 @@ anything is a question for the machine."
 
 (defun renaming-for (variables)
   "A new variable for each of VARIABLES: a rule is renamed apart per use."
-  (mapcar (lambda (variable) (cons variable (make-symbol (symbol-name variable)))) variables))
+  (sfi-impl::%renaming-for variables))
 
 (defun renamed (term renaming)
   "TERM with the variables of RENAMING replaced by their new ones."
@@ -239,17 +239,19 @@ group declares are defined from then on, even with no rule."
 (defun prove-with-rules (goal rules bindings success)
   "Each rule in order whose head unifies with GOAL, renamed apart; a goal of its body is
 renamed when the search reaches it (most rules fail at their first goals)."
-  (dolist (rule rules)
-    (unless (excluded-by-type-p (second rule) goal bindings)
-      (let* ((renaming (renaming-for (first rule)))
-             (matched (unify goal (renamed (fourth rule) renaming) bindings)))
-        (unless (eq matched :no-match)
-          (if (third rule)
-              (when (cut-by-p (cdr (assoc (third rule) renaming))
-                              (lambda () (prove-renamed (cddddr rule) renaming matched
-                                                        success)))
-                (return))
-              (prove-renamed (cddddr rule) renaming matched success)))))))
+  (let* ((of-type (sfi-impl::%rules-of-type rules goal bindings))
+         (guarded (eq of-type :unfiltered)))  ; else every rule left may match
+    (dolist (rule (if guarded rules of-type))
+      (unless (and guarded (excluded-by-type-p (second rule) goal bindings))
+        (let* ((renaming (renaming-for (first rule)))
+               (matched (unify goal (renamed (fourth rule) renaming) bindings)))
+          (unless (eq matched :no-match)
+            (if (third rule)
+                (when (cut-by-p (cdr (assoc (third rule) renaming))
+                                (lambda () (prove-renamed (cddddr rule) renaming matched
+                                                          success)))
+                  (return))
+                (prove-renamed (cddddr rule) renaming matched success))))))))
 
 ;;; Cut. A cut commits the clause it is in: the goals before it in the body and the
 ;;; remaining rules of the predicate are not tried again. The body's cuts (also inside and,
