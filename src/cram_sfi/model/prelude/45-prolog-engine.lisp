@@ -226,7 +226,7 @@ group declares are defined from then on, even with no rule."
       (error "PROLOG: ~s is not a goal (predicate argument...)" goal))
     (let ((rules (sfi-impl::%assoc (car goal) (sfi-impl::rule-index)))
           (lisp-handler (sfi-impl::%assoc (car goal) (sfi-impl::prolog-handlers))))
-      (cond ((member (car goal) (sfi-impl::world-predicates) :test #'eq)
+      (cond ((sfi-impl::%member (car goal) (sfi-impl::world-predicates))
              (prove-anyhow goal bindings success))
             (lisp-handler (prove-with-lisp-handler goal (cdr lisp-handler) (cdr rules)
                                                    bindings success))
