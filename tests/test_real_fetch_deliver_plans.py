@@ -22,28 +22,25 @@ CF = "COMMON-FAIL:"
 
 
 @functools.cache
-def _reports(root: str, actions: tuple[str, ...]) -> dict[str, dict]:
-    """One load of the plans, every action analysed in it (the load takes most of the time)."""
+def _report(root: str, action: str) -> dict:
+    """The JSON report of one action, cached for the tests of this module that read it (one
+    action per load: the tests may run in different workers)."""
     import contextlib
     import io
 
     out = io.StringIO()
     argv = ["check", "--quiet", "--assume-unknown", "--systems", root,
-            f"{root}/{FETCH_DELIVER}", "--format", "json"]
-    for action in actions:
-        argv += ["--action", action]
+            f"{root}/{FETCH_DELIVER}", "--format", "json", "--action", action]
     with contextlib.redirect_stdout(out), contextlib.redirect_stderr(io.StringIO()):
         main(argv)
-    return {plan["plan"]: plan for plan in json.loads(out.getvalue())["plans"]}
-
-
-PINNED = ("navigating", "turning-towards")
+    [plan] = json.loads(out.getvalue())["plans"]
+    return plan
 
 
 @pytest.fixture
 def report():
     root = str(cram_root())
-    return lambda action: _reports(root, PINNED)[action]
+    return lambda action: _report(root, action)
 
 
 def findings(plan: dict) -> set[tuple[str, str | None]]:
@@ -92,3 +89,23 @@ def test_turning_towards_lets_the_ptu_failure_of_its_recovery_escape(report):
         (f"{CF}LOOKING-HIGH-LEVEL-FAILURE", "fetch-and-deliver-plans.lisp:74"),
         (f"{CF}LOOKING-HIGH-LEVEL-FAILURE", "fetch-and-deliver-plans.lisp:81"),
         (f"{CF}LOOKING-HIGH-LEVEL-FAILURE", "fetch-and-deliver-plans.lisp:103")}
+
+
+@pytest.mark.parametrize("action", ["accessing", "sealing"])
+def test_manipulating_the_environment_is_complete(report, action):
+    plan = report(action)
+    assert (plan["verdict"], plan["incomplete_reasons"]) == ("escapes", [])
+
+
+@pytest.mark.parametrize("action", ["accessing", "sealing"])
+def test_manipulating_the_environment_lets_its_impossibility_escape(report, action):
+    # manipulate-environment (fetch-and-deliver-plans.lisp:110) is the top of both. Its outer
+    # handler turns a designator-error into ENVIRONMENT-MANIPULATION-IMPOSSIBLE (:114). The
+    # relocation handler takes navigation-goal-in-collision, environment-unreachable (what
+    # check-environment-manipulation-collisions signals), gripper and manipulation low-level
+    # failures of opening/closing, and retries with the next location sample: with no sample
+    # left it fails so (:138), after 10 retries too (:141). Nothing handles those three.
+    assert findings(report(action)) == {
+        (f"{CF}ENVIRONMENT-MANIPULATION-IMPOSSIBLE", "fetch-and-deliver-plans.lisp:114"),
+        (f"{CF}ENVIRONMENT-MANIPULATION-IMPOSSIBLE", "fetch-and-deliver-plans.lisp:138"),
+        (f"{CF}ENVIRONMENT-MANIPULATION-IMPOSSIBLE", "fetch-and-deliver-plans.lisp:141")}
