@@ -382,6 +382,25 @@ def list_items(value: object) -> list[object]:
     return list(iter_list(value))
 
 
+def substituted(tree: object, replace) -> object:
+    """`tree` with `replace` applied to it and, inside it, to every car and every cdr before
+    it is looked into (what replaces a part may be a cons, which is then walked too). A cons
+    whose parts are unchanged is kept, so is the identity of a tree nothing changes in.
+    Along a list without recursion: only its elements recurse."""
+    tree = replace(tree)
+    if type(tree) is not Cons:
+        return tree
+    cells, tail = [], tree
+    while type(tail) is Cons:
+        cells.append(tail)
+        tail = replace(tail.cdr)
+    result = tail
+    for cell in reversed(cells):
+        first = substituted(cell.car, replace)
+        result = cell if first is cell.car and result is cell.cdr else Cons(first, result)
+    return result
+
+
 def truthy(value: object) -> bool:
     """Lisp truth: everything but NIL is true."""
     return value is not NIL

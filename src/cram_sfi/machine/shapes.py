@@ -44,7 +44,7 @@ from importlib import resources
 import immutables
 import z3
 
-from cram_sfi.lisp.data import NIL, Cons
+from cram_sfi.lisp.data import NIL, Cons, substituted
 from cram_sfi.machine.nodes import Node
 from cram_sfi.machine.values import IncompletePath
 from cram_sfi.solver.terms import LITERALS, TRUTHY, TYPE_PREDICATES, Sym
@@ -124,20 +124,7 @@ def shaped_deeply(heap: immutables.Map, value: object) -> object:
     """`value` with every shaped opaque value inside its conses replaced by its shape (for an
     operation that met a shaped value inside a structure it was given). Conses that hold no
     shaped value are kept, so is the identity of a list that holds none."""
-    value = shaped(heap, value)
-    if type(value) is not Cons:
-        return value
-    cells, tail = [], value
-    while type(tail) is Cons:  # along the list without recursion, into the elements with it
-        cells.append(tail)
-        tail = shaped(heap, tail.cdr)
-        if type(tail) is not Cons:
-            break
-    result = shaped_deeply(heap, tail) if type(tail) is not Cons else tail
-    for cell in reversed(cells):
-        first = shaped_deeply(heap, cell.car)
-        result = cell if first is cell.car and result is cell.cdr else Cons(first, result)
-    return result
+    return substituted(value, lambda part: shaped(heap, part))
 
 
 def shape_of_variable(heap: immutables.Map, name: str) -> tuple | None:

@@ -14,7 +14,7 @@ are anonymous. Bindings are an alist ((variable . value) ...), newest first.
 
 from __future__ import annotations
 
-from cram_sfi.lisp.data import NIL, Cons, Symbol, iter_list, keyword, lisp_list
+from cram_sfi.lisp.data import NIL, Cons, Symbol, iter_list, keyword, lisp_list, substituted
 from cram_sfi.machine.builtins.predicates import is_equal
 from cram_sfi.solver.terms import Sym
 
@@ -50,18 +50,7 @@ def walk(term: object, bindings: object) -> object:
 def instantiate(term: object, bindings: object) -> object:
     """TERM with every bound variable replaced by its value, recursively (a cons that holds
     no bound variable is kept)."""
-    term = walk(term, bindings)
-    if type(term) is not Cons:
-        return term
-    cells, tail = [], term
-    while type(tail) is Cons:  # along the list without recursion, into its elements with it
-        cells.append(tail)
-        tail = walk(tail.cdr, bindings)
-    result = tail
-    for cell in reversed(cells):
-        first = instantiate(cell.car, bindings)
-        result = cell if first is cell.car and result is cell.cdr else Cons(first, result)
-    return result
+    return substituted(term, lambda part: walk(part, bindings))
 
 
 def renaming_for(variables: object) -> object:
@@ -77,23 +66,10 @@ def renamed(term: object, renaming: object) -> object:
         if type(pair) is Cons and type(pair.car) is Symbol:
             table.setdefault(pair.car, pair.cdr)
         renaming = renaming.cdr
-    return _renamed(term, table) if table else term
-
-
-def _renamed(term: object, table: dict[Symbol, object]) -> object:
-    if type(term) is Symbol:
-        return table.get(term, term)
-    if type(term) is not Cons:
+    if not table:
         return term
-    cells, tail = [], term
-    while type(tail) is Cons:
-        cells.append(tail)
-        tail = tail.cdr
-    result = table.get(tail, tail) if type(tail) is Symbol else tail
-    for cell in reversed(cells):
-        first = _renamed(cell.car, table)
-        result = cell if first is cell.car and result is cell.cdr else Cons(first, result)
-    return result
+    return substituted(term, lambda part: table.get(part, part) if type(part) is Symbol
+                       else part)
 
 
 class _AskTheMachine(Exception):
