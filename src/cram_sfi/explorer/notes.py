@@ -84,33 +84,53 @@ def written(symbol: Symbol) -> str:
     return f"{prefix}{colons}{symbol.name}"
 
 
-def _suggestion(symbol: Symbol, candidates: Iterable[Symbol]) -> str:
-    """A did-you-mean for `symbol` among `candidates`: the same name in another package first,
-    then close names."""
-    pool = [candidate for candidate in candidates
-            if isinstance(candidate, Symbol) and candidate is not symbol
-            and candidate.package is not None]
-    same_name = sorted({written(candidate) for candidate in pool
-                        if candidate.name == symbol.name})
-    if same_name:
-        return f"; did you mean {' or '.join(same_name[:3])}?"
-    by_name: dict[str, set[str]] = {}
-    for candidate in pool:
-        by_name.setdefault(candidate.name, set()).add(written(candidate))
-    close = difflib.get_close_matches(symbol.name, sorted(by_name), n=1, cutoff=0.8)
-    suggestions = sorted(name for found in close for name in by_name[found])[:3]
-    return f"; did you mean {' or '.join(suggestions)}?" if suggestions else ""
+class _Names:
+    """The names a did-you-mean looks among (symbols, each as a user writes it), indexed once:
+    a load asks for a suggestion at every undefined name, among thousands of candidates."""
+
+    def __init__(self, candidates: Iterable[object]):
+        self.by_name: dict[str, set[Symbol]] = {}
+        for candidate in candidates:
+            if isinstance(candidate, Symbol) and candidate.package is not None:
+                self.by_name.setdefault(candidate.name, set()).add(candidate)
+        self.names = sorted(self.by_name)
+        self.close: dict[str, list[str]] = {}
+
+    def written(self, name: str, apart_from: Symbol) -> set[str]:
+        return {written(candidate) for candidate in self.by_name.get(name, ())
+                if candidate is not apart_from}
+
+    def suggestion(self, symbol: Symbol) -> str:
+        """A did-you-mean for `symbol`: the same name in another package first, then close
+        names."""
+        same_name = sorted(self.written(symbol.name, symbol))
+        if same_name:
+            return f"; did you mean {' or '.join(same_name[:3])}?"
+        close = self.close.get(symbol.name)
+        if close is None:  # two: the first may be the name itself (of `symbol` alone)
+            close = self.close[symbol.name] = difflib.get_close_matches(
+                symbol.name, self.names, n=2, cutoff=0.8)
+        close = [found for found in close if found != symbol.name][:1]
+        suggestions = sorted(name for found in close
+                             for name in self.written(found, symbol))[:3]
+        return f"; did you mean {' or '.join(suggestions)}?" if suggestions else ""
+
+
+def _fbound(image) -> list[Symbol]:
+    return [key for key in (*image.functions, *image.macros) if isinstance(key, Symbol)]
 
 
 def _undefined_operators(image, walker: _SourceWalker) -> list[Diagnostic]:
     notes = []
-    fbound = [key for key in (*image.functions, *image.macros) if isinstance(key, Symbol)]
+    fbound = None
     for name, form in image.calls_of_undefined.items():
         if not isinstance(name, Symbol) or is_fbound(image, name) or form.pos is None:
             continue
         binding_forms = [argument for argument in _arguments(form) if _is_binding_form(argument)]
-        hint = _suggestion(name, fbound)
         if binding_forms:
+            if fbound is None:
+                fbound = _Names(_fbound(image))
+            hint = fbound.suggestion(name)
             walker.flagged.update(id(argument) for argument in binding_forms)
             message = f"{written(name)} is not defined as a macro or function, and its " \
                       f"arguments are binding forms (a misspelt macro?){hint}"
@@ -133,12 +153,12 @@ def undefined_function_notes(image) -> list[Diagnostic]:
     the model is installed), in a package that is defined (the functions of a package nobody
     defined are those of a system not loaded: its warning said so)."""
     notes = []
-    fbound = [key for key in (*image.functions, *image.macros) if isinstance(key, Symbol)]
+    fbound = _Names(_fbound(image))
     for name, form in image.calls_of_undefined.items():
         if not isinstance(name, Symbol) or is_fbound(image, name) or form.pos is None \
                 or any(_is_binding_form(argument) for argument in _arguments(form)):
             continue
-        hint = _suggestion(name, fbound)
+        hint = fbound.suggestion(name)
         if hint or not (name.package is None or name.package.placeholder):
             notes.append(Diagnostic("note", "undefined-function",
                                     f"undefined function {written(name)} (assumed to return "
@@ -150,20 +170,21 @@ def model_entry_notes(image, functions: list[Symbol], plans: list[Symbol],
                       model_file: str) -> list[Diagnostic]:
     """Warnings for the model file's entries that name nothing of the loaded sources (before
     the model is installed: its functions replace the sources')."""
-    fbound = [key for key in (*image.functions, *image.macros) if isinstance(key, Symbol)]
+    fbound = _Names(_fbound(image))
+    with_calls = _Names([*_fbound(image), *image.calls_of_undefined])
     notes = []
     for symbol in functions:
         if not is_fbound(image, symbol) and symbol not in image.calls_of_undefined:
             notes.append(warning(
                 "unused-model-entry", f"[functions.\"{written(symbol).lower()}\"] names a "
                 f"function the sources neither define nor call"
-                f"{_suggestion(symbol, [*fbound, *image.calls_of_undefined])}",
+                f"{with_calls.suggestion(symbol)}",
                 file=model_file))
     for symbol in plans:
         if not is_fbound(image, symbol):
             notes.append(warning(
                 "unused-model-entry", f"a [plans] entry calls {written(symbol).lower()}, which "
-                f"the sources do not define{_suggestion(symbol, fbound)}", file=model_file))
+                f"the sources do not define{fbound.suggestion(symbol)}", file=model_file))
     return notes
 
 
@@ -191,7 +212,7 @@ class _SourceWalker:
         self.notes: list[Diagnostic] = []
         self.flagged: set[int] = set()  # forms already reported (no compile-error for them)
         self.roles = _operator_roles(image.registry)
-        self.condition_names = [*image.condition_classes, *image.classes]
+        self.condition_names = _Names([*image.condition_classes, *image.classes])
 
     def walk(self, top: object) -> None:
         # (form, retry counters in scope or None where a user macro may bind unseen ones)
@@ -235,7 +256,7 @@ class _SourceWalker:
         return names_type(self.image, name)
 
     def _undefined_class(self, name: Symbol, span) -> None:
-        hint = _suggestion(name, self.condition_names)
+        hint = self.condition_names.suggestion(name)
         message = f"a handler for {written(name)}, which names no condition class or type"
         missing = self._used_missing_package(name.package)
         if missing is not None and not hint:
