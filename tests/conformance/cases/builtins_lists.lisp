@@ -138,6 +138,12 @@
 ;;; case: member-with-key
 (member 'b '((a 1) (b 2) (c 3)) :key #'car)
 
+;;; case: member-eql-tells-numbers-of-other-types-apart
+(list (member 1.0 '(1 1.0 2)) (member -0.0 '(0.0 -0.0)) (member #\a '(#\A #\a)))
+
+;;; case: member-of-a-dotted-list-is-type-error
+(member 9 '(1 2 . 3))
+
 ;;; case: assoc-found
 (assoc 'b '((a . 1) (b . 2)))
 
@@ -149,6 +155,12 @@
 
 ;;; case: assoc-with-test
 (assoc "b" '(("a" . 1) ("b" . 2)) :test #'string=)
+
+;;; case: assoc-skips-nil-elements
+(assoc 2 '(nil (1 . a) nil (2 . b)))
+
+;;; case: assoc-of-a-non-cons-element-is-type-error
+(assoc 2 '((1 . a) 7 (2 . b)))
 
 ;;; case: rassoc-found
 (rassoc 2 '((a . 1) (b . 2)))

@@ -118,9 +118,13 @@
   (funcall (sfi-impl::test-function test test-not) item (sfi-impl::key-of key element)))
 
 (defun member (item list &key key test test-not)
-  (do ((tail list (cdr tail)))
-      ((endp tail) nil)
-    (when (sfi-impl::matches item (car tail) test test-not key) (return tail))))
+  (if (or key test test-not)
+      (do ((tail list (cdr tail)))
+          ((endp tail) nil)
+        (when (sfi-impl::matches item (car tail) test test-not key) (return tail)))
+      (do ((tail list (cdr tail)))  ; the commonest call, EQL without a key: no funcalls
+          ((endp tail) nil)
+        (when (eql item (car tail)) (return tail)))))
 
 (defun member-if (predicate list &key key)
   (do ((tail list (cdr tail)))
@@ -131,8 +135,11 @@
   (member-if (complement predicate) list :key key))
 
 (defun assoc (item alist &key key test test-not)
-  (dolist (pair alist nil)
-    (when (and pair (sfi-impl::matches item (car pair) test test-not key)) (return pair))))
+  (if (or key test test-not)
+      (dolist (pair alist nil)
+        (when (and pair (sfi-impl::matches item (car pair) test test-not key)) (return pair)))
+      (dolist (pair alist nil)  ; EQL without a key: no funcalls
+        (when (and pair (eql item (car pair))) (return pair)))))
 
 (defun assoc-if (predicate alist &key key)
   (dolist (pair alist nil)
