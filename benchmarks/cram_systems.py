@@ -2,7 +2,8 @@
 an .asd (CRAM's own, then the libraries of cram_3rdparty), each resolved alone with
 `--systems $CRAM_ROOT`, then (with --load) loaded alone in a fresh session as `check` loads
 it: the outcome is `loads` (naming the operators of code not loaded whose top-level forms
-were skipped, if any) or the first load error, and the CPU seconds it took.
+were skipped, if any) or the first load error, and the CPU seconds it took; a system cram-sfi
+substitutes is not loaded from source, and its row says so.
 
 Usage: CRAM_ROOT=path/to/cram python benchmarks/cram_systems.py [--load] [--output FILE]
 (default benchmarks/out/cram_systems.md)
@@ -27,6 +28,8 @@ from cram_sfi.reader import DEFAULT_FEATURES
 
 LIBRARIES = "cram_3rdparty"
 Row = tuple[str, Path, list[ResolvedSystem]]
+SUBSTITUTED = ("substituted: its code needs threads, ROS, foreign code or the host, or the "
+               "model stands in for it (docs/model.md, \"Built-in substitutes\", says which)")
 HEADER = ("| system | .asd | resolution | systems it needs: source / substitute / missing | "
           "missing | files | load | seconds |\n| --- | --- | --- | --- | --- | --- | --- | --- |")
 
@@ -87,6 +90,8 @@ def table_row(name: str, asd: Path, root: Path, systems: list[ResolvedSystem],
     files = sum(len(system.files) for system in systems)
     outcome, seconds = load_outcome(root, name) if load and \
         itself.resolution is Resolution.SOURCE else ("", 0.0)
+    if load and itself.resolution is Resolution.SUBSTITUTE:
+        outcome = SUBSTITUTED
     return (f"| {name} | {asd.relative_to(root)} | {itself.resolution.value} | "
             f"{counts[Resolution.SOURCE]} / {counts[Resolution.SUBSTITUTE]} / "
             f"{counts[Resolution.MISSING]} | {missing} | {files} | {outcome} | "
@@ -112,7 +117,10 @@ def main() -> None:
         table = [table_row(name, asd, root, systems, options.load)
                  for name, asd, systems in rows]
         loads = sum("| loads" in row for row in table)
-        summary = [f"{loads} of {len(rows)} load with no error.", ""] if options.load else []
+        substituted = sum(SUBSTITUTED in row for row in table)
+        summary = [f"{loads} of {len(rows)} load with no error; {substituted} are never "
+                   f"loaded from source (substituted); {len(rows) - loads - substituted} "
+                   f"stop at a load error.", ""] if options.load else []
         lines += [f"## {title}", "", *summary, HEADER, *table, ""]
     output = Path(options.output)
     output.parent.mkdir(parents=True, exist_ok=True)

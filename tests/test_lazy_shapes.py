@@ -156,6 +156,32 @@ def test_a_load_time_form_that_forks_is_left_out_and_its_variable_is_unknown(tmp
     assert [outcome.kind for outcome in result.outcomes] == ["value"]
 
 
+def test_each_form_of_a_top_level_eval_when_is_left_out_alone(tmp_path):
+    source = tmp_path / "setup.lisp"
+    source.write_text("(eval-when (:compile-toplevel :load-toplevel :execute)\n"
+                      "  (defparameter *known* 1)\n"
+                      "  (progn (defparameter *sizes* (if (car (unknown-objects)) 1 2))\n"
+                      "         (defun known () *known*)))\n")
+    session = Session()
+    loaded = session.load([str(source)])
+    left_out = [d for d in loaded.diagnostics if d.severity != "info"]
+    assert [(d.code, d.span.line) for d in left_out] == [("unknown-load-outcome", 3)]
+    assert "*SIZES* has an unknown value" in left_out[0].message
+    from cram_sfi.explorer import evaluate_in_session
+
+    result = evaluate_in_session(session, "(known)", assume_unknown=True)
+    assert [outcome.printed for outcome in result.outcomes] == ["1"]
+
+
+def test_loading_a_form_stops_at_its_second_outcome(tmp_path):
+    # 2^40 paths: explored to the end, loading would never finish
+    source = tmp_path / "random.lisp"
+    source.write_text("(defparameter *coins* (loop repeat 40 collect (if (zerop (random 2)) :a :b)))\n")
+    loaded = Session().load([str(source)])
+    assert [d.code for d in loaded.diagnostics if d.severity != "info"] \
+        == ["unknown-load-outcome"]
+
+
 def test_the_shape_an_argument_needs_is_what_sbcl_declares():
     assert needed_shape("CAR", 0) == "LIST"
     assert needed_shape("NTH", 0) == "INTEGER"

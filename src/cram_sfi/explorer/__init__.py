@@ -6,11 +6,13 @@ search.py, the state cache in cache.py.
 from __future__ import annotations
 
 import os
+from collections.abc import Iterator
 from dataclasses import dataclass, field, replace
 from pathlib import Path
 
 from cram_sfi.explorer.search import DEFAULT_LIMITS, Exploration, Explorer, Limits
 from cram_sfi.lisp.data import (
+    NIL,
     Cons,
     PackageRegistry,
     Symbol,
@@ -199,8 +201,8 @@ class Session:
             # analysis's limits are the analysis's: loading has the default ones.
             exploration = self.run(TopLevelForms(((form, package),)), _LOADING_LIMITS)
             results = exploration.results
-            if len(results) > 1 and exploration.complete:
-                raise LoadForked(len(results), form)
+            if len(results) > 1:
+                raise LoadForked(form)
             if len(results) != 1 or results[0].kind != "value":
                 raise LoadError(describe_failure(exploration), form)
             # What loading did is no part of any execution analysed afterwards: no call site,
@@ -209,9 +211,10 @@ class Session:
                                                        env=(), mv=None, site=None, trace=None)
 
     def leave_out(self, forked: LoadForked, span):
-        """A top-level form whose outcome depends on code that is not loaded (it forked over
-        values of unknown shape): its effects are left out, and a variable it defines
-        (defvar, defparameter) has an unknown value. The warning says so."""
+        """A top-level form whose outcome depends on values not known while loading (of code
+        not loaded, or of the host: it forked over them): its effects are left out, and a
+        variable it defines (defvar, defparameter) has an unknown value. The warning says
+        so."""
         from cram_sfi.diagnostics import warning
 
         form = forked.form
@@ -223,8 +226,9 @@ class Session:
             self.image.unknown_globals.add(name)
             defined = f"; {name.name} has an unknown value"
         return warning("unknown-load-outcome",
-                       f"this form's outcome depends on code that is not loaded (it has "
-                       f"{forked.outcomes} outcomes): its effects are left out{defined}", span)
+                       f"this form's outcome depends on values not known while loading (of code "
+                       f"not loaded, or of the host): it has more than one, so its effects are "
+                       f"left out{defined}", span)
 
     def reader_options(self) -> dict:
         """Hooks for the reader of the next file, that run `#.` and reader macros on this
@@ -246,7 +250,8 @@ class Session:
         return list(seen.values())
 
 
-_LOADING_LIMITS = replace(DEFAULT_LIMITS, cache=False)
+# A second path that ends settles a form's outcome: it forked (its effects are left out).
+_LOADING_LIMITS = replace(DEFAULT_LIMITS, cache=False, max_results=2)
 _LOAD_BINDINGS = tuple(cl_symbol(name) for name in (
     "*PACKAGE*", "*READTABLE*", "*LOAD-PATHNAME*", "*LOAD-TRUENAME*"))
 
@@ -295,9 +300,7 @@ class SessionEvaluator:
             if self.compile_only:
                 self._run_at_compile_time(form, package)
             else:
-                self.session.load_forms([(form, package)])
-        except LoadForked as forked:
-            self.diagnostics.append(self.session.leave_out(forked, span))
+                self._load(form, span, package)
         except LoadError as failure:
             if not self.compile_only:
                 raise InputError(error("load-error", failure.message, span)) from None
@@ -307,6 +310,17 @@ class SessionEvaluator:
         finally:
             self._warn_skipped_forms(span)
         return self.session.current_package()
+
+    def _load(self, form: object, span, package) -> None:
+        """Run a top-level form; the forms of a top-level `progn` or `eval-when` one by one,
+        as top-level forms themselves (CLHS 3.2.3.1), so that one whose outcome is not known
+        while loading is left out alone."""
+        for part, part_package in _top_level_parts(form, package):
+            try:
+                self.session.load_forms([(part, part_package)])
+            except LoadForked as forked:
+                where = part.pos if isinstance(part, Cons) and part.pos is not None else span
+                self.diagnostics.append(self.session.leave_out(forked, where))
 
     def _warn_skipped_forms(self, span) -> None:
         """A warning for the first top-level form headed by each operator of code that is not
@@ -358,6 +372,39 @@ class SessionEvaluator:
             self.session.load_forms([(form, package)])
 
 
+def _top_level_parts(form: object, package) -> Iterator[tuple[object, object]]:
+    """The top-level forms `form` is made of when loaded, each with the package to read it
+    in: the first the one `form` was read in, the others whatever the forms before them
+    made current (None). `eval-when` in a file runs its body in every situation named."""
+    body = None
+    arguments = _proper_items(form.cdr) if isinstance(form, Cons) else None
+    if arguments is not None and form.car is _PROGN:
+        body = arguments
+    elif arguments and form.car is _EVAL_WHEN:
+        situations = _proper_items(arguments[0]) or []
+        if any(isinstance(situation, Symbol) and situation.name in _SITUATIONS
+               for situation in situations):
+            body = arguments[1:]
+    if body is None:
+        yield form, package
+        return
+    for position, subform in enumerate(body):
+        yield from _top_level_parts(subform, package if position == 0 else None)
+
+
+def _proper_items(value: object) -> list | None:
+    """The elements of a proper list; None for anything else (the compiler says why)."""
+    items = []
+    while isinstance(value, Cons):
+        items.append(value.car)
+        value = value.cdr
+    return items if value is NIL else None
+
+
+_PROGN = cl_symbol("PROGN")
+_EVAL_WHEN = cl_symbol("EVAL-WHEN")
+_SITUATIONS = frozenset({"EXECUTE", "EVAL", "LOAD-TOPLEVEL", "LOAD", "COMPILE-TOPLEVEL",
+                         "COMPILE"})
 _COMPILE_TIME_WRAPPERS = (cl_symbol("PROGN"), cl_symbol("LOCALLY"))
 _COMPILE_TIME_DEFINERS = tuple(cl_symbol(name) for name in (
     "DEFPACKAGE", "IN-PACKAGE", "DEFMACRO", "DEFINE-SYMBOL-MACRO", "DEFINE-COMPILER-MACRO",
@@ -365,11 +412,10 @@ _COMPILE_TIME_DEFINERS = tuple(cl_symbol(name) for name in (
 
 
 class LoadForked(LoadError):
-    """A top-level form had several outcomes: it depends on values of unknown shape."""
+    """A top-level form had more than one outcome: it depends on values of unknown shape."""
 
-    def __init__(self, outcomes: int, form: object):
-        super().__init__(f"loading depends on symbolic values ({outcomes} outcomes)", form)
-        self.outcomes = outcomes
+    def __init__(self, form: object):
+        super().__init__("loading depends on symbolic values (more than one outcome)", form)
 
 
 _VARIABLE_DEFINITIONS = (cl_symbol("DEFVAR"), cl_symbol("DEFPARAMETER"))
@@ -382,8 +428,6 @@ def describe_failure(exploration: Exploration) -> str:
                    f"{_report(result.condition)}"
         if result.kind == "incomplete":
             return f"loading stopped: {result.reason}"
-    if len(exploration.results) > 1:
-        return "loading depends on symbolic values (it forked)"
     return "; ".join(exploration.incomplete_reasons) or "loading did not finish"
 
 

@@ -41,6 +41,8 @@ class Limits:
     forks_between_lookups: int = 4    # fork successors not looked up in a row
     # of the time limit, the seconds kept for building the report (witnesses)
     reporting_reserve: float = 0.1
+    # stop once this many paths have ended (None: explore them all)
+    max_results: int | None = None
 
 
 DEFAULT_LIMITS = Limits()
@@ -180,6 +182,9 @@ class _Search:
         exploration = self.exploration
         while worklist:
             if self.stop_at_first and any(r.kind == "escaped" for r in exploration.results[-1:]):
+                return
+            if self.limits.max_results is not None and \
+                    len(exploration.results) >= self.limits.max_results:
                 return
             if self.out_of_budget():
                 return
