@@ -176,7 +176,8 @@ def test_each_form_of_a_top_level_eval_when_is_left_out_alone(tmp_path):
 def test_loading_a_form_stops_at_its_second_outcome(tmp_path):
     # 2^40 paths: explored to the end, loading would never finish
     source = tmp_path / "random.lisp"
-    source.write_text("(defparameter *coins* (loop repeat 40 collect (if (zerop (random 2)) :a :b)))\n")
+    source.write_text("(defparameter *coins*\n"
+                      "  (loop repeat 40 collect (if (zerop (random 2)) :a :b)))\n")
     loaded = Session().load([str(source)])
     assert [d.code for d in loaded.diagnostics if d.severity != "info"] \
         == ["unknown-load-outcome"]

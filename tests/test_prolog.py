@@ -62,6 +62,16 @@ def test_anonymous_variables_are_distinct_and_never_bound():
     assert solutions("(equal (?_ ?_ ?) (1 2 3))") == "(NIL)"
 
 
+def test_the_variables_of_a_term_are_its_named_ones_in_order_of_first_occurrence():
+    assert outcomes("(cram-prolog::term-variables '(p ?x (?y . ?x) ?_ ? :?k \"?s\" ?z) '(?a ?y))") \
+        == ["(?A ?Y ?X ?Z)"]
+    assert outcomes("(let ((found '(?a))) (eq found (cram-prolog::term-variables '(p ?a) "
+                    "found)))") == ["T"]
+    # a symbolic value is an atom of a term, never looked into
+    assert outcomes("(cram-prolog::term-variables (list '?x (sfi:sym-value) '?y))") \
+        == ["(?X ?Y)"]
+
+
 def test_a_variable_unifies_with_a_structure_containing_variables():
     assert solutions("(and (equal ?x (f ?y)) (equal ?y 2))") == "(((?X F 2) (?Y . 2)))"
 

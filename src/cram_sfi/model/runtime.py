@@ -9,7 +9,7 @@ from __future__ import annotations
 
 from functools import partial
 
-from cram_sfi.lisp.data import NIL, Cons, Symbol, T, impl_symbol, keyword, lisp_list
+from cram_sfi.lisp.data import NIL, Cons, Symbol, T, impl_symbol, iter_list, keyword, lisp_list
 from cram_sfi.machine.builtins.registry import LispError
 from cram_sfi.machine.machine import Primitive, display_name
 from cram_sfi.machine.nodes import Const, Node, UserCall
@@ -290,6 +290,25 @@ def _special_variable_p(m, args, node) -> None:
     _return(m, T if isinstance(symbol, Symbol) and symbol in m.image.specials else NIL)
 
 
+def _term_variables(m, args, node) -> None:
+    """(%term-variables term found): the Prolog engine's TERM-VARIABLES. A variable is a
+    symbol (not a keyword) whose name starts with ?; ? and ?_ are anonymous; a symbolic value
+    is an atom of the term, never looked into."""
+    term, found = args
+    known = set(iter_list(found))
+    new = []
+    pending = [term]
+    while pending:
+        item = pending.pop()
+        if type(item) is Cons:
+            pending += (item.cdr, item.car)
+        elif isinstance(item, Symbol) and item.name.startswith("?") and not item.is_keyword \
+                and item.name not in ("?", "?_") and item not in known:
+            known.add(item)
+            new.append(item)
+    _return(m, lisp_list([*iter_list(found), *new]) if new else found)
+
+
 _DESIGNATOR_FUNCTIONS = {
     "SFI-IMPL:%MAKE-DESIGNATOR": (_make, 2, 3),
     "DESIG:DESIG-PROP-VALUE": (_prop_value, 2, 2),
@@ -307,6 +326,7 @@ _DESIGNATOR_FUNCTIONS = {
     "SFI-IMPL:%ASSUMED-DESIGNATOR-P": (_assumed_designator_p, 1, 1),
     "SFI-IMPL:%ASSUMED-PROPERTY": (_assumed_property, 2, 2),
     "SFI-IMPL:%DEF-FACT-GROUP": (lambda m, args, node: _define_fact_group(m, *args), 3, 3),
+    "SFI-IMPL:%TERM-VARIABLES": (_term_variables, 2, 2),
 }
 
 

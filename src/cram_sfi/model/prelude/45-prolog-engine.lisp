@@ -63,13 +63,9 @@
         term)))
 
 (defun term-variables (term &optional found)
-  "The named variables of TERM, in order of first occurrence, after FOUND."
-  (cond ((variable-p term)
-         (if (or (anonymous-p term) (sfi-impl::%member term found))
-             found
-             (append found (list term))))
-        ((plain-consp term) (term-variables (cdr term) (term-variables (car term) found)))
-        (t found)))
+  "The named variables of TERM, in order of first occurrence, after FOUND (native: every
+rule's are found when its fact group is defined)."
+  (sfi-impl::%term-variables term found))
 
 ;;; Unification
 
