@@ -161,6 +161,9 @@ class FakeContext:
     def write_output(self, text: str) -> None:
         self.output.append(text)
 
+    def change_cons(self, cons: Cons, car: object, cdr: object) -> bool:
+        return False  # conses are immutable, as when analysing
+
     def current_package(self) -> Package:
         return self.packages.cl_user
 

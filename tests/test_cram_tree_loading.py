@@ -16,9 +16,7 @@ FETCH_DELIVER = "cram_pr2/cram_pr2_fetch_deliver_plans/cram-pr2-fetch-deliver-pl
 LIBRARIES = ["alexandria", "split-sequence", "cl-utilities", "metabang-bind", "iterate",
              "lisp-unit", "yason", "fiveam", "float-features", "named-readtables",
              "alexandria-tests", "trivial-features-tests", "metabang-bind-test",
-             pytest.param("cl-ppcre", marks=pytest.mark.xfail(
-                 strict=True, reason="cl-ppcre compiles regexes while loading with destructive "
-                                     "list operations; conses are immutable in cram-sfi"))]
+             "cl-ppcre"]  # it compiles regexes while loading, changing lists in place
 
 # CRAM's own systems that once stopped on a general gap, each loaded alone from the tree.
 CRAM_SYSTEMS = ["cram-designators-test", "cram-process-modules-test", "cram-commander",

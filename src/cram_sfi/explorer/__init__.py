@@ -143,11 +143,13 @@ class Session:
         preloaded = frozenset(self.registry.all())
         self.set_features(features or DEFAULT_FEATURES)
         self.image.compiler_options(file_compilation=True, user_code=True)
+        self.image.cons_changes = []  # the sources change conses in place, as in SBCL
         try:
             loaded = load_paths(paths, features or DEFAULT_FEATURES, self.registry,
                                 SessionEvaluator(self, compile_only), systems)
         finally:
             self.image.compiler_options(file_compilation=False, user_code=False)
+            self.image.cons_changes = None
         loaded.preloaded_packages = preloaded
         if not compile_only:  # only loading compiles everything (and defines the classes)
             from cram_sfi.explorer.notes import load_notes
@@ -199,12 +201,18 @@ class Session:
             # Loading follows one concrete path: the state cache has nothing to find there,
             # and its fingerprints would cost a walk over every global at each form. The
             # analysis's limits are the analysis's: loading has the default ones.
+            changes = self.image.cons_changes
             exploration = self.run(TopLevelForms(((form, package),)), _LOADING_LIMITS)
             results = exploration.results
-            if len(results) > 1:
-                raise LoadForked(form)
-            if len(results) != 1 or results[0].kind != "value":
-                raise LoadError(describe_failure(exploration), form)
+            # Conses changed in place after a fork may have been changed on another path than
+            # the one that ended: such a form is left out too, as are its changes.
+            forked = len(results) > 1 or (exploration.states > 1 and bool(changes))
+            if forked or len(results) != 1 or results[0].kind != "value":
+                _undo(changes)
+                raise LoadForked(form) if forked else \
+                    LoadError(describe_failure(exploration), form)
+            if changes:
+                changes.clear()
             # What loading did is no part of any execution analysed afterwards: no call site,
             # no witness steps.
             self.state = results[0].state.with_changes(node=None, kont=self.state.kont,
@@ -419,6 +427,13 @@ class LoadForked(LoadError):
 
 
 _VARIABLE_DEFINITIONS = (cl_symbol("DEFVAR"), cl_symbol("DEFPARAMETER"))
+
+
+def _undo(changes: list | None) -> None:
+    """Give the conses a left-out form changed in place their contents back, last first."""
+    while changes:
+        cons, car, cdr = changes.pop()
+        cons.car, cons.cdr = car, cdr
 
 
 def describe_failure(exploration: Exploration) -> str:

@@ -218,7 +218,8 @@ UNQUOTE_SPLICING = impl_symbol("UNQUOTE-SPLICING")
 
 
 class Cons:
-    """A cons cell. Immutable once built (the reader fills positions while building)."""
+    """A cons cell. Immutable once built (the reader fills positions while building, and
+    patches `#n=` references), except while the sources load (`BuiltinContext.change_cons`)."""
 
     __slots__ = ("car", "cdr", "pos", "car_pos")
 

@@ -99,6 +99,10 @@ class Image:
         self.builtin_packages: frozenset = frozenset()
         # Top-level forms skipped while loading, for the loader's warnings (SkippedForm).
         self.skipped_forms: list[tuple] = []
+        # While the sources load, conses are changed in place, and each change is kept here,
+        # (cons, its car and cdr before), so that a top-level form left out can be undone
+        # (explorer: Session.load_forms); None: conses are immutable (the prelude, analysis).
+        self.cons_changes: list[tuple] | None = None
         # Whether code has asked a designator for an older member of its chain (first-desig,
         # newest-effective-designator): until then the state cache need not tell apart what
         # only those could show (cram_sfi.model.designators.chain_view).

@@ -11,7 +11,7 @@ import re
 from dataclasses import dataclass
 from functools import partial
 
-from cram_sfi.lisp.data import NIL, Symbol, cl_symbol
+from cram_sfi.lisp.data import NIL, Cons, Symbol, cl_symbol
 from cram_sfi.machine.builtins.arrays import call_with_copies
 from cram_sfi.machine.builtins.registry import (
     Builtin,
@@ -328,6 +328,16 @@ class Machine:
 
     def write_output(self, text: str) -> None:
         self.output = (text, self.output)
+
+    def change_cons(self, cons: Cons, car: object, cdr: object) -> bool:
+        """Change `cons` in place, as loading does (one path, nothing forked: docs/semantics.md,
+        "Deliberate differences"); False, changing nothing, where conses are immutable."""
+        changes = self.image.cons_changes
+        if changes is None:
+            return False
+        changes.append((cons, cons.car, cons.cdr))
+        cons.car, cons.cdr = car, cdr
+        return True
 
     def output_column(self) -> int:
         """Where the output cursor is on its line (for FRESH-LINE, ~& and line breaking)."""

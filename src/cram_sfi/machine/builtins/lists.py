@@ -1,6 +1,7 @@
 """Conses and lists: accessors, construction, property and association lists, list sets.
 
-Conses are immutable, so RPLACA and RPLACD signal an error, and NCONC is APPEND. MEMBER, ASSOC,
+Conses are immutable, so RPLACA and RPLACD signal an error, and NCONC is APPEND, except while
+the sources load, when they change conses in place (`BuiltinContext.change_cons`). MEMBER, ASSOC,
 RASSOC and SUBST accept :TEST with a known test symbol (see `predicates.test_function`); the
 SFI-IMPL:%... forms take the test as an optional positional argument. The list-set functions
 return their elements in SBCL's order.
@@ -206,9 +207,25 @@ def append(*lists: object) -> object:
     return lisp_list(items, lists[-1])
 
 
-@builtin("NCONC")
-def nconc(*lists: object) -> object:
-    return append(*lists)
+@builtin("NCONC", context=True)
+def nconc(ctx: BuiltinContext, *lists: object) -> object:
+    """APPEND, where conses are immutable; while the sources load, the last cdr of each list
+    is changed to the next list, in place."""
+    for each in lists[:-1]:
+        list_items(each)  # the lists APPEND takes, checked before anything is changed
+    result, end = NIL, None
+    for position, each in enumerate(lists):
+        if each is NIL and position < len(lists) - 1:
+            continue
+        if end is None:
+            result = each
+        elif not ctx.change_cons(end, end.car, each):
+            return append(*lists)
+        if isinstance(each, Cons):
+            end = each
+            while isinstance(end.cdr, Cons):
+                end = end.cdr
+    return result
 
 
 @builtin("REVAPPEND")
@@ -281,14 +298,22 @@ def _immutable_conses(function_name: str) -> LispError:
                                      "not supported (conses are immutable in cram-sfi)")
 
 
-@builtin("RPLACA")
-def rplaca(cell: object, value: object) -> object:
-    raise _immutable_conses("RPLACA")
+@builtin("RPLACA", context=True)
+def rplaca(ctx: BuiltinContext, cell: object, value: object) -> object:
+    if not isinstance(cell, Cons):
+        raise type_error(cell, "CONS")
+    if not ctx.change_cons(cell, value, cell.cdr):
+        raise _immutable_conses("RPLACA")
+    return cell
 
 
-@builtin("RPLACD")
-def rplacd(cell: object, value: object) -> object:
-    raise _immutable_conses("RPLACD")
+@builtin("RPLACD", context=True)
+def rplacd(ctx: BuiltinContext, cell: object, value: object) -> object:
+    if not isinstance(cell, Cons):
+        raise type_error(cell, "CONS")
+    if not ctx.change_cons(cell, cell.car, value):
+        raise _immutable_conses("RPLACD")
+    return cell
 
 
 # --- property and association lists -------------------------------------------------------------

@@ -2,7 +2,8 @@
 
 `(setf (car x) v)` is expanded into `(setq x (sfi-impl::with-car x v))`: each function returns a
 fresh structure equal to the old one except at the place (see cram_sfi.expander.places). Arrays
-that are not simple are changed in place and returned (arrays.py: WITH-AREF).
+that are not simple are changed in place and returned (arrays.py: WITH-AREF). While the sources
+load, the list functions change the list in place and return it (`BuiltinContext.change_cons`).
 """
 
 from __future__ import annotations
@@ -13,50 +14,77 @@ from cram_sfi.machine.builtins.heap_arrays import HeapArray
 from cram_sfi.machine.builtins.registry import BuiltinContext, Values, builtin, type_error
 
 
-@builtin("SFI-IMPL:WITH-CAR")
-def with_car(cons: object, new: object) -> Cons:
+@builtin("SFI-IMPL:WITH-CAR", context=True)
+def with_car(ctx: BuiltinContext, cons: object, new: object) -> Cons:
     if not isinstance(cons, Cons):
         raise type_error(cons, "CONS")
+    if ctx.change_cons(cons, new, cons.cdr):
+        return cons
     return Cons(new, cons.cdr)
 
 
-@builtin("SFI-IMPL:WITH-CDR")
-def with_cdr(cons: object, new: object) -> Cons:
+@builtin("SFI-IMPL:WITH-CDR", context=True)
+def with_cdr(ctx: BuiltinContext, cons: object, new: object) -> Cons:
     if not isinstance(cons, Cons):
         raise type_error(cons, "CONS")
+    if ctx.change_cons(cons, cons.car, new):
+        return cons
     return Cons(cons.car, new)
 
 
-@builtin("SFI-IMPL:WITH-NTHCDR")
-def with_nthcdr(items: object, new: object, n: int) -> object:
+@builtin("SFI-IMPL:WITH-NTHCDR", context=True)
+def with_nthcdr(ctx: BuiltinContext, items: object, new: object, n: int) -> object:
     if n == 0:
         return new
-    if not isinstance(items, Cons):
-        raise type_error(items, "CONS")
-    return Cons(items.car, with_nthcdr(items.cdr, new, n - 1))
+    before = _nthcdr_cons(items, n - 1)
+    if ctx.change_cons(before, before.car, new):
+        return items
+    return _rebuilt(items, n - 1, Cons(before.car, new))
 
 
-@builtin("SFI-IMPL:WITH-NTH")
-def with_nth(items: object, new: object, n: int) -> object:
-    head: list[object] = []
+@builtin("SFI-IMPL:WITH-NTH", context=True)
+def with_nth(ctx: BuiltinContext, items: object, new: object, n: int) -> object:
+    cell = _nthcdr_cons(items, n, whole=True)
+    if ctx.change_cons(cell, new, cell.cdr):
+        return items
+    return _rebuilt(items, n, Cons(new, cell.cdr))
+
+
+def _nthcdr_cons(items: object, n: int, whole: bool = False) -> Cons:
+    """The cons (nthcdr n items); a TYPE-ERROR if the list is shorter, of the tail that is no
+    cons (of the list itself, `whole`, before the nth)."""
     tail = items
     for _ in range(n):
         if not isinstance(tail, Cons):
-            raise type_error(items, "CONS")
-        head.append(tail.car)
+            raise type_error(items if whole else tail, "CONS")
         tail = tail.cdr
     if not isinstance(tail, Cons):
         raise type_error(tail, "CONS")
-    return lisp_list(head, Cons(new, tail.cdr))
+    return tail
 
 
-@builtin("SFI-IMPL:WITH-GETF")
-def with_getf(plist: object, new: object, indicator: object) -> object:
-    items = list(iter_list(plist))
-    for index in range(0, len(items) - 1, 2):
-        if items[index] is indicator:
-            items[index + 1] = new
-            return lisp_list(items)
+def _rebuilt(items: object, n: int, rest: Cons) -> object:
+    """The first `n` elements of `items`, fresh, before `rest`."""
+    head: list[object] = []
+    for item in iter_list(items):
+        if len(head) == n:
+            break
+        head.append(item)
+    return lisp_list(head, rest)
+
+
+@builtin("SFI-IMPL:WITH-GETF", context=True)
+def with_getf(ctx: BuiltinContext, plist: object, new: object, indicator: object) -> object:
+    cell = plist
+    index = 0
+    while isinstance(cell, Cons) and isinstance(cell.cdr, Cons):
+        if cell.car is indicator:
+            value = cell.cdr
+            if ctx.change_cons(value, new, value.cdr):
+                return plist
+            return _rebuilt(plist, index + 1, Cons(new, value.cdr))
+        cell = cell.cdr.cdr
+        index += 2
     return Cons(indicator, Cons(new, plist))
 
 
@@ -76,7 +104,7 @@ def with_elt(ctx: BuiltinContext, sequence: object, new: object, index: object) 
     """The sequence with element `index` set to `new`: a list is rebuilt, a vector as by
     WITH-AREF (an index at or beyond a fill pointer is out of bounds)."""
     if sequence is NIL or isinstance(sequence, Cons):
-        return with_nth(sequence, new, index)
+        return with_nth(ctx, sequence, new, index)
     if type(sequence) is HeapArray and sequence.rank == 1:
         vector_element(ctx, sequence, index)  # an index beyond the fill pointer is an error
     elif not is_vector(sequence):

@@ -132,22 +132,47 @@
 
 ;;; SETF functions of the standard accessors. A list or a simple array cannot be changed in
 ;;; place, so those of CAR, NTH, AREF of a simple vector, ... signal an error, as RPLACA does
-;;; (SETF of the place itself works: it rebuilds the structure).
+;;; (SETF of the place itself works: it rebuilds the structure). While the sources load, a
+;;; list is changed in place (the WITH- helpers return it), as in Common Lisp.
 
 (defun sfi-impl::changed-in-place (name old new)
   (unless (eq old new)
     (error "(SETF ~A): a list or simple array cannot be changed in place (conses and simple ~
             vectors are immutable in cram-sfi); use SETF on the place instead" name)))
 
+(defun sfi-impl::list-accessor-setter (name)
+  "The SETF function of the list accessor NAME (CAR, CADR, ..., FIRST to TENTH, REST, NTH)."
+  (let ((ordinal (position name '(first second third fourth fifth sixth seventh eighth ninth
+                                  tenth))))
+    (cond ((eq name 'nth)
+           (lambda (new n list)
+             (sfi-impl::changed-in-place name list (sfi-impl::with-nth list new n))
+             new))
+          (ordinal
+           (lambda (new list)
+             (sfi-impl::changed-in-place name list (sfi-impl::with-nth list new ordinal))
+             new))
+          (t
+           ;; CxyzR changes the car (x = A) or the cdr (x = D) of (CyzR list)
+           (let* ((letters (if (eq name 'rest) "D" (string-trim "CR" (symbol-name name))))
+                  (inner (subseq letters 1))
+                  (reader (if (string= inner "")
+                              #'identity
+                              (symbol-function
+                               (find-symbol (concatenate 'string "C" inner "R") :cl)))))
+             (lambda (new list)
+               (let ((cons (funcall reader list)))
+                 (sfi-impl::changed-in-place
+                  name cons (if (char= (char letters 0) #\A)
+                                (sfi-impl::with-car cons new)
+                                (sfi-impl::with-cdr cons new))))
+               new))))))
+
 (dolist (name '(car cdr caar cadr cdar cddr caaar caadr cadar caddr cdaar cdadr cddar cdddr
                 caaaar caaadr caadar caaddr cadaar cadadr caddar cadddr
                 cdaaar cdaadr cdadar cdaddr cddaar cddadr cdddar cddddr
                 first second third fourth fifth sixth seventh eighth ninth tenth rest nth))
-  (let ((name name))
-    (setf (fdefinition (list 'setf name))
-          (lambda (new &rest arguments)
-            (declare (ignore new arguments))
-            (sfi-impl::changed-in-place name nil t)))))
+  (setf (fdefinition (list 'setf name)) (sfi-impl::list-accessor-setter name)))
 
 (defun (setf elt) (new sequence index)
   (sfi-impl::changed-in-place 'elt sequence (sfi-impl::with-elt sequence new index))
