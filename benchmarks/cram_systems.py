@@ -112,7 +112,7 @@ def main() -> None:
     lines = [f"# CRAM's systems ({len(own)}) and its libraries' ({len(libraries)}) as cram-sfi "
              f"resolves them", "",
              f"Reading every .asd of the tree: {reading:.2f} s. Each system resolved alone with "
-             f"`--systems {root}`: {elapsed:.2f} s for all.", ""]
+             f"`--systems $CRAM_ROOT`: {elapsed:.2f} s for all.", ""]
     for title, rows in (("CRAM", own), (f"Libraries ({LIBRARIES})", libraries)):
         table = [table_row(name, asd, root, systems, options.load)
                  for name, asd, systems in rows]
