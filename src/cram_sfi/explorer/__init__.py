@@ -89,10 +89,9 @@ class Session:
 
         install_runtime(self.image)
         install_model(self.image, load_model(self.image))
-        self.image.builtin_packages = frozenset(self.registry.all()) - {
-            self.registry.common_lisp, self.registry.keyword, self.registry.cl_user}
-        for package in self.image.builtin_packages:
-            package.substitute = True
+        for package in frozenset(self.registry.all()) - {
+                self.registry.common_lisp, self.registry.keyword, self.registry.cl_user}:
+            package.substitute = True  # cram-sfi's own packages: its substitutes
 
     def use_model(self, path: str | None) -> None:
         """The default model extended by the user's model file (after loading the sources,

@@ -240,7 +240,7 @@ class _SourceWalker:
             elif role == "counter-use":
                 self._check_counter(form, counters)
             elif isinstance(head, Symbol) and head in self.image.macros \
-                    and head.package not in self.image.builtin_packages:
+                    and not (head.package is not None and head.package.substitute):
                 counters = None  # a user macro: what it binds is not visible here
             stack.extend((item, counters) for item in reversed(list(_items(form))))
 
@@ -284,7 +284,7 @@ class _SourceWalker:
         return next((used for used in package.use_list if used.placeholder), None)
 
     def _defined_by_the_sources(self, package) -> bool:
-        return not package.placeholder and package not in self.image.builtin_packages
+        return not package.placeholder and not package.substitute
 
     def _check_counter(self, form: Cons, counters: frozenset | None) -> None:
         name = _second(form)

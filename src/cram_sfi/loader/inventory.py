@@ -83,7 +83,7 @@ def _system_entry(system: ResolvedSystem) -> dict:
 
 def _standard(package: Package, result: LoadResult) -> bool:
     return package in (COMMON_LISP, KEYWORD, SFI_IMPL, result.registry.cl_user) \
-        or package in result.preloaded_packages
+        or package in result.preloaded_packages or package.substitute
 
 
 def _summary(result: LoadResult) -> dict:

@@ -16,7 +16,12 @@ from cram_sfi.diagnostics import Diagnostic, InputError
 from cram_sfi.lisp.data import Cons, Package, PackageRegistry, Span, Symbol, list_items
 from cram_sfi.loader.definitions import definition_of
 from cram_sfi.loader.model import Definition, LoadResult, SourceFile, TopLevelForm
-from cram_sfi.loader.packages import apply_defpackage, apply_in_package, elements_with_spans
+from cram_sfi.loader.packages import (
+    apply_defpackage,
+    apply_in_package,
+    elements_with_spans,
+    lend_package_names,
+)
 from cram_sfi.loader.paths import sources
 from cram_sfi.loader.systems import NO_SEARCH, SystemSearch
 from cram_sfi.loader.text import read_source_text
@@ -65,6 +70,11 @@ def load_paths(paths: list[str], features: frozenset[str] = DEFAULT_FEATURES,
     result = LoadResult(registry if registry is not None else PackageRegistry())
     found = sources(paths, features, result.diagnostics, systems)
     result.systems = found.systems
+    for system in found.systems:
+        for path in system.package_files:
+            text = read_source_text(path, [])
+            if text is not None:
+                lend_package_names(text, path, features, result.registry)
     if evaluator is not None:
         evaluator.systems_resolved(found.systems)
     for file in found.files:

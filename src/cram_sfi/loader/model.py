@@ -62,6 +62,9 @@ class ResolvedSystem:
     asd: str | None = None
     needed_by: tuple[str, ...] = ()
     files: tuple[str, ...] = ()
+    # A substitute's own files, when found: never loaded, only read for the names of its
+    # packages (loader.packages.lend_package_names).
+    package_files: tuple[str, ...] = ()
 
 
 @dataclass(slots=True)

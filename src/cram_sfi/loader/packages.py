@@ -18,7 +18,7 @@ from cram_sfi.lisp.data import (
 )
 from cram_sfi.reader.packages import apply_in_package, designator_name, find_or_create_package
 
-__all__ = ["apply_defpackage", "apply_in_package", "elements_with_spans"]
+__all__ = ["apply_defpackage", "apply_in_package", "elements_with_spans", "lend_package_names"]
 
 _STANDARD_PACKAGES = (COMMON_LISP, KEYWORD, SFI_IMPL)
 _ACCEPTED_WITHOUT_EFFECT = ("DOCUMENTATION", "SIZE")
@@ -180,3 +180,51 @@ _OPTIONS: dict[str, _OptionHandler] = {
     "IMPORT-FROM": _import_from,
     "SHADOWING-IMPORT-FROM": _shadowing_import_from,
 }
+
+
+def lend_package_names(text: str, path: str, features: frozenset[str],
+                       registry: PackageRegistry) -> None:
+    """A substituted system's own file `text` gives the substitute's packages the real ones'
+    names, nicknames and exports: each `defpackage` it holds at top level (read, not run, in a
+    registry of its own: nothing else it names is made) makes or extends the package of that
+    name, as the substitute's. Its use list and shadows are not taken: the substitute's
+    symbols are its own, and what it does not define of the exports is unknown. Reading stops
+    at the first form the reader cannot read without running code."""
+    from cram_sfi.reader import Reader, ReaderError
+    from cram_sfi.reader.packages import operator_name
+
+    scratch = PackageRegistry()
+    try:
+        for form in Reader(text, path, scratch, scratch.cl_user, features):
+            if operator_name(form) == "DEFPACKAGE":
+                _lend(form, registry)
+    except (ReaderError, InputError):
+        return
+
+
+def _lend(form: Cons, registry: PackageRegistry) -> None:
+    elements = list(iter_list(form.cdr))
+    name = designator_name(elements[0]) if elements else None
+    if name is None:
+        return
+    options = [(option.car.name, list(iter_list(option.cdr))) for option in elements[1:]
+               if isinstance(option, Cons) and isinstance(option.car, Symbol)]
+    names = {option: [designator_name(argument) for argument in arguments]
+             for option, arguments in options if option in ("NICKNAMES", "EXPORT")}
+    package = registry.find(name)
+    if package is None or package.placeholder:
+        package = registry.define(name)
+        if not package.use_list:
+            package.use_list.append(registry.common_lisp)
+        package.placeholder = False
+        package.substitute = True
+    if package in _STANDARD_PACKAGES or not package.substitute:
+        return  # a package of the sources, or a standard one, is not a substitute's to extend
+    for nickname in filter(None, names.get("NICKNAMES", ())):
+        owner = registry.find(nickname)
+        if owner is None:
+            registry.define(package.name, [nickname])
+        elif owner.placeholder:
+            registry.absorb(owner, package)
+    for exported in filter(None, names.get("EXPORT", ())):
+        package.export(package.intern(exported))

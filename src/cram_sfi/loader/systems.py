@@ -188,6 +188,7 @@ class _Resolving:
     needed_by: list[str] = field(default_factory=list)
     files: tuple[str, ...] = ()
     first_need: Span | None = None
+    package_files: tuple[str, ...] = ()
 
 
 class SystemResolver:
@@ -229,7 +230,7 @@ class SystemResolver:
             if system.resolution is Resolution.MISSING:
                 self.diagnostics.append(_missing_warning(system))
         return [ResolvedSystem(system.name, system.resolution, system.asd,
-                               tuple(system.needed_by), system.files)
+                               tuple(system.needed_by), system.files, system.package_files)
                 for system in self._resolved.values()]
 
     def _substitute(self, name: str, definition: SystemDefinition | None,
@@ -238,10 +239,13 @@ class SystemResolver:
         the real .asd names are resolved as the real system's (code over the substitute may
         use what they define, as it could over the real one)."""
         files: list[str] = []
+        own: list[str] = []
         if definition is not None:
             files = self._dependencies(definition)
+            own = system_files(definition, self.features, [])  # read for its packages alone
         system = _Resolving(name, Resolution.SUBSTITUTE,
-                            None if definition is None else str(definition.asd))
+                            None if definition is None else str(definition.asd),
+                            package_files=tuple(own))
         return files + self._record(system, needed_by, span)
 
     def _dependencies(self, definition: SystemDefinition) -> list[str]:

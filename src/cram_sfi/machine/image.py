@@ -95,8 +95,6 @@ class Image:
         self.unknown_calls: dict[object, int] = {}
         # Global variables nobody defines, read unbound (each got an assumed value), by name.
         self.assumed_globals: dict[Symbol, int] = {}
-        # cram-sfi's own packages (its substitutes of CRAM's systems), once the prelude is in.
-        self.builtin_packages: frozenset = frozenset()
         # Top-level forms skipped while loading, for the loader's warnings (SkippedForm).
         self.skipped_forms: list[tuple] = []
         # While the sources load, conses are changed in place, and each change is kept here,
@@ -182,7 +180,7 @@ class Image:
         """The packages of code that is not loaded that `symbol` could belong to: its own
         package if it is a substitute's, else packages_never_defined."""
         package = symbol.package
-        if package in self.builtin_packages:
+        if package is not None and package.substitute:
             return [package]
         return self.packages_never_defined(symbol)
 
