@@ -169,7 +169,7 @@ and an entry for every predicate it declares or defines that INDEX lacks, after 
         extended
         (let ((entries (mapcar #'rule-entry rules)))
           (mapcar (lambda (slot)
-                    (if (member (car slot) heads)
+                    (if (sfi-impl::%member (car slot) heads)  ; predicates: plain symbols
                         (cons (car slot)
                               (append (cdr slot)
                                       (loop for head in heads
