@@ -95,10 +95,12 @@ class Image:
         self.unknown_calls: dict[object, int] = {}
         # Global variables nobody defines, read unbound (each got an assumed value), by name.
         self.assumed_globals: dict[Symbol, int] = {}
-        # cram-sfi's own packages (its substitutes of CRAM's systems), once the prelude is in.
-        self.builtin_packages: frozenset = frozenset()
         # Top-level forms skipped while loading, for the loader's warnings (SkippedForm).
         self.skipped_forms: list[tuple] = []
+        # While the sources load, conses are changed in place, and each change is kept here,
+        # (cons, its car and cdr before), so that a top-level form left out can be undone
+        # (explorer: Session.load_forms); None: conses are immutable (the prelude, analysis).
+        self.cons_changes: list[tuple] | None = None
         # Whether code has asked a designator for an older member of its chain (first-desig,
         # newest-effective-designator): until then the state cache need not tell apart what
         # only those could show (cram_sfi.model.designators.chain_view).
@@ -178,7 +180,7 @@ class Image:
         """The packages of code that is not loaded that `symbol` could belong to: its own
         package if it is a substitute's, else packages_never_defined."""
         package = symbol.package
-        if package in self.builtin_packages:
+        if package is not None and package.substitute:
             return [package]
         return self.packages_never_defined(symbol)
 

@@ -53,6 +53,21 @@ def instantiate(term: object, bindings: object) -> object:
     return substituted(term, lambda part: walk(part, bindings))
 
 
+def term_variables(term: object, found: object) -> object:
+    """The named variables of TERM, in order of first occurrence, after the list FOUND."""
+    known = set(iter_list(found))
+    new = []
+    pending = [term]
+    while pending:
+        item = pending.pop()
+        if type(item) is Cons:
+            pending += (item.cdr, item.car)
+        elif is_variable(item) and item.name not in ("?", "?_") and item not in known:
+            known.add(item)
+            new.append(item)
+    return lisp_list([*iter_list(found), *new]) if new else found
+
+
 def renaming_for(variables: object) -> object:
     """A new (uninterned) variable for each of VARIABLES: a rule is renamed apart per use."""
     return lisp_list(Cons(variable, Symbol(variable.name)) for variable in iter_list(variables))
@@ -168,6 +183,7 @@ def _primitive(function):
 TERM_FUNCTIONS = {
     "SFI-IMPL:%WALK": (_primitive(walk), 2, 2),
     "SFI-IMPL:%INSTANTIATE": (_primitive(instantiate), 2, 2),
+    "SFI-IMPL:%TERM-VARIABLES": (_primitive(term_variables), 2, 2),
     "SFI-IMPL:%RENAMING-FOR": (_primitive(renaming_for), 1, 1),
     "SFI-IMPL:%RENAMED": (_primitive(renamed), 2, 2),
     "SFI-IMPL:%UNIFY": (_primitive(unify), 3, 3),

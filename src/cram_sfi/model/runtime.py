@@ -9,7 +9,7 @@ from __future__ import annotations
 
 from functools import partial
 
-from cram_sfi.lisp.data import NIL, Cons, Symbol, T, impl_symbol, keyword, lisp_list
+from cram_sfi.lisp.data import NIL, Cons, Symbol, T, impl_symbol, iter_list, keyword, lisp_list
 from cram_sfi.machine.builtins.registry import LispError
 from cram_sfi.machine.machine import Primitive, display_name
 from cram_sfi.machine.nodes import Const, Node, UserCall
@@ -460,7 +460,6 @@ def _performed_as(m, designator: AssumedDesignator, kind: Symbol, type_name: str
 
 def _perform_grounding(designator: Designator, call: Node | None, m, grounding: object) -> None:
     """R20: call the first grounding (function argument...) of the action designator."""
-    from cram_sfi.lisp.data import iter_list
 
     if grounding is NIL:
         if getattr(call, "analysed_input", False):

@@ -58,13 +58,9 @@
   (sfi-impl::%instantiate term bindings))
 
 (defun term-variables (term &optional found)
-  "The named variables of TERM, in order of first occurrence, after FOUND."
-  (cond ((variable-p term)
-         (if (or (anonymous-p term) (sfi-impl::%member term found))
-             found
-             (append found (list term))))
-        ((plain-consp term) (term-variables (cdr term) (term-variables (car term) found)))
-        (t found)))
+  "The named variables of TERM, in order of first occurrence, after FOUND (native: every
+rule's are found when its fact group is defined)."
+  (sfi-impl::%term-variables term found))
 
 ;;; Unification
 
@@ -172,7 +168,7 @@ and an entry for every predicate it declares or defines that INDEX lacks, after 
         extended
         (let ((entries (mapcar #'rule-entry rules)))
           (mapcar (lambda (slot)
-                    (if (member (car slot) heads)
+                    (if (sfi-impl::%member (car slot) heads)  ; predicates: plain symbols
                         (cons (car slot)
                               (append (cdr slot)
                                       (loop for head in heads
