@@ -181,6 +181,25 @@ def test_a_long_path_that_never_forks_stops_at_the_time_limit():
     assert report["incomplete_reasons"] == ["time limit reached (0.5 s)"]
 
 
+def test_the_time_limit_bounds_the_whole_run_of_several_plans():
+    # Three plans that each run until the clock stops them: the limit is the run's, shared
+    # among them (each plan taking the whole limit ran three times as long).
+    with tempfile.TemporaryDirectory() as directory:
+        path = Path(directory) / "plans.lisp"
+        path.write_text(PLANS.replace("(cpl:def-cram-function count-up ()", """
+            (cpl:def-cram-function count-down () (let ((i 0)) (loop (decf i))))
+            (cpl:def-cram-function count-by-two () (let ((i 0)) (loop (incf i 2))))
+            (cpl:def-cram-function count-up ()"""))
+        started = time.monotonic()
+        document, _warnings = check(CheckOptions(
+            paths=[str(path)], plans=["count-up", "count-down", "count-by-two"], cache=False,
+            time_limit=3))
+        elapsed = time.monotonic() - started
+    assert [plan["incomplete_reasons"] for plan in document["plans"]] == \
+        [["time limit reached (3 s)"]] * 3
+    assert elapsed < 3 + 0.5
+
+
 def test_witnesses_not_built_by_the_time_limit_are_counted_in_the_reasons(monkeypatch):
     from cram_sfi.explorer import search
 

@@ -133,8 +133,8 @@ def add_model_argument(parser: argparse.ArgumentParser) -> None:
 
 def add_limit_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--time-limit", type=positive_seconds, metavar="SECONDS",
-                        help="per plan (loading not included); past it the verdict is "
-                             "incomplete")
+                        help="for the whole run, loading included (shared among the "
+                             "plans); past it the verdict is incomplete")
     parser.add_argument("--max-states", type=positive_int, default=1_000_000, metavar="N",
                         help="states explored per plan before the verdict is incomplete")
     parser.add_argument("--no-cache", action="store_true",

@@ -2,7 +2,8 @@
 
 from __future__ import annotations
 
-from dataclasses import dataclass, field
+import time
+from dataclasses import dataclass, field, replace
 
 from cram_sfi.diagnostics import InputError
 from cram_sfi.explorer import Limits, LoadError, Session
@@ -47,7 +48,8 @@ def _check(options: CheckOptions) -> tuple[dict, list]:
     try:
         for number, target in enumerate(chosen, start=1):
             progress.begin_plan(target.label, number, len(chosen))
-            analysis = analyse(session, target, first=options.first,
+            limits = _share_of_the_time(session.limits, len(chosen) - number + 1)
+            analysis = analyse(session, target, limits, first=options.first,
                                on_progress=progress.on_progress)
             analysis.assume_unknown = options.assume_unknown
             plans.append(plan_report(analysis, classify(analysis, session.solver)))
@@ -56,11 +58,24 @@ def _check(options: CheckOptions) -> tuple[dict, list]:
     return report(plans), session.warnings
 
 
+def _share_of_the_time(limits: Limits, plans_left: int) -> Limits:
+    """The limits of the next of `plans_left` plans: an even share of the run's time left
+    (what a plan leaves unused goes to the plans after it)."""
+    if limits.deadline is None:
+        return limits
+    now = time.monotonic()
+    return replace(limits, deadline=now + max(0.0, limits.deadline - now) / plans_left)
+
+
 def load_session(options: CheckOptions) -> Session:
+    """The sources and the model loaded; the session's limits bound the whole run from now,
+    loading included (the time limit is the run's, not each plan's)."""
     from cram_sfi.model import find_model_file
 
+    deadline = None if options.time_limit is None else time.monotonic() + options.time_limit
     limits = Limits(max_steps=options.max_steps, max_states=options.max_states,
-                    time_limit=options.time_limit, search=options.search, cache=options.cache)
+                    time_limit=options.time_limit, deadline=deadline, search=options.search,
+                    cache=options.cache)
     session = Session(limits)
     try:
         session.load_paths(options.paths, options.features, options.systems)

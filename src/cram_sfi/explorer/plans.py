@@ -175,7 +175,9 @@ def _action_property_keys(image, action_type: str) -> list[Symbol]:
 
 # -- running ------------------------------------------------------------------------------------
 
-def analyse(session, target: Target, first: bool = False, on_progress=None) -> PlanAnalysis:
+def analyse(session, target: Target, limits=None, first: bool = False,
+            on_progress=None) -> PlanAnalysis:
+    """Explore the target under `limits` (the session's by default)."""
     from cram_sfi.explorer import Explorer
 
     names: dict[str, str] = {}
@@ -186,7 +188,7 @@ def analyse(session, target: Target, first: bool = False, on_progress=None) -> P
     unknown_before = dict(session.image.unknown_calls)
     globals_before = dict(session.image.assumed_globals)
     started = time.monotonic()
-    explorer = Explorer(session.image, session.solver, session.limits, on_progress)
+    explorer = Explorer(session.image, session.solver, limits or session.limits, on_progress)
     exploration = explorer.explore(session.state.with_changes(node=node, env=()),
                                    stop_at_first_escape=first)
     seconds = time.monotonic() - started

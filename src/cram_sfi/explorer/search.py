@@ -36,11 +36,21 @@ class Limits:
     max_steps: int = 50_000_000       # machine steps over all paths
     max_states: int = 1_000_000       # states taken from the worklist
     time_limit: float | None = None   # seconds
+    # time.monotonic() by which the exploration's report must be built: a run's time limit
+    # shared among its plans (check.py); None: `time_limit` seconds after it begins
+    deadline: float | None = None
     search: str = "dfs"               # "dfs" | "bfs"
     cache: bool = True                # the state cache (off: the paper's right-hand columns)
     forks_between_lookups: int = 4    # fork successors not looked up in a row
     # of the time limit, the seconds kept for building the report (witnesses)
     reporting_reserve: float = 0.1
+
+
+    def deadline_from(self, started: float) -> float | None:
+        """When an exploration begun at `started` must have built its report."""
+        if self.deadline is not None:
+            return self.deadline
+        return None if self.time_limit is None else started + self.time_limit
 
 
 DEFAULT_LIMITS = Limits()
@@ -101,10 +111,7 @@ class Explorer:
     def _explore(self, initial: State, stop_at_first: bool, started: float) -> Exploration:
         from cram_sfi.explorer.witnesses import Witnesses
 
-        exploration = Exploration()
-        limit = self.limits.time_limit
-        if limit is not None:
-            exploration.deadline = started + limit
+        exploration = Exploration(deadline=self.limits.deadline_from(started))
         queries, z3_calls = self.solver.stats.queries, self.solver.stats.z3_calls
         search = _Search(self, exploration, stop_at_first, started)
         try:
@@ -162,9 +169,9 @@ class _Search:
         self.seen: dict[tuple, int] = {}
         self.tails: dict[int, int] = {}  # node -> tails_taken of its state (see `known`)
         self.started = started
-        limits = self.limits
-        self.stop_at = None if limits.time_limit is None else \
-            started + limits.time_limit * (1 - limits.reporting_reserve)
+        deadline = exploration.deadline
+        self.stop_at = None if deadline is None else \
+            started + (deadline - started) * (1 - self.limits.reporting_reserve)
 
     def run(self, initial: State) -> None:
         from cram_sfi.explorer.cache import Fingerprinter
