@@ -45,6 +45,15 @@ def test_inventory_of_the_example_succeeds(capsys):
     assert "FETCH-AND-DELIVER-PLANS:FETCH-OBJECT" in out
 
 
+def test_inventory_of_the_bundled_example_creates_no_package(capsys):
+    # Every package the example names is defined by it or by a substitute of a system it
+    # depends on (cram-tf's too): nothing is created on first use.
+    bundled = str(Path(__file__).parent.parent / "examples" / "fetch_and_deliver")
+    code, _out, err = run(capsys, "inventory", bundled)
+    assert code == 0
+    assert "created it" not in err and "[unknown-package]" not in err
+
+
 def test_inventory_json(capsys):
     code, out, _err = run(capsys, "inventory", "--format", "json", EXAMPLE)
     assert code == 0
