@@ -24,12 +24,33 @@ def test_a_non_lisp_file_given_by_name_is_an_error_naming_it(capsys, tmp_path):
     assert "[not-lisp-file]" in err
 
 
-def test_a_non_lisp_file_below_a_directory_is_not_read(capsys, tmp_path):
+def test_a_non_lisp_file_below_a_directory_is_skipped_with_a_note(capsys, tmp_path):
     (tmp_path / "notes.txt").write_text("(this is not lisp\n")
     (tmp_path / "plans.lisp").write_text("(defun f () 1)\n")
     code, err = inventory(capsys, tmp_path)
     assert code == 0
-    assert "notes.txt" not in err
+    assert f"{tmp_path}: note: a file below this directory is not read, its name not ending " \
+           f"in .lisp: notes.txt [files-not-read]" in err
+    assert "reader-error" not in err
+
+
+def test_the_note_on_files_not_read_names_the_first_five(capsys, tmp_path):
+    (tmp_path / "docs").mkdir()
+    for name in ("a.txt", "b.lsp", "c.md", "d.cl", "e.org", "f.xml"):
+        (tmp_path / "docs" / name).write_text("x\n")
+    (tmp_path / ".gitignore").write_text("x\n")
+    _code, err = inventory(capsys, tmp_path)
+    assert "6 files below this directory are not read, their names not ending in .lisp: " \
+           "docs/a.txt, docs/b.lsp, docs/c.md, docs/d.cl, docs/e.org and 1 more" in err
+    assert ".gitignore" not in err
+
+
+def test_check_of_an_empty_directory_says_no_lisp_files_were_found_there(capsys, tmp_path):
+    code = main(["check", str(tmp_path), "--all-plans"])
+    err = capsys.readouterr().err
+    assert code == 2
+    assert f"{tmp_path}: warning: no .lisp files were found in this directory or below it " \
+           f"[no-lisp-files]" in err
 
 
 def test_a_lisp_file_with_another_common_lisp_suffix_is_read(capsys, tmp_path):

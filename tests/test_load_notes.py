@@ -46,6 +46,14 @@ def test_a_misspelt_package_prefix_suggests_the_class_and_the_package(capsys, tm
            "COMMON-FAIL:NAVIGATION-LOW-LEVEL-FAILURE?" in err
 
 
+def test_the_warnings_of_loading_are_said_with_its_errors(capsys, tmp_path):
+    code, err = check(capsys, tmp_path, PLANS.format(
+        handler="comon-fail:navigation-low-level-failure"))
+    assert code == 2
+    assert "warning: package COMON-FAIL is not defined in the files read so far" in err
+    assert "error: a handler for COMON-FAIL:NAVIGATION-LOW-LEVEL-FAILURE" in err
+
+
 def test_a_misspelt_package_prefix_warning_suggests_the_package(capsys, tmp_path):
     path = tmp_path / "plans.lisp"
     path.write_text("(defun locate () (comon-fail:whatever))\n")

@@ -24,6 +24,8 @@ Codes used by the reader and loader:
 - `ignored-package-option`: a `defpackage` option cram-sfi does not use.
 - `malformed-definition`: a top-level `defun`, `define-condition`, ... of the wrong shape.
 - `no-lisp-files`: a directory given on the command line holds no .lisp file.
+- `files-not-read` (a note): a directory of no system holds files whose names do not end in
+  .lisp; they are not read (named, the first five).
 - `unknown-operator`: a top-level form is headed by an operator nobody defined, of a package
   of code that is not loaded (it may be a macro): the form is skipped (a warning).
 - `unknown-load-outcome`: a top-level form whose outcome depends on code that is not loaded
@@ -93,6 +95,12 @@ def warning(code: str, message: str, span: Span | None = None,
             file: str | None = None) -> Diagnostic:
     """A warning diagnostic; its `file` defaults to the span's file."""
     return Diagnostic("warning", code, message, span, _file_of(span, file))
+
+
+def note(code: str, message: str, span: Span | None = None, file: str | None = None
+         ) -> Diagnostic:
+    """A note; its `file` defaults to the span's file."""
+    return Diagnostic("note", code, message, span, _file_of(span, file))
 
 
 def _file_of(span: Span | None, file: str | None) -> str | None:

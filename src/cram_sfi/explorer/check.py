@@ -42,7 +42,10 @@ def check(options: CheckOptions) -> tuple[dict, list]:
 
 def _check(options: CheckOptions) -> tuple[dict, list]:
     session = load_session(options)
-    chosen = targets(session, options)
+    try:
+        chosen = targets(session, options)
+    except InputError as problem:
+        raise _after_warnings(session, problem) from None
     progress = Progress(enabled=options.progress)
     plans = []
     try:
@@ -79,10 +82,18 @@ def load_session(options: CheckOptions) -> Session:
     session = Session(limits)
     try:
         session.load_paths(options.paths, options.features, options.systems)
+        session.use_model(options.model or find_model_file(options.paths))
     except LoadError as error:
-        raise InputError(error.diagnostic()) from None
-    session.use_model(options.model or find_model_file(options.paths))
+        raise _after_warnings(session, InputError(error.diagnostic())) from None
+    except InputError as problem:
+        raise _after_warnings(session, problem) from None
     return session
+
+
+def _after_warnings(session: Session, problem: InputError) -> InputError:
+    """The error with the warnings and notes loading gave before it: as a compiler does, every
+    one is said, whether or not an error stops the run."""
+    return InputError(*session.warnings, *problem.diagnostics)
 
 
 def targets(session: Session, options: CheckOptions) -> list[Target]:

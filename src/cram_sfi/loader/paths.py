@@ -14,7 +14,7 @@ import os
 from dataclasses import dataclass
 from pathlib import Path
 
-from cram_sfi.diagnostics import Diagnostic, error, warning
+from cram_sfi.diagnostics import Diagnostic, error, note, warning
 from cram_sfi.loader.asd import system_files
 from cram_sfi.loader.model import ResolvedSystem
 from cram_sfi.loader.systems import (
@@ -106,11 +106,12 @@ def _directory_files(directory: Path, registry: SystemRegistry, resolver: System
     """The files of the systems defined below `directory` (in dependency order), then its
     other .lisp files (today's order, with a warning each)."""
     try:
-        below = [os.path.normpath(file) for file in lisp_files_below(directory)]
+        every = _files_below(directory)
     except OSError as problem:
         diagnostics.append(error("unreadable-file", f"cannot list the directory "
                                  f"{problem.filename}: {problem.strerror}", file=str(directory)))
         return []
+    below = [os.path.normpath(file) for file in every if file.suffix == ".lisp"]
     if not below:
         diagnostics.append(warning("no-lisp-files", "no .lisp files were found in this "
                                    "directory or below it", file=str(directory)))
@@ -120,6 +121,7 @@ def _directory_files(directory: Path, registry: SystemRegistry, resolver: System
     for definition in definitions:
         files += resolver.require(definition.name, span=definition.span)
     if not definitions:
+        _note_skipped(directory, every, diagnostics)
         return below
     owned = {os.path.realpath(file) for definition in definitions
              for file in system_files(definition, registry.features, [])}
@@ -132,14 +134,34 @@ def _directory_files(directory: Path, registry: SystemRegistry, resolver: System
     return files
 
 
-def lisp_files_below(directory: Path) -> list[Path]:
-    """Every *.lisp file below `directory`, depth first in name order; in each directory
+_SKIPPED_NAMES_SHOWN = 5
+
+
+def _note_skipped(directory: Path, every: list[Path], diagnostics: list[Diagnostic]) -> None:
+    """A note naming the files below a directory of no system that are not read (their names
+    do not end in .lisp; hidden files are not named)."""
+    skipped = [file for file in every if file.suffix != ".lisp"
+               and not file.name.startswith(".")]
+    if not skipped:
+        return
+    names = ", ".join(str(file.relative_to(directory)) for file in
+                      skipped[:_SKIPPED_NAMES_SHOWN])
+    more = len(skipped) - _SKIPPED_NAMES_SHOWN
+    shown = f"{names} and {more} more" if more > 0 else names
+    what = "a file below this directory is not read, its name not ending" if len(skipped) == 1 \
+        else f"{len(skipped)} files below this directory are not read, their names not ending"
+    diagnostics.append(note("files-not-read", f"{what} in .lisp: {shown}",
+                            file=str(directory)))
+
+
+def _files_below(directory: Path) -> list[Path]:
+    """Every file below `directory`, depth first in name order; in each directory
     package.lisp / packages.lisp come first, then the other files, then the sub-directories.
     Hidden and symlinked directories are not entered."""
     entries = sorted(directory.iterdir(), key=lambda entry: entry.name)
-    files = sorted((entry for entry in entries if entry.suffix == ".lisp" and entry.is_file()),
+    files = sorted((entry for entry in entries if entry.is_file()),
                    key=lambda file: (file.name not in _PACKAGE_FILES, file.name))
     subdirectories = [entry for entry in entries if entry.is_dir() and not entry.is_symlink()
                       and not entry.name.startswith(".")]
     return files + [file for subdirectory in subdirectories
-                    for file in lisp_files_below(subdirectory)]
+                    for file in _files_below(subdirectory)]
