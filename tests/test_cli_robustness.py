@@ -1,6 +1,7 @@
 """The command line with bad arguments, impossible outputs and bugs of its own: clear errors
 with exit 2, an internal error exit 4 in one line, never a traceback."""
 
+import time
 from pathlib import Path
 
 import pytest
@@ -28,7 +29,24 @@ def test_a_time_limit_that_is_not_a_positive_number_is_a_usage_error(capsys, sec
 
 def test_a_small_time_limit_is_accepted(capsys):
     code = main(["check", COMPLETE, "--all-plans", "--time-limit", "0.01", "--quiet"])
-    assert code in (0, 3)
+    err = capsys.readouterr().err
+    assert code in (0, 2, 3)  # 2: the sources did not load in time (said at the form)
+    assert "Traceback" not in err and "internal error" not in err
+    if code == 2:
+        assert "error: loading stopped: time limit reached (0.01 s) [load-error]" in err
+
+
+def test_a_source_form_running_at_the_time_limit_stops_loading_with_an_error(capsys,
+                                                                              tmp_path):
+    path = tmp_path / "plans.lisp"
+    path.write_text("(defvar *n* 0)\n(loop (incf *n*))\n")
+    started = time.monotonic()
+    code = main(["check", str(path), "--all-plans", "--time-limit", "1"])
+    elapsed = time.monotonic() - started
+    assert code == 2
+    assert f"{path}:2:0: error: loading stopped: time limit reached (1 s) [load-error]" \
+        in capsys.readouterr().err
+    assert elapsed < 1 + 3  # cram-sfi's prelude loads before the clock starts
 
 
 def test_a_step_limit_that_is_not_a_number_is_a_usage_error(capsys):

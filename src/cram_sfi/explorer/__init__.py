@@ -79,6 +79,7 @@ class Session:
         self.state = empty_state()
         self.warnings: list = []
         self.plan_names: list = []
+        self.loading_limits = _LOADING_LIMITS  # the prelude's: no time limit
         for directory in PRELUDE_DIRECTORIES:
             for path in sorted(directory.glob("*.lisp")):
                 self.load_text(path.read_text(), str(path))
@@ -91,6 +92,15 @@ class Session:
             self.registry.common_lisp, self.registry.keyword, self.registry.cl_user}
         for package in self.image.builtin_packages:
             package.substitute = True
+        self.set_limits(limits)
+
+    def set_limits(self, limits: Limits) -> None:
+        """The limits of the analyses, and the time limit of loading the sources: a form
+        still running at the run's deadline is a load error (no analysis can start from a
+        system partly loaded)."""
+        self.limits = limits
+        self.loading_limits = replace(_LOADING_LIMITS, time_limit=limits.time_limit,
+                                      deadline=limits.deadline, reporting_reserve=0.0)
 
     def use_model(self, path: str | None) -> None:
         """The default model extended by the user's model file (after loading the sources,
@@ -197,7 +207,7 @@ class Session:
             # Loading follows one concrete path: the state cache has nothing to find there,
             # and its fingerprints would cost a walk over every global at each form. The
             # analysis's limits are the analysis's: loading has the default ones.
-            exploration = self.run(TopLevelForms(((form, package),)), _LOADING_LIMITS)
+            exploration = self.run(TopLevelForms(((form, package),)), self.loading_limits)
             results = exploration.results
             if len(results) > 1 and exploration.complete:
                 raise LoadForked(len(results), form)
@@ -384,7 +394,9 @@ def describe_failure(exploration: Exploration) -> str:
             return f"loading stopped: {result.reason}"
     if len(exploration.results) > 1:
         return "loading depends on symbolic values (it forked)"
-    return "; ".join(exploration.incomplete_reasons) or "loading did not finish"
+    if exploration.incomplete_reasons:
+        return "loading stopped: " + "; ".join(exploration.incomplete_reasons)
+    return "loading did not finish"
 
 
 def _report(condition: object) -> str:

@@ -71,15 +71,15 @@ def _share_of_the_time(limits: Limits, plans_left: int) -> Limits:
 
 
 def load_session(options: CheckOptions) -> Session:
-    """The sources and the model loaded; the session's limits bound the whole run from now,
-    loading included (the time limit is the run's, not each plan's)."""
+    """The sources and the model loaded; the time limit is the run's, not each plan's: from
+    when the sources begin to load (after cram-sfi's prelude) to the last plan's report."""
     from cram_sfi.model import find_model_file
 
+    session = Session()
     deadline = None if options.time_limit is None else time.monotonic() + options.time_limit
-    limits = Limits(max_steps=options.max_steps, max_states=options.max_states,
-                    time_limit=options.time_limit, deadline=deadline, search=options.search,
-                    cache=options.cache)
-    session = Session(limits)
+    session.set_limits(Limits(max_steps=options.max_steps, max_states=options.max_states,
+                              time_limit=options.time_limit, deadline=deadline,
+                              search=options.search, cache=options.cache))
     try:
         session.load_paths(options.paths, options.features, options.systems)
         session.use_model(options.model or find_model_file(options.paths))
