@@ -1,10 +1,11 @@
 """Whatever bytes a source file holds, loading it through the command line succeeds or fails
 cleanly: exit 0, or exit 2 with every error at file:line:col; never a traceback, never the
-internal-error exit 4."""
+internal-error exit 4, never past its time."""
 
 from __future__ import annotations
 
 import re
+import time
 from pathlib import Path
 
 import pytest
@@ -24,13 +25,19 @@ LISP_BITS = [b"(", b")", b"'", b"`", b",", b",@", b"#(", b"#\\", b"#x", b"#b", b
              b"(in-package :cl-user)", b"(defpackage :p (:use :cl))", b"(defvar *x* 1)"]
 SPOILERS = [b"\x00", b"\xef\xbb\xbf", b"\xff", b"\xfe", b"\xc3", b"\xe2\x82", b"\xed\xa0\x80",
             b"\x80", b"\r", b"\x0c"]
+# Each example loads in about a second (measured: 0.4 to 1.3 s on a loaded machine); one that
+# takes this long hangs.
+LOAD_SECONDS = 30
 
 
 def load_cleanly(tmp_path: Path, content: bytes, capsys) -> None:
     path = tmp_path / "fuzz.lisp"
     path.write_bytes(content)
+    started = time.monotonic()
     code = main(["inventory", "--load", str(path)])
+    elapsed = time.monotonic() - started
     err = capsys.readouterr().err
+    assert elapsed < LOAD_SECONDS, f"loading took {elapsed:.1f} s"
     assert "Traceback" not in err
     assert code in (0, 2), err
     errors = [line for line in err.splitlines() if ": error: " in line]
