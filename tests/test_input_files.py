@@ -39,10 +39,11 @@ def test_the_note_on_files_not_read_names_the_first_five(capsys, tmp_path):
     for name in ("a.txt", "b.lsp", "c.md", "d.cl", "e.org", "f.xml"):
         (tmp_path / "docs" / name).write_text("x\n")
     (tmp_path / ".gitignore").write_text("x\n")
+    (tmp_path / "cram-sfi.toml").write_text("")  # the model: read
     _code, err = inventory(capsys, tmp_path)
     assert "6 files below this directory are not read, their names not ending in .lisp: " \
            "docs/a.txt, docs/b.lsp, docs/c.md, docs/d.cl, docs/e.org and 1 more" in err
-    assert ".gitignore" not in err
+    assert ".gitignore" not in err and "cram-sfi.toml" not in err
 
 
 def test_check_of_an_empty_directory_says_no_lisp_files_were_found_there(capsys, tmp_path):

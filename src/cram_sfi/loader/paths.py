@@ -31,6 +31,8 @@ _PACKAGE_FILES = ("package.lisp", "packages.lisp")
 # directory only *.lisp files are read.
 LISP_SUFFIXES = (".lisp", ".lsp", ".cl")
 _OWN_FOLDER_DEPTH = 3
+# The model file beside the sources (model/): read, though it is no Lisp source.
+MODEL_FILE_NAME = "cram-sfi.toml"
 
 
 @dataclass(frozen=True, slots=True)
@@ -139,9 +141,9 @@ _SKIPPED_NAMES_SHOWN = 5
 
 def _note_skipped(directory: Path, every: list[Path], diagnostics: list[Diagnostic]) -> None:
     """A note naming the files below a directory of no system that are not read (their names
-    do not end in .lisp; hidden files are not named)."""
+    do not end in .lisp; hidden files and the model file are not named)."""
     skipped = [file for file in every if file.suffix != ".lisp"
-               and not file.name.startswith(".")]
+               and not file.name.startswith(".") and file.name != MODEL_FILE_NAME]
     if not skipped:
         return
     names = ", ".join(str(file.relative_to(directory)) for file in

@@ -19,9 +19,9 @@ from pathlib import Path
 
 from cram_sfi.diagnostics import Diagnostic, InputError
 from cram_sfi.lisp.data import Symbol
+from cram_sfi.loader.paths import MODEL_FILE_NAME
 
 DEFAULT_MODEL = Path(__file__).with_name("default.toml")
-MODEL_FILE_NAME = "cram-sfi.toml"
 SORTS = ("any", "int", "real", "bool", "designator", "designator-or-nil", "nil")
 
 
