@@ -4,6 +4,7 @@ that bound the reporting too."""
 
 from __future__ import annotations
 
+import re
 import tempfile
 import time
 from pathlib import Path
@@ -56,6 +57,10 @@ PLANS = """
 
 (cpl:def-cram-function fail-on-something (thing)
   (when thing
+    (cpl:fail 'f4)))
+
+(cpl:def-cram-function fail-on-three ()
+  (when (= (sfi:sym-int "tries") 3)
     (cpl:fail 'f4)))
 """
 
@@ -147,6 +152,21 @@ def test_a_plain_loop_that_can_run_forever_is_a_non_termination_at_the_loop():
     assert report["verdict"] == "non-terminating"
 
 
+def test_a_cycles_witness_is_one_round_with_the_values_the_worst_case_chose():
+    (finding,) = plan_report("wait-for-x")["findings"]
+    (step,) = witness_texts(finding)
+    assert re.fullmatch(r'sfi:sym-int "x" returns -?\d+', step) and not step.endswith(" 1")
+    assert finding["repeats_from"] == 0
+
+
+def test_an_unbounded_retrys_witness_is_one_round():
+    retry = next(f for f in plan_report("go-until-there")["findings"]
+                 if f["kind"] == "unbounded-retry")
+    assert retry["repeats_from"] == 0
+    assert witness_texts(retry)[-1] == "the handler retries"
+    assert witness_texts(retry).count("the handler retries") == 1
+
+
 def test_a_loop_without_forks_that_comes_back_to_its_state_is_a_non_termination():
     (finding,) = plan_report("spin")["findings"]
     assert finding["kind"] == "non-termination"
@@ -234,6 +254,12 @@ def test_no_report_shows_the_solvers_names_of_values(plan):
     texts = [str(f["arguments"]) for f in report["findings"]]
     texts += [text for f in report["findings"] for text in witness_texts(f)]
     assert not any("!val!" in text or "LispObject" in text for text in texts)
+
+
+def test_a_value_the_plan_asks_the_worst_case_for_is_a_witness_step_with_its_value():
+    (finding,) = plan_report("fail-on-three")["findings"]
+    assert witness_texts(finding)[0] == 'sfi:sym-int "tries" returns 3'
+    assert location(finding["witness"][0]["location"]) == source_position('(sfi:sym-int "tries")')
 
 
 def test_the_witness_shows_a_conditions_message():

@@ -26,6 +26,7 @@ from cram_sfi.machine.builtins.registry import LispError
 from cram_sfi.machine.constant_forms import is_constant_form
 from cram_sfi.machine.nodes import Apply
 from cram_sfi.machine.shapes import NeedsShape, shaped, take_shape
+from cram_sfi.machine.state import TraceEvent
 from cram_sfi.machine.streams import LispStream
 from cram_sfi.machine.symbolic import numeric_type_condition
 from cram_sfi.machine.values import Closure, ConditionObject, NativeFunction
@@ -573,24 +574,46 @@ def _symbolic_name(args, default: str) -> str:
     return args[0] if args and isinstance(args[0], str) else default
 
 
+def _return_chosen(m, args, node, sort: str, default: str) -> None:
+    """A fresh symbolic value of `sort`: the worst case chooses it, as it chooses an atomic
+    action's outcome, so a call in the sources is a witness step (the report shows the value
+    the witness path takes: `sfi:sym-int "x" returns 0`)."""
+    name = _symbolic_name(args, default)
+    value = m.fresh(sort, name)
+    form = getattr(node, "form", None)
+    if isinstance(form, Cons) and form.pos is not None:
+        label = f"{form.car.qualified_name().lower()}" if isinstance(form.car, Symbol) \
+            else "sfi:sym"
+        if args and isinstance(args[0], str):
+            label += f' "{name}"'
+        m.record(TraceEvent("inject", (_chosen_text, label, value), form.pos, value))
+    _return(m, value)
+
+
+def _chosen_text(label: str, value: Sym) -> str:
+    from cram_sfi.lisp.printer import prin1_to_string
+
+    return f"{label} returns {prin1_to_string(value, pretty=False)}"
+
+
 @primitive("SFI:SYM-INT", 0, 1)
 def sym_int(m, args, node) -> None:
-    _return(m, m.fresh("int", _symbolic_name(args, "INT")))
+    _return_chosen(m, args, node, "int", "INT")
 
 
 @primitive("SFI:SYM-REAL", 0, 1)
 def sym_real(m, args, node) -> None:
-    _return(m, m.fresh("real", _symbolic_name(args, "REAL")))
+    _return_chosen(m, args, node, "real", "REAL")
 
 
 @primitive("SFI:SYM-BOOL", 0, 1)
 def sym_bool(m, args, node) -> None:
-    _return(m, m.fresh("bool", _symbolic_name(args, "BOOL")))
+    _return_chosen(m, args, node, "bool", "BOOL")
 
 
 @primitive("SFI:SYM-VALUE", 0, 1)
 def sym_value(m, args, node) -> None:
-    _return(m, m.fresh("object", _symbolic_name(args, "VALUE")))
+    _return_chosen(m, args, node, "object", "VALUE")
 
 
 @primitive("SFI:ASSUME", 1, 1)

@@ -138,7 +138,27 @@ def _build_witnesses(findings: list[Finding], produced_by: dict[tuple, list[int]
         finding.arguments = _argument_values(assigned, model, state, analysis.arguments)
         finding.witness = [_with_values(event, model, assigned, state.heap)
                            for event in finding.witness]
+        if finding.repeats_from is not None:
+            finding.witness, finding.repeats_from = _one_round(finding.witness,
+                                                               finding.repeats_from)
     return unfinished
+
+
+def _one_round(witness: list[TraceEvent], repeats_from: int) -> tuple[list[TraceEvent], int]:
+    """A cycle's witness with its repeating part cut to one round, and the steps before it
+    that only begin a round left out: the search notices a repetition after several rounds
+    (it looks states up every few forks), the reader needs one. The same endless run."""
+    def same(a: TraceEvent, b: TraceEvent) -> bool:
+        return (a.kind, a.text, a.span) == (b.kind, b.text, b.span)
+
+    prefix, cycle = witness[:repeats_from], witness[repeats_from:]
+    period = next((p for p in range(1, len(cycle)) if len(cycle) % p == 0
+                   and all(same(cycle[i], cycle[i + p]) for i in range(len(cycle) - p))),
+                  len(cycle))
+    cycle = cycle[:period]
+    while prefix and cycle and same(prefix[-1], cycle[-1]):
+        cycle = [prefix.pop(), *cycle[:-1]]
+    return prefix + cycle, len(prefix)
 
 
 def _shortest(exploration, results: list[int], deadline: float | None):
