@@ -59,6 +59,10 @@ PLANS = """
   (when thing
     (cpl:fail 'f4)))
 
+(cpl:def-cram-function fail-when-late ()
+  (when (> (sb-ext:get-time-of-day) 5)
+    (cpl:fail 'f4)))
+
 (cpl:def-cram-function fail-on-three ()
   (when (= (sfi:sym-int "tries") 3)
     (cpl:fail 'f4)))
@@ -260,6 +264,11 @@ def test_a_value_the_plan_asks_the_worst_case_for_is_a_witness_step_with_its_val
     (finding,) = plan_report("fail-on-three")["findings"]
     assert witness_texts(finding)[0] == 'sfi:sym-int "tries" returns 3'
     assert location(finding["witness"][0]["location"]) == source_position('(sfi:sym-int "tries")')
+
+
+def test_values_cram_sfis_own_code_asks_for_are_no_witness_steps():
+    (finding,) = plan_report("fail-when-late")["findings"]
+    assert witness_texts(finding) == ["WITNESSING:F4 is signalled"]
 
 
 def test_the_witness_shows_a_conditions_message():

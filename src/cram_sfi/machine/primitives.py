@@ -24,7 +24,7 @@ from cram_sfi.lisp.data import (
 from cram_sfi.machine.builtins.numbers import number_subtypep, number_type_of
 from cram_sfi.machine.builtins.registry import LispError
 from cram_sfi.machine.constant_forms import is_constant_form
-from cram_sfi.machine.nodes import Apply
+from cram_sfi.machine.nodes import Apply, UserCall
 from cram_sfi.machine.shapes import NeedsShape, shaped, take_shape
 from cram_sfi.machine.state import TraceEvent
 from cram_sfi.machine.streams import LispStream
@@ -576,17 +576,16 @@ def _symbolic_name(args, default: str) -> str:
 
 def _return_chosen(m, args, node, sort: str, default: str) -> None:
     """A fresh symbolic value of `sort`: the worst case chooses it, as it chooses an atomic
-    action's outcome, so a call in the sources is a witness step (the report shows the value
-    the witness path takes: `sfi:sym-int "x" returns 0`)."""
+    action's outcome, so a call written in the analysed sources (not cram-sfi's prelude) is a
+    witness step (the report shows the value the witness path takes: `sfi:sym-int "x"
+    returns 0`)."""
     name = _symbolic_name(args, default)
     value = m.fresh(sort, name)
-    form = getattr(node, "form", None)
-    if isinstance(form, Cons) and form.pos is not None:
-        label = f"{form.car.qualified_name().lower()}" if isinstance(form.car, Symbol) \
-            else "sfi:sym"
+    if type(node) is UserCall and node.form.pos is not None:
+        label = node.name.qualified_name().lower()
         if args and isinstance(args[0], str):
             label += f' "{name}"'
-        m.record(TraceEvent("inject", (_chosen_text, label, value), form.pos, value))
+        m.record(TraceEvent("inject", (_chosen_text, label, value), node.form.pos, value))
     _return(m, value)
 
 
