@@ -101,3 +101,12 @@ def test_debug_shows_the_traceback_of_an_internal_error(capsys, monkeypatch):
     assert code == 4
     assert "Traceback (most recent call last)" in err
     assert "no such register" in err
+
+
+@pytest.mark.parametrize("command", ["check", "eval"])
+def test_the_help_names_every_exit_code_and_no_outcome_that_is_gone(capsys, command):
+    with pytest.raises(SystemExit):
+        main([command, "--help"])
+    text = " ".join(capsys.readouterr().out.split())
+    assert all(f"{code}: " in text for code in (0, 2, 3, 4))
+    assert "unbounded:" not in text

@@ -2,9 +2,10 @@
 
 Each subcommand is one `add_<name>_command(subcommands)` function that registers its parser and
 sets `run` to its handler, `run_<name>(options) -> exit code`; list it in `COMMANDS`.
-Exit codes: 0 success (check: all proven), 1 check: a failure escapes, 2 bad input
-(diagnostics on stderr) or bad usage (argparse), 3 check: nothing escapes but the analysis is
-incomplete, 4 an internal error (a bug in cram-sfi: one line, the traceback with --debug).
+Exit codes: 0 success (check: all proven), 1 check: a failure escapes or a plan can run
+forever, 2 bad input (diagnostics on stderr) or bad usage (argparse), 3 check: nothing escapes
+but the analysis is incomplete, 4 an internal error (a bug in cram-sfi: one line, the traceback
+with --debug).
 """
 
 from __future__ import annotations
@@ -111,9 +112,9 @@ def add_eval_command(subcommands: argparse._SubParsersAction) -> None:
         "eval", help="print every possible outcome of evaluating a form",
         description="Load the plan files and the model (as check does), then evaluate FORM "
                     "under the worst case and print each possible outcome once: 'value: ...', "
-                    "'condition: PACKAGE:TYPE', 'unbounded: ...' or 'incomplete: reason'. "
-                    "Exit 0: every outcome found; 3: the evaluation is incomplete; 2: bad "
-                    "input.")
+                    "'condition: PACKAGE:TYPE' or 'incomplete: reason' (a limit, or a retry "
+                    "or loop that can run forever). Exit 0: every outcome found; 3: the "
+                    "evaluation is incomplete; 2: bad input; 4: an internal error.")
     parser.add_argument("paths", nargs="*", metavar="PATH",
                         help="files, directories or .asd files to load first")
     add_system_arguments(parser)
@@ -206,8 +207,9 @@ def add_check_command(subcommands: argparse._SubParsersAction) -> None:
         description="Analyse plans under the worst case (every atomic action may fail with any "
                     "of its failures, every reasoning subroutine may return anything of its "
                     "type) and report each failure that can leave the plan, with a witness. "
-                    "Exit 0: all proven; 1: a failure escapes; 3: nothing escapes but the "
-                    "analysis is incomplete; 2: bad input.")
+                    "Exit 0: all proven; 1: a failure escapes or a plan can run forever; 3: "
+                    "nothing escapes but the analysis is incomplete; 2: bad input; 4: an "
+                    "internal error.")
     add_input_arguments(parser)
     targets = parser.add_argument_group("what to analyse (at least one)")
     targets.add_argument("--plan", action="append", default=[], metavar="NAME",

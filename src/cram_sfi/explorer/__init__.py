@@ -32,7 +32,7 @@ __all__ = ["Exploration", "Explorer", "Limits", "Session", "evaluate_source"]
 
 @dataclass(frozen=True)
 class Outcome:
-    kind: str           # "value" | "condition" | "unbounded" | "incomplete"
+    kind: str           # "value" | "condition" | "incomplete"
     printed: str        # a condition by its class's full name: COMMON-LISP:TYPE-ERROR
     result: RunResult | None = field(default=None, compare=False, hash=False)
     # As reports show it, when that differs: the class with its package's shortest name
