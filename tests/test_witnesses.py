@@ -59,6 +59,11 @@ PLANS = """
   (when thing
     (cpl:fail 'f4)))
 
+(cpl:def-cram-function retry-until-three ()
+  (cpl:with-failure-handling ((f4 (e) (declare (ignore e)) (cpl:retry)))
+    (when (= (sfi:sym-int "round") 3)
+      (cpl:fail 'f4))))
+
 (cpl:def-cram-function fail-when-late ()
   (when (> (sb-ext:get-time-of-day) 5)
     (cpl:fail 'f4)))
@@ -184,6 +189,12 @@ def test_an_unbounded_retry_names_the_failure_and_the_retry_form():
     assert {location(f["origin"]) for f in retries} == {source_position("(cpl:retry)")}
     assert all(f["failure"].startswith("COMMON-FAIL:NAVIGATION-") for f in retries)
     assert all(f["repeats_from"] is not None for f in retries)
+
+
+def test_a_plan_that_only_retries_forever_is_non_terminating_not_escaping():
+    report = plan_report("retry-until-three")
+    assert [f["kind"] for f in report["findings"]] == ["unbounded-retry"]
+    assert report["verdict"] == "non-terminating"
 
 
 def test_an_unbounded_retry_in_eval_makes_the_evaluation_incomplete_with_its_reason():

@@ -105,7 +105,9 @@ def classify(analysis, solver) -> Verdict:
 
 
 def _verdict(findings: list[Finding], reasons: list[str]) -> str:
-    if any(finding.kind != NON_TERMINATION for finding in findings):
+    """escapes: a failure can leave the plan; non-terminating: none can, but the plan can
+    run forever (a loop, or a failure retried without end)."""
+    if any(finding.kind == ESCAPED_FAILURE for finding in findings):
         return "escapes"
     if findings:
         return "non-terminating"
