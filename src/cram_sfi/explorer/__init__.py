@@ -115,7 +115,8 @@ class Session:
             entries = [symbol for symbol in model.functions if symbol not in default.functions]
             plans = [mapping.function for kind, mapping in model.plans.items()
                      if kind not in default.plans]
-            self.warnings.extend(model_entry_notes(self.image, entries, plans, path))
+            self.warnings.extend(model_entry_notes(self.image, entries, plans, path,
+                                                   model.unmentioned_predicates))
         install_model(self.image, model)
         self.warnings.extend(undefined_function_notes(self.image))
 
@@ -206,7 +207,8 @@ class Session:
         for form, package in forms:
             # Loading follows one concrete path: the state cache has nothing to find there,
             # and its fingerprints would cost a walk over every global at each form. The
-            # analysis's limits are the analysis's: loading has the default ones.
+            # analysis's limits are the analysis's: loading has the default ones, with the
+            # run's time limit (set_limits).
             exploration = self.run(TopLevelForms(((form, package),)), self.loading_limits)
             results = exploration.results
             if len(results) > 1 and exploration.complete:
