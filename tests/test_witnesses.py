@@ -4,6 +4,7 @@ that bound the reporting too."""
 
 from __future__ import annotations
 
+import re
 import tempfile
 import time
 from pathlib import Path
@@ -56,6 +57,19 @@ PLANS = """
 
 (cpl:def-cram-function fail-on-something (thing)
   (when thing
+    (cpl:fail 'f4)))
+
+(cpl:def-cram-function retry-until-three ()
+  (cpl:with-failure-handling ((f4 (e) (declare (ignore e)) (cpl:retry)))
+    (when (= (sfi:sym-int "round") 3)
+      (cpl:fail 'f4))))
+
+(cpl:def-cram-function fail-when-late ()
+  (when (> (sb-ext:get-time-of-day) 5)
+    (cpl:fail 'f4)))
+
+(cpl:def-cram-function fail-on-three ()
+  (when (= (sfi:sym-int "tries") 3)
     (cpl:fail 'f4)))
 """
 
@@ -147,6 +161,21 @@ def test_a_plain_loop_that_can_run_forever_is_a_non_termination_at_the_loop():
     assert report["verdict"] == "non-terminating"
 
 
+def test_a_cycles_witness_is_one_round_with_the_values_the_worst_case_chose():
+    (finding,) = plan_report("wait-for-x")["findings"]
+    (step,) = witness_texts(finding)
+    assert re.fullmatch(r'sfi:sym-int "x" returns -?\d+', step) and not step.endswith(" 1")
+    assert finding["repeats_from"] == 0
+
+
+def test_an_unbounded_retrys_witness_is_one_round():
+    retry = next(f for f in plan_report("go-until-there")["findings"]
+                 if f["kind"] == "unbounded-retry")
+    assert retry["repeats_from"] == 0
+    assert witness_texts(retry)[-1] == "the handler retries"
+    assert witness_texts(retry).count("the handler retries") == 1
+
+
 def test_a_loop_without_forks_that_comes_back_to_its_state_is_a_non_termination():
     (finding,) = plan_report("spin")["findings"]
     assert finding["kind"] == "non-termination"
@@ -160,6 +189,12 @@ def test_an_unbounded_retry_names_the_failure_and_the_retry_form():
     assert {location(f["origin"]) for f in retries} == {source_position("(cpl:retry)")}
     assert all(f["failure"].startswith("COMMON-FAIL:NAVIGATION-") for f in retries)
     assert all(f["repeats_from"] is not None for f in retries)
+
+
+def test_a_plan_that_only_retries_forever_is_non_terminating_not_escaping():
+    report = plan_report("retry-until-three")
+    assert [f["kind"] for f in report["findings"]] == ["unbounded-retry"]
+    assert report["verdict"] == "non-terminating"
 
 
 def test_an_unbounded_retry_in_eval_makes_the_evaluation_incomplete_with_its_reason():
@@ -179,6 +214,25 @@ def test_a_long_path_that_never_forks_stops_at_the_time_limit():
     report = plan_report("count-up", cache=False, time_limit=0.5)
     assert report["verdict"] == "incomplete"
     assert report["incomplete_reasons"] == ["time limit reached (0.5 s)"]
+
+
+def test_the_time_limit_bounds_the_whole_run_of_several_plans():
+    # Three plans that each run until the clock stops them: the limit is the run's, shared
+    # among them (each plan taking the whole limit ran three times as long).
+    with tempfile.TemporaryDirectory() as directory:
+        path = Path(directory) / "plans.lisp"
+        path.write_text(PLANS.replace("(cpl:def-cram-function count-up ()", """
+            (cpl:def-cram-function count-down () (let ((i 0)) (loop (decf i))))
+            (cpl:def-cram-function count-by-two () (let ((i 0)) (loop (incf i 2))))
+            (cpl:def-cram-function count-up ()"""))
+        started = time.monotonic()
+        document, _warnings = check(CheckOptions(
+            paths=[str(path)], plans=["count-up", "count-down", "count-by-two"], cache=False,
+            time_limit=3))
+        elapsed = time.monotonic() - started
+    assert [plan["incomplete_reasons"] for plan in document["plans"]] == \
+        [["time limit reached (3 s)"]] * 3
+    assert elapsed < 3 + 3  # cram-sfi's prelude loads before the clock starts
 
 
 def test_witnesses_not_built_by_the_time_limit_are_counted_in_the_reasons(monkeypatch):
@@ -215,6 +269,17 @@ def test_no_report_shows_the_solvers_names_of_values(plan):
     texts = [str(f["arguments"]) for f in report["findings"]]
     texts += [text for f in report["findings"] for text in witness_texts(f)]
     assert not any("!val!" in text or "LispObject" in text for text in texts)
+
+
+def test_a_value_the_plan_asks_the_worst_case_for_is_a_witness_step_with_its_value():
+    (finding,) = plan_report("fail-on-three")["findings"]
+    assert witness_texts(finding)[0] == 'sfi:sym-int "tries" returns 3'
+    assert location(finding["witness"][0]["location"]) == source_position('(sfi:sym-int "tries")')
+
+
+def test_values_cram_sfis_own_code_asks_for_are_no_witness_steps():
+    (finding,) = plan_report("fail-when-late")["findings"]
+    assert witness_texts(finding) == ["WITNESSING:F4 is signalled"]
 
 
 def test_the_witness_shows_a_conditions_message():

@@ -34,7 +34,7 @@ __all__ = ["Exploration", "Explorer", "Limits", "Session", "evaluate_source"]
 
 @dataclass(frozen=True)
 class Outcome:
-    kind: str           # "value" | "condition" | "unbounded" | "incomplete"
+    kind: str           # "value" | "condition" | "incomplete"
     printed: str        # a condition by its class's full name: COMMON-LISP:TYPE-ERROR
     result: RunResult | None = field(default=None, compare=False, hash=False)
     # As reports show it, when that differs: the class with its package's shortest name
@@ -81,6 +81,7 @@ class Session:
         self.state = empty_state()
         self.warnings: list = []
         self.plan_names: list = []
+        self.loading_limits = _LOADING_LIMITS  # the prelude's: no time limit
         for directory in PRELUDE_DIRECTORIES:
             for path in sorted(directory.glob("*.lisp")):
                 self.load_text(path.read_text(), str(path))
@@ -92,6 +93,15 @@ class Session:
         for package in frozenset(self.registry.all()) - {
                 self.registry.common_lisp, self.registry.keyword, self.registry.cl_user}:
             package.substitute = True  # cram-sfi's own packages: its substitutes
+        self.set_limits(limits)
+
+    def set_limits(self, limits: Limits) -> None:
+        """The limits of the analyses, and the time limit of loading the sources: a form
+        still running at the run's deadline is a load error (no analysis can start from a
+        system partly loaded)."""
+        self.limits = limits
+        self.loading_limits = replace(_LOADING_LIMITS, time_limit=limits.time_limit,
+                                      deadline=limits.deadline, reporting_reserve=0.0)
 
     def use_model(self, path: str | None) -> None:
         """The default model extended by the user's model file (after loading the sources,
@@ -200,9 +210,10 @@ class Session:
         for form, package in forms:
             # Loading follows one concrete path: the state cache has nothing to find there,
             # and its fingerprints would cost a walk over every global at each form. The
-            # analysis's limits are the analysis's: loading has the default ones.
+            # analysis's limits are the analysis's: loading has the default ones, with the
+            # run's time limit (set_limits).
             changes = self.image.cons_changes
-            exploration = self.run(TopLevelForms(((form, package),)), _LOADING_LIMITS)
+            exploration = self.run(TopLevelForms(((form, package),)), self.loading_limits)
             results = exploration.results
             # Conses changed in place after a fork may have been changed on another path than
             # the one that ended: such a form is left out too, as are its changes.
@@ -443,7 +454,9 @@ def describe_failure(exploration: Exploration) -> str:
                    f"{_report(result.condition)}"
         if result.kind == "incomplete":
             return f"loading stopped: {result.reason}"
-    return "; ".join(exploration.incomplete_reasons) or "loading did not finish"
+    if exploration.incomplete_reasons:
+        return "loading stopped: " + "; ".join(exploration.incomplete_reasons)
+    return "loading did not finish"
 
 
 def _report(condition: object) -> str:

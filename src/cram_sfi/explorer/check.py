@@ -2,7 +2,8 @@
 
 from __future__ import annotations
 
-from dataclasses import dataclass, field
+import time
+from dataclasses import dataclass, field, replace
 
 from cram_sfi.diagnostics import InputError
 from cram_sfi.explorer import Limits, LoadError, Session
@@ -41,13 +42,17 @@ def check(options: CheckOptions) -> tuple[dict, list]:
 
 def _check(options: CheckOptions) -> tuple[dict, list]:
     session = load_session(options)
-    chosen = targets(session, options)
+    try:
+        chosen = targets(session, options)
+    except InputError as problem:
+        raise _after_warnings(session, problem) from None
     progress = Progress(enabled=options.progress)
     plans = []
     try:
         for number, target in enumerate(chosen, start=1):
             progress.begin_plan(target.label, number, len(chosen))
-            analysis = analyse(session, target, first=options.first,
+            limits = _share_of_the_time(session.limits, len(chosen) - number + 1)
+            analysis = analyse(session, target, limits, first=options.first,
                                on_progress=progress.on_progress)
             analysis.assume_unknown = options.assume_unknown
             plans.append(plan_report(analysis, classify(analysis, session.solver)))
@@ -56,18 +61,39 @@ def _check(options: CheckOptions) -> tuple[dict, list]:
     return report(plans), session.warnings
 
 
+def _share_of_the_time(limits: Limits, plans_left: int) -> Limits:
+    """The limits of the next of `plans_left` plans: an even share of the run's time left
+    (what a plan leaves unused goes to the plans after it)."""
+    if limits.deadline is None:
+        return limits
+    now = time.monotonic()
+    return replace(limits, deadline=now + max(0.0, limits.deadline - now) / plans_left)
+
+
 def load_session(options: CheckOptions) -> Session:
+    """The sources and the model loaded; the time limit is the run's, not each plan's: from
+    when the sources begin to load (after cram-sfi's prelude) to the last plan's report."""
     from cram_sfi.model import find_model_file
 
-    limits = Limits(max_steps=options.max_steps, max_states=options.max_states,
-                    time_limit=options.time_limit, search=options.search, cache=options.cache)
-    session = Session(limits)
+    session = Session()
+    deadline = None if options.time_limit is None else time.monotonic() + options.time_limit
+    session.set_limits(Limits(max_steps=options.max_steps, max_states=options.max_states,
+                              time_limit=options.time_limit, deadline=deadline,
+                              search=options.search, cache=options.cache))
     try:
         session.load_paths(options.paths, options.features, options.systems)
+        session.use_model(options.model or find_model_file(options.paths))
     except LoadError as error:
-        raise InputError(error.diagnostic()) from None
-    session.use_model(options.model or find_model_file(options.paths))
+        raise _after_warnings(session, InputError(error.diagnostic())) from None
+    except InputError as problem:
+        raise _after_warnings(session, problem) from None
     return session
+
+
+def _after_warnings(session: Session, problem: InputError) -> InputError:
+    """The error with the warnings and notes loading gave before it: as a compiler does, every
+    one is said, whether or not an error stops the run."""
+    return InputError(*session.warnings, *problem.diagnostics)
 
 
 def targets(session: Session, options: CheckOptions) -> list[Target]:
