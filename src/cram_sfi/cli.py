@@ -139,6 +139,9 @@ def add_limit_arguments(parser: argparse.ArgumentParser) -> None:
                         help="states explored per plan before the verdict is incomplete")
     parser.add_argument("--no-cache", action="store_true",
                         help="explore every path, without the state cache (much slower)")
+    parser.add_argument("--no-summaries", action="store_true",
+                        help="run every call of the Prolog engine, without replaying equal "
+                             "earlier ones (slower)")
 
 
 def add_exploration_arguments(parser: argparse.ArgumentParser) -> None:
@@ -196,7 +199,8 @@ def analysis_options(options: argparse.Namespace, **targets):
         features=features_of(options), systems=systems_of(options), model=options.model,
         time_limit=options.time_limit, max_states=options.max_states,
         max_steps=options.max_steps, search=options.search,
-        assume_unknown=options.assume_unknown, cache=not options.no_cache, **targets)
+        assume_unknown=options.assume_unknown, cache=not options.no_cache,
+        summaries=not options.no_summaries, **targets)
 
 
 # cram-sfi check PATH... (--plan NAME | --action TYPE | --all-plans)... [options]

@@ -30,7 +30,7 @@ from functools import partial
 import immutables
 
 from cram_sfi.lisp.data import Char, Cons, LispVector, Span, Symbol
-from cram_sfi.machine.nodes import Apply, Node, TagbodyFrame
+from cram_sfi.machine.nodes import Apply, Node, SummaryFrame, TagbodyFrame
 from cram_sfi.machine.shapes import CallAgain, shape_of_variable
 from cram_sfi.machine.state import State
 from cram_sfi.machine.values import Closure, ConditionObject, Location
@@ -83,6 +83,17 @@ class Fingerprinter:
             return (shape, *self.describe_free(state, list(free)))
         except _Cycle:
             return ("not cached", id(state), state)  # unique: this state is explored
+
+    def call_key(self, state: State, closure: object, args: tuple) -> tuple | None:
+        """The fingerprint of what a call in `state` can read (summaries.py): the function,
+        its arguments, the dynamic bindings and the changed global variables, with the heap
+        cells and the path condition they reach; None when it cannot be described."""
+        root = ("call", closure, args, state.dyn, self.globals_changed(state.globals))
+        try:
+            shape, free = self.shape_of(root)
+            return (shape, *self.describe_free(state, list(free)))
+        except _Cycle:
+            return None
 
     def globals_changed(self, globals_: immutables.Map) -> tuple:
         """The global cells that may differ from the baseline, as one tuple per map (states
@@ -272,6 +283,8 @@ class Fingerprinter:
             return _closure_parts(item)
         if kind is TagbodyFrame:  # its rib holds the frame itself: describe the rib's parent
             return (item.node, item.env[0], item.dyn, item.handlers, item.next)
+        if kind is SummaryFrame:  # a call being summarised: no part of its future
+            return (item.next,)
         if kind is Cons:
             return (item.car, item.cdr)
         if kind is immutables.Map:

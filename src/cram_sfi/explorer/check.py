@@ -31,6 +31,7 @@ class CheckOptions:
     assume_unknown: bool = False
     progress: bool = False
     cache: bool = True
+    summaries: bool = True
 
 
 def check(options: CheckOptions) -> tuple[dict, list]:
@@ -60,7 +61,8 @@ def load_session(options: CheckOptions) -> Session:
     from cram_sfi.model import find_model_file
 
     limits = Limits(max_steps=options.max_steps, max_states=options.max_states,
-                    time_limit=options.time_limit, search=options.search, cache=options.cache)
+                    time_limit=options.time_limit, search=options.search, cache=options.cache,
+                    summaries=options.summaries)
     session = Session(limits)
     try:
         session.load_paths(options.paths, options.features, options.systems)

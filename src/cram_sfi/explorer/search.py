@@ -38,6 +38,7 @@ class Limits:
     time_limit: float | None = None   # seconds
     search: str = "dfs"               # "dfs" | "bfs"
     cache: bool = True                # the state cache (off: the paper's right-hand columns)
+    summaries: bool = True            # summaries of calls (summaries.py)
     forks_between_lookups: int = 4    # fork successors not looked up in a row
     # of the time limit, the seconds kept for building the report (witnesses)
     reporting_reserve: float = 0.1
@@ -58,6 +59,7 @@ class Exploration:
     solver_queries: int = 0
     solver_z3_calls: int = 0
     cache_hits: int = 0
+    summaries_replayed: int = 0  # calls replayed from a summary (summaries.py)
     # Cache hits on an ancestor by a loop walking a lazily made list: each stands for the
     # loop's further rounds over longer lists, which the uncached path count leaves out.
     list_walks: int = 0
@@ -112,12 +114,14 @@ class Explorer:
         finally:
             exploration.solver_queries = self.solver.stats.queries - queries
             exploration.solver_z3_calls = self.solver.stats.z3_calls - z3_calls
+            if search.summaries is not None:
+                exploration.summaries_replayed = search.summaries.replayed
             order = search.count_paths()
             exploration.witnesses = Witnesses(self, initial, search.graph, exploration.results,
                                               search.result_lengths, order)
         return exploration
 
-    def run_state(self, state: State, max_steps: int, in_time=lambda: True
+    def run_state(self, state: State, max_steps: int, in_time=lambda: True, summaries=None
                   ) -> tuple[RunResult, int]:
         """Run a state until its path ends, forks or checkpoints, in slices of steps so that
         a long path honours the time limit (`in_time`); the result and the steps taken."""
@@ -125,6 +129,7 @@ class Explorer:
         while True:
             machine = Machine(self.image, self.solver, state)
             machine.checkpoints = self.limits.cache
+            machine.summaries = summaries
             machine.jumps = jumps  # one run, in slices: a loop's `go`s count over them all
             result = machine.run(max(1, min(_SLICE_STEPS, max_steps - steps)))
             steps, jumps = steps + machine.steps, machine.jumps
@@ -161,6 +166,7 @@ class _Search:
         self.result_lengths: list[int] = []  # witness steps of each result's state
         self.seen: dict[tuple, int] = {}
         self.tails: dict[int, int] = {}  # node -> tails_taken of its state (see `known`)
+        self.summaries = None  # the CallSummaries of `run`
         self.started = started
         limits = self.limits
         self.stop_at = None if limits.time_limit is None else \
@@ -168,11 +174,15 @@ class _Search:
 
     def run(self, initial: State) -> None:
         from cram_sfi.explorer.cache import Fingerprinter
+        from cram_sfi.explorer.summaries import CallSummaries
 
-        # Without the cache nothing is fingerprinted (but an unbounded retry needs the cache):
-        # making a Fingerprinter walks every global variable.
-        fingerprint = Fingerprinter(initial.globals, self.explorer.image).fingerprint \
-            if self.limits.cache else None
+        # Without the cache nothing is fingerprinted (but an unbounded retry needs the cache),
+        # and the summaries make a Fingerprinter at their first call: making one walks every
+        # global variable.
+        fingerprinter = _Lazily(lambda: Fingerprinter(initial.globals, self.explorer.image))
+        fingerprint = fingerprinter().fingerprint if self.limits.cache else None
+        summaries = self.summaries = CallSummaries(fingerprinter) \
+            if self.limits.summaries else None
         # (state, graph node, fork successors since the last lookup on this path)
         worklist: deque[tuple[State, int, int]] = deque(
             [(initial, self.add_node(None, _events_since(initial.trace, None)[0]), 0)])
@@ -191,7 +201,7 @@ class _Search:
             if self.explorer.on_progress is not None and exploration.states % 500 == 0:
                 self.explorer.on_progress(exploration)
             result, steps = self.explorer.run_state(
-                state, self.limits.max_steps - exploration.steps, self.in_time)
+                state, self.limits.max_steps - exploration.steps, self.in_time, summaries)
             exploration.steps += steps
             successors = self.record(result, node, unchecked, state)
             worklist.extend(reversed(successors) if depth_first else successors)
@@ -324,6 +334,19 @@ class _Search:
     @staticmethod
     def edges(node: GraphNode) -> list[int]:
         return node.children + ([node.alias] if node.alias is not None else [])
+
+
+class _Lazily:
+    """A value made at the first call, the same one at every later call."""
+
+    def __init__(self, make):
+        self.make = make
+        self.value = None
+
+    def __call__(self):
+        if self.value is None:
+            self.value = self.make()
+        return self.value
 
 
 def _events_since(chain: object, older: object) -> tuple[int, bool]:

@@ -124,6 +124,15 @@ class Image:
     def cl(self, name: str) -> Symbol:
         return cl_symbol(name)
 
+    def summarise(self, name: Symbol) -> None:
+        """Let calls of the function `name` be summarised: a call whose inputs equal those of
+        an earlier call that ran closed (one value, no fork, no signal, no effect on what
+        existed before it) is replayed from it instead of run (the explorer's CallSummaries).
+        For costly functions of their inputs alone, such as the Prolog engine's queries."""
+        function = self.functions.get(name)
+        if isinstance(function, Closure):
+            function.info.summarised = True
+
     def next_gensym(self) -> int:
         self.gensym_counter += 1
         return self.gensym_counter

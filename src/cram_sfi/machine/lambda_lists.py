@@ -48,6 +48,8 @@ class LambdaInfo:
     fast: bool = False              # only required, lexical, unboxed parameters
     user: bool = False              # written in the analysed sources (not the prelude)
     declared_types: dict = field(default_factory=dict)  # parameter -> declared type
+    # its calls may be summarised (Image.summarise): replayed from an earlier equal call
+    summarised: bool = False
 
     def display_name(self) -> str:
         return self.name.name if isinstance(self.name, Symbol) else "LAMBDA"

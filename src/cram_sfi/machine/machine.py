@@ -29,6 +29,7 @@ from cram_sfi.machine.nodes import (
     RestoreDynamic,
     ReturnTo,
     SignalResume,
+    SummaryFrame,
     UnwindProtectFrame,
     UnwindResume,
 )
@@ -108,6 +109,11 @@ class Machine:
         self.steps = 0
         self.checkpoints = False  # stop at checkpoints, so the explorer can look them up
         self.jumps = 0  # `go`s done by this run
+        # The summaries of calls of summarised functions (LambdaInfo.summarised), set by the
+        # explorer: `enter(m, closure, args)` replays a call (True) or may push a SummaryFrame
+        # to record it (False), whose `leave(m, recording)` runs at the call's normal return;
+        # `recorded` counts the frames pushed. None: every call runs.
+        self.summaries = None
         self.load(state)
 
     # -- registers ------------------------------------------------------------------------------
@@ -211,7 +217,22 @@ class Machine:
         raise _Stop(RunResult("infeasible"))
 
     def stop_forked(self, successors: list[State]) -> None:
+        self.spoil_summaries()
         raise _Stop(RunResult("fork", successors=tuple(successors)))
+
+    # -- summaries of calls ------------------------------------------------------------------
+
+    def spoil_summaries(self) -> None:
+        """The calls being summarised (their SummaryFrames on the continuation) fork or
+        signal here: their outcome is not one value, or outer handlers see their conditions,
+        so they are not summarised."""
+        if self.summaries is None or not self.summaries.recorded:
+            return
+        frame = self.kont
+        while frame is not None and frame is not HALT:
+            if type(frame) is SummaryFrame:
+                frame.recording.spoiled = True
+            frame = frame.next
 
     # -- symbolic branching ---------------------------------------------------------------------
 
@@ -383,6 +404,9 @@ class Machine:
         if kind is Closure:
             if _is_standard(function.info.name) and self.shape_arguments(function, args):
                 return
+            if function.info.summarised and self.summaries is not None \
+                    and self.summaries.enter(self, function, args):
+                return
             self.enter_closure(function, args)
         elif kind is NativeFunction:
             implementation = function.implementation
@@ -548,6 +572,7 @@ class Machine:
 
     def signal(self, condition: ConditionObject, is_error: bool) -> None:
         """Run the applicable handlers, innermost first (R2, R3); see search_handlers."""
+        self.spoil_summaries()
         self.note_signal(condition)
         self.search_handlers(condition, self.handlers, 0, is_error, self.handlers)
 

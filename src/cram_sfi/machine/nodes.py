@@ -559,6 +559,22 @@ class Checkpoint(Frame):
         m.checkpoint()
 
 
+class SummaryFrame(Frame):
+    """Ends a call being summarised (see Machine.summaries): on its normal return, the
+    summaries look at what the call did and keep it, when it can be replayed."""
+
+    __slots__ = ("recording",)
+
+    def __init__(self, recording, next_frame):
+        self.recording = recording  # the summaries' own record of the call's entry
+        self.next = next_frame
+
+    def resume(self, m) -> None:
+        m.kont = self.next
+        if m.summaries is not None:
+            m.summaries.leave(m, self.recording)
+
+
 class RestoreHandlers(Frame):
     """Disestablish a handler cluster when handler-bind returns normally."""
 

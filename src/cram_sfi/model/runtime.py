@@ -65,6 +65,10 @@ def install_runtime(image) -> None:
     image.functions[perform_symbol] = NativeFunction(perform_symbol,
                                                      Primitive("PERFORM", perform, 1, 1))
     install_designator_classes(image, desig)
+    # the Prolog engine's queries and groundings of action designators (45-prolog-engine.lisp)
+    # are functions of their inputs: equal ones are replayed, not run again
+    image.summarise(image.symbol_for("SFI-IMPL:NTH-ACTION-GROUNDING"))
+    image.summarise(image.registry.find("CRAM-PROLOG").intern("PROLOG"))
 
 
 # CRAM's designator classes, one per kind, all subclasses of DESIGNATOR: methods specialised on
