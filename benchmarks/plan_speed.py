@@ -1,19 +1,27 @@
 """Where an analysis of the example's plans spends its time: quick, in one process.
 
     python benchmarks/plan_speed.py [--plan NAME]... [--forks-between-lookups N] [--repeat N]
+                                    [--cram] [--max-steps N] [--no-summaries]
 
 For each plan (ours: navigate, search-for-object, ...; `@accessing` for an action type;
 default: the eight of Table 1), the CPU seconds of the analysis alone (loading excluded),
-states, cache hits, and how many fingerprints were taken and the CPU seconds they took. For
-measuring a change to the machine or the cache before and after (`--repeat`: the fastest of N
-analyses, for a steadier figure); benchmarks/table1.py is the
-full benchmark (each analysis in its own process, with and without the cache, memory).
+states, cache hits, machine steps, calls replayed from summaries, and how many fingerprints
+were taken and the CPU seconds they took. For measuring a change to the machine or the cache
+before and after (`--repeat`: the fastest of N analyses, for a steadier figure);
+benchmarks/table1.py is the full benchmark (each analysis in its own process, with and without
+the cache, memory).
+
+`--cram`: CRAM's real fetch-and-deliver plans instead (CRAM_ROOT names the CRAM tree, loaded as
+`cram-sfi check --systems $CRAM_ROOT ... --assume-unknown` loads it); the plans are then action
+types (navigating, searching, ...; default: the eight of Table 1), and benchmarks/real_table1.py
+is the full benchmark. `--max-steps` lowers the step limit, to measure a part of a long analysis.
 """
 
 from __future__ import annotations
 
 import argparse
 import dataclasses
+import os
 import time
 from pathlib import Path
 
@@ -24,6 +32,9 @@ from cram_sfi.explorer.plans import action_target, analyse, resolve_plan
 EXAMPLE = Path(__file__).resolve().parent.parent / "examples" / "fetch_and_deliver"
 PLANS = ["navigate", "turn-towards", "search-for-object", "deliver", "@accessing", "@sealing",
          "fetch", "transport"]
+CRAM_ACTIONS = ["navigating", "turning-towards", "searching", "delivering", "accessing",
+                "sealing", "fetching", "transporting"]
+CRAM_SYSTEM = Path("cram_pr2", "cram_pr2_fetch_deliver_plans", "cram-pr2-fetch-deliver-plans.asd")
 
 
 class FingerprintClock:
@@ -51,20 +62,39 @@ class FingerprintClock:
         cache.Fingerprinter.fingerprint = self.original
 
 
-def measure(name: str, forks_between_lookups: int | None, repeat: int) -> str:
-    session = load_session(CheckOptions(paths=[str(EXAMPLE)]))
-    if forks_between_lookups is not None:
-        session.limits = dataclasses.replace(session.limits,
-                                             forks_between_lookups=forks_between_lookups)
-    if name.startswith("@"):
-        target = action_target(session, name[1:])
+def session_for(options) -> object:
+    if options.cram:
+        from cram_sfi.loader.systems import system_search
+
+        root = os.environ.get("CRAM_ROOT")
+        if not root:
+            raise SystemExit("plan_speed: --cram needs CRAM_ROOT (the CRAM tree)")
+        check_options = CheckOptions(paths=[str(Path(root, CRAM_SYSTEM))],
+                                     systems=system_search([root], []), assume_unknown=True)
+    else:
+        check_options = CheckOptions(paths=[str(EXAMPLE)])
+    return load_session(check_options)
+
+
+def measure(name: str, options) -> str:
+    session = session_for(options)
+    changes = {"summaries": not options.no_summaries}
+    if options.forks_between_lookups is not None:
+        changes["forks_between_lookups"] = options.forks_between_lookups
+    if options.max_steps is not None:
+        changes["max_steps"] = options.max_steps
+    session.limits = dataclasses.replace(session.limits, **changes)
+    if options.cram or name.startswith("@"):
+        target = action_target(session, name.removeprefix("@"))
     else:
         target = resolve_plan(session, name)
-    runs = [timed_analysis(session, target) for _ in range(repeat)]
+    runs = [timed_analysis(session, target) for _ in range(options.repeat)]
     seconds, exploration, clock = min(runs, key=lambda run: run[0])
+    ending = "complete" if exploration.complete else "incomplete"
     return (f"{target.label:24} {seconds:8.2f} s  {exploration.states:>9,} states  "
-            f"{exploration.cache_hits:>8,} hits  {clock.count:>8,} fingerprints "
-            f"({clock.seconds:.2f} s)")
+            f"{exploration.cache_hits:>8,} hits  {exploration.steps:>11,} steps  "
+            f"{exploration.summaries_replayed:>7,} replayed  {clock.count:>8,} fingerprints "
+            f"({clock.seconds:.2f} s)  {exploration.paths:,} paths, {ending}")
 
 
 def timed_analysis(session, target) -> tuple:
@@ -80,9 +110,13 @@ def main() -> None:
     parser.add_argument("--plan", action="append", default=[], metavar="NAME")
     parser.add_argument("--forks-between-lookups", type=int, metavar="N")
     parser.add_argument("--repeat", type=int, default=1, metavar="N")
+    parser.add_argument("--cram", action="store_true",
+                        help="CRAM's real plans (CRAM_ROOT), by action type")
+    parser.add_argument("--max-steps", type=int, metavar="N")
+    parser.add_argument("--no-summaries", action="store_true")
     options = parser.parse_args()
-    for name in options.plan or PLANS:
-        print(measure(name, options.forks_between_lookups, options.repeat), flush=True)
+    for name in options.plan or (CRAM_ACTIONS if options.cram else PLANS):
+        print(measure(name, options), flush=True)
 
 
 if __name__ == "__main__":

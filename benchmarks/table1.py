@@ -319,7 +319,7 @@ def compact(number: int) -> str:
 
 # -- the plot --------------------------------------------------------------------------------
 
-def plot(doc: dict, path: Path) -> bool:
+def plot(doc: dict, path: Path, title: str = "Table 1: our fetch-and-deliver example") -> bool:
     try:
         import matplotlib
     except ImportError:
@@ -349,7 +349,7 @@ def plot(doc: dict, path: Path) -> bool:
     decorate(paths, names, "paths (log)", "Paths explored per plan")
     handles, labels = times.get_legend_handles_labels()
     figure.legend(handles, labels, loc="lower center", ncol=4, fontsize=8)
-    figure.suptitle("Table 1: our fetch-and-deliver example vs. the paper "
+    figure.suptitle(f"{title} vs. the paper "
                     "(hatched: time limit or out of memory, a lower bound)", fontsize=10)
     figure.tight_layout(rect=(0, 0.06, 1, 1))
     figure.savefig(path, dpi=120)
