@@ -32,6 +32,7 @@ class CheckOptions:
     assume_unknown: bool = False
     progress: bool = False
     cache: bool = True
+    summaries: bool = True
 
 
 def check(options: CheckOptions) -> tuple[dict, list]:
@@ -79,7 +80,8 @@ def load_session(options: CheckOptions) -> Session:
     deadline = None if options.time_limit is None else time.monotonic() + options.time_limit
     session.set_limits(Limits(max_steps=options.max_steps, max_states=options.max_states,
                               time_limit=options.time_limit, deadline=deadline,
-                              search=options.search, cache=options.cache))
+                              search=options.search, cache=options.cache,
+                              summaries=options.summaries))
     try:
         session.load_paths(options.paths, options.features, options.systems)
         session.use_model(options.model or find_model_file(options.paths))
