@@ -51,6 +51,25 @@ def test_a_rule_renamed_apart_keeps_the_callers_variables_apart():
         == "(((?X . 1) (?Y . 2)))"
 
 
+def test_a_rule_beginning_with_an_or_of_types_is_guarded_by_each():
+    assert outcomes("(cram-prolog::type-guard '(desig:action-grounding ?d (go)) "
+                    "'(or (spec:property ?d (:type :reaching)) "
+                    "(spec:property ?d (:type :retracting))))") == ["(:REACHING :RETRACTING)"]
+    assert outcomes("(cram-prolog::type-guard '(desig:action-grounding ?d (go)) "
+                    "'(or (spec:property ?d (:type :reaching)) (equal ?d 1)))") == ["NIL"]
+
+
+def test_a_grounding_rule_of_other_types_gives_no_grounding_and_one_of_them_does():
+    rules = """(prolog:def-fact-group moving (desig:action-grounding)
+                 (prolog:<- (desig:action-grounding ?d (move ?how))
+                   (or (spec:property ?d (:type :reaching)) (spec:property ?d (:type :lifting)))
+                   (spec:property ?d (:type ?how))))"""
+    assert outcomes(f"{rules} (desig:reference (desig:an action (type lifting)))") \
+        == ["(MOVE :LIFTING)"]
+    assert outcomes(f"{rules} (handler-case (desig:reference (desig:an action (type going))) "
+                    "(desig:designator-error () :none))") == [":NONE"]
+
+
 def test_nested_lists_unify_element_by_element():
     assert solutions("(equal (a (?x (c ?y))) (a (b (c d))))") == "(((?X . B) (?Y . D)))"
 

@@ -160,7 +160,8 @@ def _excluded(guard: object, properties: list) -> bool:
 
 
 def _other_property(prop: object, guard: object) -> bool:
-    """PROP is plainly not (:type GUARD): another key, or another type (symbols only)."""
+    """PROP is plainly not (:type GUARD), nor of any type of the list GUARD: another key, or
+    another type (symbols only)."""
     if type(prop) is not Cons:
         return False
     key = prop.car
@@ -169,7 +170,11 @@ def _other_property(prop: object, guard: object) -> bool:
     if key is not TYPE:
         return True
     value = prop.cdr.car if type(prop.cdr) is Cons else NIL
-    return type(value) is Symbol and not is_variable(value) and value is not guard
+    if type(value) is not Symbol or is_variable(value):
+        return False
+    if type(guard) is Cons:  # the types of an OR
+        return all(value is not kind for kind in iter_list(guard))
+    return value is not guard
 
 
 def _primitive(function):

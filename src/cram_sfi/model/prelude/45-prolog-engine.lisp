@@ -137,15 +137,24 @@ or, for a body that cuts, the variable its cuts name (see WITH-CUT-BARRIER)."
 
 (defun type-guard (head first-goal)
   "The type K when FIRST-GOAL is (spec:property ?d (:type K)) for the first argument ?d of
-HEAD (as grounding rules begin), else NIL."
+HEAD (as grounding rules begin), the list of the types of an OR of such goals, else NIL."
   (let ((subject (second head)))
-    (when (and (variable-p subject) (plain-consp first-goal)
-               (member (car first-goal) '(spec:property desig:desig-prop))
-               (eq (second first-goal) subject))
-      (let ((pattern (third first-goal)))
-        (when (and (plain-consp pattern) (eq (first pattern) :type) (plain-consp (rest pattern))
-                   (plain-keywordp (second pattern)) (null (cddr pattern)))
-          (second pattern))))))
+    (when (variable-p subject)
+      (if (and (plain-consp first-goal) (plain-symbolp (car first-goal))
+               (string= (symbol-name (car first-goal)) "OR") (rest first-goal))
+          (let ((types (mapcar (lambda (goal) (type-asked goal subject)) (rest first-goal))))
+            (unless (member nil types) types))
+          (type-asked first-goal subject)))))
+
+(defun type-asked (goal subject)
+  "K when GOAL is (spec:property SUBJECT (:type K)) (or desig:desig-prop), else NIL."
+  (when (and (plain-consp goal)
+             (member (car goal) '(spec:property desig:desig-prop))
+             (eq (second goal) subject))
+    (let ((pattern (third goal)))
+      (when (and (plain-consp pattern) (eq (first pattern) :type) (plain-consp (rest pattern))
+                 (plain-keywordp (second pattern)) (null (cddr pattern)))
+        (second pattern)))))
 
 (defun rule-predicate (rule)
   (car (second rule)))
@@ -298,7 +307,8 @@ renamed when the search reaches it (most rules fail at their first goals)."
 
 (defun excluded-by-type-p (type goal bindings)
   "A shortcut with the same answer as trying the rule: GOAL's first argument is a designator
-none of whose properties can unify with the (:type TYPE) the rule's first goal asks for."
+none of whose properties can unify with the (:type TYPE) the rule's first goal asks for (TYPE
+a list: with any of them)."
   (when type
     (let ((designator (walk (second goal) bindings)))
       (and (not (sfi-impl::%assumed-designator-p designator))
@@ -308,12 +318,14 @@ none of whose properties can unify with the (:type TYPE) the rule's first goal a
                (return nil)))))))
 
 (defun other-property-p (property type)
-  "PROPERTY is plainly not (:type TYPE): another key, or another type (symbols only)."
+  "PROPERTY is plainly not (:type TYPE), nor of any type of the list TYPE: another key, or
+another type (symbols only)."
   (let ((key (first property)))
     (and (plain-symbolp key) (not (variable-p key))
          (or (not (eq key :type))
              (let ((value (second property)))
-               (and (plain-symbolp value) (not (variable-p value)) (not (eq value type))))))))
+               (and (plain-symbolp value) (not (variable-p value))
+                    (if (listp type) (not (member value type)) (not (eq value type)))))))))
 
 (defun prove-renamed (goals renaming bindings success)
   (if (null goals)
