@@ -197,7 +197,11 @@ class _Search:
             [(initial, self.add_node(None, _events_since(initial.trace, None)[0]), 0)])
         depth_first = self.limits.search == "dfs"
         exploration = self.exploration
+        image = self.explorer.image
+        history_observed = image.chain_history_observed
         while worklist:
+            if self.limits.cache and image.chain_history_observed and not history_observed:
+                return  # merged states may differ now: the explorer explores again (explore)
             if self.stop_at_first and any(r.kind == "escaped" for r in exploration.results[-1:]):
                 return
             if self.limits.max_results is not None and \
