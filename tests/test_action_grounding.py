@@ -160,6 +160,20 @@ def test_check_action_leaves_out_inputs_no_grounding_rule_accepts(capsys, tmp_pa
     assert findings(report) == [("EXE:DESIGNATOR-REFERENCE-FAILURE", (10, 2))]
 
 
+def test_check_action_that_no_input_grounds_is_incomplete_not_proven(capsys, tmp_path):
+    # The rule asks for a property the analysed designator never has (the rules read
+    # :location, the cond never holds): every input is left out, and that proves nothing.
+    (tmp_path / "plans.lisp").write_text(NESTED_RULES.replace(
+        "(desig:desig-prop ?location (:in ?handle))", "(equal ?location :never) (fail)"))
+    main(["check", str(tmp_path / "plans.lisp"), "--action", "opening", "--format", "json",
+          "--quiet"])
+    [report] = json.loads(capsys.readouterr().out)["plans"]
+    assert report["verdict"] == "incomplete"
+    assert report["incomplete_reasons"] == [
+        "no opening action designator is accepted by the grounding rules (every input was "
+        "left out): nothing was analysed"]
+
+
 def test_check_action_gives_the_designator_the_properties_the_rules_read():
     session = Session()
     session.load_paths([str(SYSTEM)])

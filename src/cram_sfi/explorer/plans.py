@@ -196,6 +196,8 @@ def analyse(session, target: Target, limits=None, first: bool = False,
     exploration = explorer.explore(session.state.with_changes(node=node, env=()),
                                    stop_at_first_escape=first)
     seconds = time.monotonic() - started
+    if not exploration.results and exploration.complete:
+        exploration.incomplete_reasons.append(_nothing_analysed(target))
     unknown = {display_name_of(name): count - unknown_before.get(name, 0)
                for name, count in session.image.unknown_calls.items()
                if count > unknown_before.get(name, 0)}
@@ -204,6 +206,14 @@ def analyse(session, target: Target, limits=None, first: bool = False,
                      if count > globals_before.get(symbol, 0))
     return PlanAnalysis(target, exploration, names, seconds, dict(sorted(unknown.items())),
                         assumed, first and any(r.kind == "escaped" for r in exploration.results))
+
+
+def _nothing_analysed(target: Target) -> str:
+    """Why an exploration in which no path ended is no proof."""
+    if target.kind == "action":
+        return (f"no {target.label} action designator is accepted by the grounding rules (every "
+                f"input was left out): nothing was analysed")
+    return "no path of the plan can run (each contradicts an assumption): nothing was analysed"
 
 
 def display_name_of(name: object) -> str:
