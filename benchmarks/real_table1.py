@@ -112,34 +112,14 @@ def steps_table(doc: dict) -> str:
 
 
 def parse(argv: list[str] | None) -> argparse.Namespace:
-    parser = argparse.ArgumentParser(description="Table 1 on CRAM's real plans (CRAM_ROOT).")
-    parser.add_argument("--time-limit", type=float, default=600.0, metavar="SECONDS",
-                        help="per analysis, the same with and without the cache (default 600)")
-    parser.add_argument("--plan", action="append", default=[], metavar="NAME",
-                        help="only this plan (the paper's name or the action type; repeatable)")
-    parser.add_argument("--memory-limit", type=float, default=8.0, metavar="GIB",
-                        help="address space per analysis process, 0 for none (default 8)")
-    which = parser.add_mutually_exclusive_group()
-    which.add_argument("--cache-only", action="store_true", help="only the cached runs")
-    which.add_argument("--no-cache-only", action="store_true", help="only the uncached runs")
-    parser.add_argument("--repeat", type=int, default=1, metavar="N",
-                        help="cached runs per plan; the median is kept (default 1)")
-    parser.add_argument("--out", type=Path, default=OUT, metavar="DIR")
-    parser.add_argument("--no-plot", action="store_true")
-    parser.add_argument("--from-json", type=Path, metavar="FILE",
-                        help="measure nothing: print and plot an earlier run's JSON")
+    parser = table1.table_parser(
+        "Table 1 on CRAM's real plans (CRAM_ROOT).", 600.0,
+        "only this plan (the paper's name or the action type; repeatable)")
     return parser.parse_args(argv)
 
 
 def chosen_targets(names: list[str]) -> list[Target]:
-    if not names:
-        return TARGETS
-    wanted = {name.lower() for name in names}
-    chosen = [t for t in TARGETS if t.name.lower() in wanted or t.action in wanted]
-    if len(chosen) != len(wanted):
-        known = ", ".join(f"{t.name} ({t.action})" for t in TARGETS)
-        raise SystemExit(f"real_table1: unknown plan in {sorted(wanted)}; known: {known}")
-    return chosen
+    return table1.choose(TARGETS, names, "action", "real_table1")
 
 
 def main(argv: list[str] | None = None) -> int:

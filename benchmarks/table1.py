@@ -378,12 +378,14 @@ def decorate(axis, names: list[str], ylabel: str, title: str) -> None:
 
 # -- the command line ------------------------------------------------------------------------
 
-def parse(argv: list[str] | None) -> argparse.Namespace:
-    parser = argparse.ArgumentParser(description="Table 1 on the fetch-and-deliver example.")
-    parser.add_argument("--time-limit", type=float, default=3600.0, metavar="SECONDS",
-                        help="per analysis, the same with and without the cache (default 3600)")
-    parser.add_argument("--plan", action="append", default=[], metavar="NAME",
-                        help="only this plan (the paper's name or ours; repeatable)")
+def table_parser(description: str, time_limit: float, plan_help: str
+                 ) -> argparse.ArgumentParser:
+    """The options of a Table 1 benchmark (this one, real_table1.py)."""
+    parser = argparse.ArgumentParser(description=description)
+    parser.add_argument("--time-limit", type=float, default=time_limit, metavar="SECONDS",
+                        help=f"per analysis, the same with and without the cache "
+                             f"(default {time_limit:g})")
+    parser.add_argument("--plan", action="append", default=[], metavar="NAME", help=plan_help)
     parser.add_argument("--memory-limit", type=float, default=8.0, metavar="GIB",
                         help="address space per analysis process, 0 for none (default 8)")
     which = parser.add_mutually_exclusive_group()
@@ -395,18 +397,28 @@ def parse(argv: list[str] | None) -> argparse.Namespace:
     parser.add_argument("--no-plot", action="store_true")
     parser.add_argument("--from-json", type=Path, metavar="FILE",
                         help="measure nothing: print and plot an earlier run's JSON")
-    return parser.parse_args(argv)
+    return parser
+
+
+def choose(targets: list, names: list[str], ours: str, program: str) -> list:
+    """The targets named (by the paper's name or by their attribute `ours`); all for none."""
+    if not names:
+        return targets
+    wanted = {name.lower() for name in names}
+    chosen = [t for t in targets if t.name.lower() in wanted or getattr(t, ours) in wanted]
+    if len(chosen) != len(wanted):
+        known = ", ".join(f"{t.name} ({getattr(t, ours)})" for t in targets)
+        raise SystemExit(f"{program}: unknown plan in {sorted(wanted)}; known: {known}")
+    return chosen
+
+
+def parse(argv: list[str] | None) -> argparse.Namespace:
+    return table_parser("Table 1 on the fetch-and-deliver example.", 3600.0,
+                        "only this plan (the paper's name or ours; repeatable)").parse_args(argv)
 
 
 def chosen_targets(names: list[str]) -> list[Target]:
-    if not names:
-        return TARGETS
-    wanted = {name.lower() for name in names}
-    chosen = [t for t in TARGETS if t.name.lower() in wanted or t.target in wanted]
-    if len(chosen) != len(wanted):
-        known = ", ".join(f"{t.name} ({t.target})" for t in TARGETS)
-        raise SystemExit(f"table1: unknown plan in {sorted(wanted)}; known: {known}")
-    return chosen
+    return choose(TARGETS, names, "target", "table1")
 
 
 def caches_of(options) -> list[bool]:
