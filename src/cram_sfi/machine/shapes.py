@@ -44,7 +44,7 @@ from importlib import resources
 import immutables
 import z3
 
-from cram_sfi.lisp.data import NIL, Cons, substituted
+from cram_sfi.lisp.data import NIL, Cons, cl_symbol, substituted
 from cram_sfi.machine.nodes import Node
 from cram_sfi.machine.values import IncompletePath
 from cram_sfi.solver.terms import LITERALS, TRUTHY, TYPE_PREDICATES, Sym
@@ -212,7 +212,6 @@ def make_shape(m, value: Sym, case: str, place: Shape) -> tuple[object, dict[str
     if case == "FUNCTION":
         return m.image.unknown_function_value(label), {}
     if case == "HASH-TABLE":
-        from cram_sfi.lisp.data import cl_symbol
         from cram_sfi.machine.builtins.hash_tables import OPEN_CONTENTS, HashTable
 
         return HashTable(m.allocate(OPEN_CONTENTS), cl_symbol("EQUAL")), {}

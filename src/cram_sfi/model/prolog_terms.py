@@ -16,6 +16,7 @@ from __future__ import annotations
 
 from cram_sfi.lisp.data import NIL, Cons, Symbol, iter_list, keyword, lisp_list, substituted
 from cram_sfi.machine.builtins.predicates import is_equal
+from cram_sfi.machine.builtins.registry import LispError
 from cram_sfi.solver.terms import Sym
 
 NO_MATCH = keyword("NO-MATCH")
@@ -124,7 +125,7 @@ def _unify(x: object, y: object, bindings: object) -> object:
             raise _AskTheMachine
         try:
             return bindings if is_equal(x, y) else NO_MATCH
-        except Exception as problem:  # a heap string: compared by the machine
+        except LispError as problem:  # a heap string: compared by the machine
             raise _AskTheMachine from problem
 
 

@@ -464,7 +464,6 @@ def _performed_as(m, designator: AssumedDesignator, kind: Symbol, type_name: str
 
 def _perform_grounding(designator: Designator, call: Node | None, m, grounding: object) -> None:
     """R20: call the first grounding (function argument...) of the action designator."""
-
     if grounding is NIL:
         if getattr(call, "analysed_input", False):
             m.stop_infeasible()  # an input outside the analysed action type's domain

@@ -92,6 +92,11 @@ class HashContents:
         return HashContents(self.entries.delete(normal_key), (slot, *self.free_slots),
                             self.next_slot, guessed)
 
+    @property
+    def may_have_entries(self) -> bool:
+        """Entries are stored, or may be (an open table's are unknown)."""
+        return bool(self.entries) or self.guessed is not None
+
     def with_guess(self, normal_key: object, value: object, present: object) -> HashContents:
         return HashContents(self.entries, self.free_slots, self.next_slot,
                             self.guessed.set(normal_key, (value, present)))
@@ -248,8 +253,7 @@ def _lookup(ctx: BuiltinContext, table: HashTable, normal_key: object, default: 
 
 def _symbolic_lookup(ctx: BuiltinContext, table: HashTable, default: object) -> Values:
     """A key of unknown value may be any of the table's keys, or none (any value)."""
-    contents = _contents(ctx, table)
-    if contents.guessed is None and not contents.entries:
+    if not _contents(ctx, table).may_have_entries:
         return Values((default, NIL))
     return Values((ctx.fresh("object", "gethash"), ctx.fresh("bool", "present")))
 
@@ -270,8 +274,7 @@ def _is_symbolic_key(key: object) -> bool:
 def puthash(ctx: BuiltinContext, key: object, table: object, value: object) -> object:
     """(setf (gethash key table) value) => value."""
     _require_table(table)
-    if _is_symbolic_key(key) and (_contents(ctx, table).entries or
-                                  _contents(ctx, table).guessed is not None):
+    if _is_symbolic_key(key) and _contents(ctx, table).may_have_entries:
         raise IncompletePath("a key of unknown value stored in a hash table that has entries "
                              "(it may replace any of them)")
     return _store(ctx, table, _normaliser(table, "SFI-IMPL:CUSTOM-PUTHASH")(key), key, value)
@@ -287,7 +290,7 @@ def _store(ctx: BuiltinContext, table: HashTable, normal_key: object, key: objec
 def remhash(ctx: BuiltinContext, key: object, table: object) -> object:
     _require_table(table)
     if _is_symbolic_key(key):
-        if _contents(ctx, table).entries or _contents(ctx, table).guessed is not None:
+        if _contents(ctx, table).may_have_entries:
             raise IncompletePath("a key of unknown value removed from a hash table that has "
                                  "entries (it may remove any of them)")
         return NIL

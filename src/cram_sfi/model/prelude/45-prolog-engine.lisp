@@ -41,8 +41,10 @@
   (let ((name (symbol-name variable)))
     (or (string= name "?") (string= name "?_"))))
 
-;;; WALK, INSTANTIATE and RENAMED are native (model/prolog_terms.py): they run for every rule a
-;;; goal is tried against, and take terms apart only (a symbolic value is an atom of a term).
+;;; WALK, INSTANTIATE, TERM-VARIABLES, RENAMING-FOR, RENAMED, UNIFY (up to a comparison of
+;;; symbolic values) and the type filter of PROVE-WITH-RULES are native (model/prolog_terms.py):
+;;; they run for every rule a goal is tried against, and take terms apart only (a symbolic
+;;; value is an atom of a term).
 
 (defun walk (term bindings)
   "TERM, or what the variable TERM is bound to, followed through variables."
